@@ -1,0 +1,57 @@
+cmake_minimum_required(VERSION 3.25)
+project(sonoservo VERSION 0.1.0 LANGUAGES C CXX)
+
+# Release by default: the servo loop and the benchmarks are only meaningful optimised.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+option(SONOSERVO_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SONOSERVO_BUILD_BENCHMARKS "Build the Google Benchmark executables" ON)
+option(SONOSERVO_WITH_DDS "Build the DDS component graph (Fast DDS + Cyclone DDS)" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+include(cmake/SonoservoSubdirs.cmake)
+
+# The DDS-free core first, then what builds on it. Each folder owns its CMakeLists.
+sonoservo_add_subdirectory_if_present(components/core)
+sonoservo_add_subdirectory_if_present(components/estimation_core)
+sonoservo_add_subdirectory_if_present(components/phantom)
+sonoservo_add_subdirectory_if_present(components/imaging_core)
+sonoservo_add_subdirectory_if_present(hardware)
+sonoservo_add_subdirectory_if_present(components/sim)
+if(SONOSERVO_WITH_DDS)
+  sonoservo_add_subdirectory_if_present(idl)
+  sonoservo_add_subdirectory_if_present(components/runtime)
+  sonoservo_add_subdirectory_if_present(components/graph)
+endif()
+sonoservo_add_subdirectory_if_present(tools)
+
+if(SONOSERVO_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  sonoservo_add_subdirectory_if_present(tests)
+endif()
+if(SONOSERVO_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  sonoservo_add_subdirectory_if_present(bench)
+endif()
+
+install(DIRECTORY idl/ DESTINATION share/sonoservo/idl FILES_MATCHING PATTERN "*.idl")
+install(DIRECTORY bringup/ DESTINATION share/sonoservo/bringup)

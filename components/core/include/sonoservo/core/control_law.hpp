@@ -1,0 +1,47 @@
+#pragma once
+// The visual servoing law v = -lambda pinv(L) (s - s*) (METHOD 6, (5.1)-(5.3)) with the safety
+// checks a patient-facing robot needs: a rank-deficient or ill-conditioned L, or a non-finite
+// input, yields a zero twist and a fault instead of a huge command.
+#include <Eigen/Core>
+#include <string>
+
+#include "sonoservo/core/pose.hpp"
+
+namespace sonoservo {
+
+struct ControlLawParameters {
+  double gain = 0.7;                   ///< lambda, 1/s
+  double max_condition = 1e8;          ///< above this sigma_max / sigma_min, L is ill-conditioned
+  double max_linear_velocity = 0.1;    ///< m/s; the twist is scaled down uniformly beyond it
+  double max_angular_velocity = 1.0;   ///< rad/s
+  /// Throws std::invalid_argument naming the bad parameter.
+  void validate() const;
+};
+
+enum class ControlStatus { Ok, Saturated, Fault };
+std::string_view toString(ControlStatus status);
+
+struct ControlCommand {
+  Twist velocity = Twist::Zero();
+  ControlStatus status = ControlStatus::Fault;
+  std::string reason;              ///< why a fault (empty otherwise)
+  double condition_number = 0.0;   ///< of L
+};
+
+class ControlLaw {
+ public:
+  explicit ControlLaw(ControlLawParameters parameters = {});
+  const ControlLawParameters& parameters() const { return parameters_; }
+
+  /// L: k x 6 (3 <= k, full row rank when k <= 6), error: k. Never throws on bad numbers:
+  /// they produce a Fault with a zero twist.
+  ControlCommand compute(const Eigen::MatrixXd& L, const Eigen::VectorXd& error) const;
+
+ private:
+  ControlLawParameters parameters_;
+};
+
+/// A zero twist with a Fault status and the reason: the one safe output.
+ControlCommand holdStill(std::string reason);
+
+}  // namespace sonoservo

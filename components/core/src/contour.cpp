@@ -1,0 +1,91 @@
+#include "sonoservo/core/contour.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <set>
+
+namespace sonoservo {
+namespace {
+
+double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+// Proper or touching intersection of segments [p1,p2] and [q1,q2].
+bool segmentsIntersect(const Eigen::Vector2d& p1, const Eigen::Vector2d& p2, const Eigen::Vector2d& q1,
+                       const Eigen::Vector2d& q2) {
+  const double d1 = cross(p2 - p1, q1 - p1), d2 = cross(p2 - p1, q2 - p1);
+  const double d3 = cross(q2 - q1, p1 - q1), d4 = cross(q2 - q1, p2 - q1);
+  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) return true;
+  auto onSegment = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& p, double d) {
+    return d == 0 && std::min(a.x(), b.x()) <= p.x() && p.x() <= std::max(a.x(), b.x()) &&
+           std::min(a.y(), b.y()) <= p.y() && p.y() <= std::max(a.y(), b.y());
+  };
+  return onSegment(p1, p2, q1, d1) || onSegment(p1, p2, q2, d2) || onSegment(q1, q2, p1, d3) ||
+         onSegment(q1, q2, p2, d4);
+}
+
+}  // namespace
+
+double signedArea(const std::vector<Eigen::Vector2d>& points) {
+  const std::size_t n = points.size();
+  double twice = 0.0;
+  for (std::size_t k = 0; k < n; ++k) twice += cross(points[k], points[(k + 1) % n]);  // METHOD 2.3, c_k
+  return 0.5 * twice;
+}
+
+bool isSelfIntersecting(const std::vector<Eigen::Vector2d>& points) {
+  // Sweep over edges sorted by min x; only edges whose x-ranges overlap are tested. Contours are
+  // smooth-ish so the active set stays small and this is close to O(n log n) in practice.
+  const std::size_t n = points.size();
+  if (n < 4) return false;
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  auto minX = [&](std::size_t e) { return std::min(points[e].x(), points[(e + 1) % n].x()); };
+  auto maxX = [&](std::size_t e) { return std::max(points[e].x(), points[(e + 1) % n].x()); };
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return minX(a) < minX(b); });
+  std::vector<std::size_t> active;
+  for (std::size_t e : order) {
+    const double x0 = minX(e);
+    active.erase(std::remove_if(active.begin(), active.end(), [&](std::size_t a) { return maxX(a) < x0; }),
+                 active.end());
+    for (std::size_t a : active) {
+      const bool adjacent = (a + 1) % n == e || (e + 1) % n == a;
+      if (adjacent) continue;
+      if (segmentsIntersect(points[e], points[(e + 1) % n], points[a], points[(a + 1) % n])) return true;
+    }
+    active.push_back(e);
+  }
+  return false;
+}
+
+void validateContour(const Contour& contour) {
+  const std::size_t n = contour.points.size();
+  if (n == 0) throw InvalidContour("contour is empty");
+  if (n < 3) throw InvalidContour("contour has " + std::to_string(n) + " points; at least 3 are needed");
+  for (std::size_t k = 0; k < n; ++k)
+    if (!contour.points[k].allFinite()) throw InvalidContour("contour point " + std::to_string(k) + " is not finite");
+  if (contour.hasNormals()) {
+    if (contour.normals.size() != n)
+      throw InvalidContour("contour has " + std::to_string(n) + " points but " + std::to_string(contour.normals.size()) +
+                           " normals");
+    for (std::size_t k = 0; k < n; ++k) {
+      const Eigen::Vector3d& f = contour.normals[k];
+      if (!f.allFinite()) throw InvalidContour("normal " + std::to_string(k) + " is not finite");
+      // METHOD 3.3: K is singular when the normal is parallel to Z (plane tangent to the surface).
+      if (f.head<2>().norm() <= 1e-12 * f.norm() || f.norm() == 0.0)
+        throw InvalidContour("normal " + std::to_string(k) + " is parallel to the probe Z axis (plane tangent to the surface)");
+    }
+  }
+  if (isSelfIntersecting(contour.points)) throw InvalidContour("contour is self-intersecting");
+  if (!(std::abs(signedArea(contour.points)) > 0.0)) throw InvalidContour("contour has zero area");
+}
+
+Contour counterClockwise(Contour contour) {
+  if (signedArea(contour.points) < 0.0) {
+    std::reverse(contour.points.begin(), contour.points.end());
+    std::reverse(contour.normals.begin(), contour.normals.end());
+  }
+  return contour;
+}
+
+}  // namespace sonoservo

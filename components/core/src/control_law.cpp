@@ -1,0 +1,73 @@
+#include "sonoservo/core/control_law.hpp"
+
+#include <Eigen/SVD>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace sonoservo {
+
+void ControlLawParameters::validate() const {
+  if (!(gain > 0.0) || !std::isfinite(gain)) throw std::invalid_argument("control.gain must be a positive number");
+  if (!(max_condition > 1.0)) throw std::invalid_argument("control.max_condition must be greater than 1");
+  if (!(max_linear_velocity > 0.0)) throw std::invalid_argument("control.max_linear_velocity must be positive");
+  if (!(max_angular_velocity > 0.0)) throw std::invalid_argument("control.max_angular_velocity must be positive");
+}
+
+std::string_view toString(ControlStatus status) {
+  switch (status) {
+    case ControlStatus::Ok: return "ok";
+    case ControlStatus::Saturated: return "saturated";
+    case ControlStatus::Fault: return "fault";
+  }
+  return "fault";
+}
+
+ControlCommand holdStill(std::string reason) {
+  ControlCommand c;
+  c.status = ControlStatus::Fault;
+  c.reason = std::move(reason);
+  return c;
+}
+
+ControlLaw::ControlLaw(ControlLawParameters parameters) : parameters_(parameters) { parameters_.validate(); }
+
+ControlCommand ControlLaw::compute(const Eigen::MatrixXd& L, const Eigen::VectorXd& error) const {
+  if (L.cols() != 6) return holdStill("interaction matrix must have 6 columns");
+  if (L.rows() != error.size()) return holdStill("interaction matrix and error sizes differ");
+  if (L.rows() < 1) return holdStill("no features");
+  if (!L.allFinite()) return holdStill("interaction matrix is not finite");
+  if (!error.allFinite()) return holdStill("feature error is not finite");
+
+  // SVD pseudo-inverse: for k <= 6 independent rows it equals L^T (L L^T)^-1 (5.3), for k = 6 the
+  // inverse, and it exposes the singular values the safety check needs.
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(L, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  const Eigen::VectorXd& sigma = svd.singularValues();
+  const double sigma_max = sigma[0];
+  const double sigma_min = sigma[sigma.size() - 1];
+  ControlCommand out;
+  out.condition_number = sigma_min > 0 ? sigma_max / sigma_min : INFINITY;
+  if (L.rows() > 6 && sigma.size() < 6) return holdStill("interaction matrix has rank < 6");
+  if (!(sigma_max > 0.0) || !(out.condition_number <= parameters_.max_condition)) {
+    std::ostringstream why;
+    why << "interaction matrix is rank deficient or ill-conditioned (condition number " << out.condition_number
+        << " > " << parameters_.max_condition << ")";
+    ControlCommand fault = holdStill(why.str());
+    fault.condition_number = out.condition_number;
+    return fault;
+  }
+  const Eigen::VectorXd y = svd.matrixU().transpose() * error;
+  const Eigen::VectorXd pinv_e = svd.matrixV() * y.cwiseQuotient(sigma);
+  out.velocity = -parameters_.gain * pinv_e;
+  out.status = ControlStatus::Ok;
+
+  const double lin = out.velocity.head<3>().norm(), ang = out.velocity.tail<3>().norm();
+  const double scale = std::min({1.0, parameters_.max_linear_velocity / lin, parameters_.max_angular_velocity / ang});
+  if (scale < 1.0) {
+    out.velocity *= scale;  // uniform scaling keeps the direction of the command
+    out.status = ControlStatus::Saturated;
+  }
+  return out;
+}
+
+}  // namespace sonoservo

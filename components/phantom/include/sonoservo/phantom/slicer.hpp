@@ -1,0 +1,36 @@
+#pragma once
+// Sections of a phantom by the probe's image plane (the plane Z = 0 of {Rs}), METHOD 7.
+#include <optional>
+#include <stdexcept>
+#include <vector>
+
+#include "sonoservo/core/contour.hpp"
+#include "sonoservo/phantom/phantom.hpp"
+
+namespace sonoservo::phantom {
+
+/// Raised when the image plane does not cut the phantom.
+class NoSection : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct SliceOptions {
+  int points = 400;  ///< vertices per contour
+  /// If set, sample each section at uniform polar angles about this probe-frame point
+  /// (P1 on the +X ray, counter-clockwise, METHOD 7.2/9.2) instead of about its own centroid.
+  /// Keeps the sampling fixed across nearby poses, which finite-difference tests need.
+  std::optional<Eigen::Vector2d> polar_centre;
+};
+
+/// Every section cut by the probe plane at world_T_probe, as counter-clockwise contours in the
+/// probe frame (metres) with the exact unit surface normal at each vertex (probe frame).
+/// Sections are ordered by decreasing area. Throws NoSection when the plane misses the phantom.
+std::vector<Contour> slice(const Phantom& phantom, const Pose& world_T_probe, const SliceOptions& options = {});
+
+/// Exact surface normals (unit, probe frame) at given probe-frame image points, from the owning
+/// shape's gradient (METHOD 7: s∇F = R o∇F(oP)).
+std::vector<Eigen::Vector3d> normalsAt(const Phantom& phantom, const Pose& world_T_probe,
+                                       const std::vector<Eigen::Vector2d>& image_points);
+
+}  // namespace sonoservo::phantom

@@ -1,0 +1,4 @@
+sonoservo_add_gtest(test_core
+  SOURCES test_pose.cpp test_moments.cpp test_features.cpp test_sphere_closed_form.cpp test_control_law.cpp test_contour.cpp
+  LIBS sonoservo_core
+  LABELS core)

@@ -1,0 +1,1 @@
+sonoservo_add_all_subdirectories()
