@@ -26,6 +26,7 @@ pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(cmake/SonoservoSubdirs.cmake)
 
 # The DDS-free core first, then what builds on it. Each folder owns its CMakeLists.

@@ -24,6 +24,27 @@ bool segmentsIntersect(const Eigen::Vector2d& p1, const Eigen::Vector2d& p2, con
          onSegment(q1, q2, p2, d4);
 }
 
+// O(n) sufficient test for simplicity: a polygon whose vertices turn strictly counter-clockwise
+// (or strictly clockwise) around a point c, winding around it exactly once, is star-shaped about
+// c and therefore simple. Sections seen by the probe almost always pass it; the sweep handles the rest.
+bool isStarShapedAbout(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& c) {
+  const std::size_t n = points.size();
+  int sign = 0, crossings = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Eigen::Vector2d a = points[k] - c, b = points[k + 1 == n ? 0 : k + 1] - c;
+    const double turn = cross(a, b);
+    const int s = turn > 0 ? 1 : (turn < 0 ? -1 : 0);
+    if (s == 0 || (sign != 0 && s != sign)) return false;
+    sign = s;
+    // Crossings of the ray {x > 0, y = 0} from c.
+    if ((a.y() < 0) != (b.y() < 0)) {
+      const double x_at_axis = a.x() - a.y() * (b.x() - a.x()) / (b.y() - a.y());
+      if (x_at_axis > 0) ++crossings;
+    }
+  }
+  return crossings == 1;
+}
+
 }  // namespace
 
 double signedArea(const std::vector<Eigen::Vector2d>& points) {
@@ -38,6 +59,9 @@ bool isSelfIntersecting(const std::vector<Eigen::Vector2d>& points) {
   // smooth-ish so the active set stays small and this is close to O(n log n) in practice.
   const std::size_t n = points.size();
   if (n < 4) return false;
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (const auto& p : points) mean += p;
+  if (isStarShapedAbout(points, mean / static_cast<double>(n))) return false;
   std::vector<std::size_t> order(n);
   std::iota(order.begin(), order.end(), 0);
   auto minX = [&](std::size_t e) { return std::min(points[e].x(), points[(e + 1) % n].x()); };
@@ -58,7 +82,7 @@ bool isSelfIntersecting(const std::vector<Eigen::Vector2d>& points) {
   return false;
 }
 
-void validateContour(const Contour& contour) {
+double validateContour(const Contour& contour) {
   const std::size_t n = contour.points.size();
   if (n == 0) throw InvalidContour("contour is empty");
   if (n < 3) throw InvalidContour("contour has " + std::to_string(n) + " points; at least 3 are needed");
@@ -72,12 +96,15 @@ void validateContour(const Contour& contour) {
       const Eigen::Vector3d& f = contour.normals[k];
       if (!f.allFinite()) throw InvalidContour("normal " + std::to_string(k) + " is not finite");
       // METHOD 3.3: K is singular when the normal is parallel to Z (plane tangent to the surface).
-      if (f.head<2>().norm() <= 1e-12 * f.norm() || f.norm() == 0.0)
+      const double in_plane = f.x() * f.x() + f.y() * f.y();
+      if (!(in_plane > 1e-24 * f.squaredNorm()))
         throw InvalidContour("normal " + std::to_string(k) + " is parallel to the probe Z axis (plane tangent to the surface)");
     }
   }
   if (isSelfIntersecting(contour.points)) throw InvalidContour("contour is self-intersecting");
-  if (!(std::abs(signedArea(contour.points)) > 0.0)) throw InvalidContour("contour has zero area");
+  const double area = signedArea(contour.points);
+  if (!(std::abs(area) > 0.0)) throw InvalidContour("contour has zero area");
+  return area;
 }
 
 Contour counterClockwise(Contour contour) {

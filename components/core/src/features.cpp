@@ -118,28 +118,29 @@ void SectionFeatures::requireUsable(Feature f) const {
 }
 
 SectionFeatures computeSectionFeatures(const Contour& input) {
-  validateContour(input);
-  const Contour contour = counterClockwise(input);
-  SectionFeatures out;
-  out.moments = polygonMoments(contour.points);
-  const double a = out.moments.area();
-  const Eigen::Vector2d centroid(out.moments(1, 0) / a, out.moments(0, 1) / a);
+  const bool clockwise = validateContour(input) < 0.0;
+  const Contour contour = clockwise ? counterClockwise(input) : input;
+  const Eigen::Vector3d first = areaAndFirstMoments(contour.points);
+  const double a = first[0];
+  const Eigen::Vector2d centroid(first[1] / a, first[2] / a);
 
-  Contour centred = contour;
-  for (auto& p : centred.points) p -= centroid;
-  const RawMoments centred_moments = polygonMoments(centred.points);
+  // Everything is computed about the centroid (no cancellation), then shifted back.
+  std::vector<Eigen::Vector2d> centred = contour.points;
+  for (auto& p : centred) p -= centroid;
+  const RawMoments centred_moments = polygonMoments(centred);
+  SectionFeatures out;
   out.central = centralMoments(centred_moments);  // exact: the shifted frame's centroid is ~0
-  out.central.xg = centroid.x() + out.central.xg;
-  out.central.yg = centroid.y() + out.central.yg;
+  out.moments = shiftedMoments(centred_moments, centroid);
+  out.central.xg += centroid.x();
+  out.central.yg += centroid.y();
   setValues(out, a);
 
   if (contour.hasNormals()) {
-    const MomentInteraction L = momentInteraction(centred_moments, contourIntegrals(centred));
+    const MomentInteraction L = momentInteraction(centred_moments, contourIntegrals(centred, contour.normals));
     CentralMoments local = out.central;
     local.xg -= centroid.x();
     local.yg -= centroid.y();
-    const CentralRows rows = centralRows(local, a, L);
-    setRows(out, a, rows, L(0, 0));
+    setRows(out, a, centralRows(local, a, L), L(0, 0));
     const Eigen::Vector3d shift(centroid.x(), centroid.y(), 0.0);
     for (auto& row : out.interaction) row = toProbeFrame(row, shift);
     out.has_interaction = true;

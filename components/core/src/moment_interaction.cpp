@@ -2,34 +2,34 @@
 
 namespace sonoservo {
 
-Eigen::Vector2d normalToK(const Eigen::Vector3d& f) {
-  const double in_plane = f.x() * f.x() + f.y() * f.y();  // (3.28)
-  return {f.x() * f.z() / in_plane, f.y() * f.z() / in_plane};
-}
+ContourIntegrals contourIntegrals(const Contour& c) { return contourIntegrals(c.points, c.normals); }
 
-ContourIntegrals contourIntegrals(const Contour& c) {
-  ContourIntegrals out;
-  const std::size_t n = c.points.size();
-  constexpr int kOrder = ContourIntegrals::kMaxOrder;
+ContourIntegrals contourIntegrals(const std::vector<Eigen::Vector2d>& points, const std::vector<Eigen::Vector3d>& normals) {
+  constexpr int N = ContourIntegrals::kMaxOrder;
+  // acc[p][q] = (xm_pq, ym_pq): both integrals share the monomial, so they ride in one SIMD pair.
+  Eigen::Array2d acc[N + 1][N + 1];
+  for (auto& row : acc)
+    for (auto& a : row) a.setZero();
+  const std::size_t n = points.size();
   for (std::size_t k = 0; k < n; ++k) {
-    const Eigen::Vector2d& prev = c.points[k == 0 ? n - 1 : k - 1];
-    const Eigen::Vector2d& next = c.points[k + 1 == n ? 0 : k + 1];
-    const Eigen::Vector2d K = normalToK(c.normals[k]);
-    // Trapezoid weights of vertex k in ∮ g dx and ∮ g dy (METHOD 4.1).
-    const double wx = 0.5 * (next.x() - prev.x()) * K.y();
-    const double wy = 0.5 * (next.y() - prev.y()) * K.x();
-    const double x = c.points[k].x(), y = c.points[k].y();
-    double xp = 1.0;
-    for (int p = 0; p <= kOrder; ++p) {
-      double xpyq = xp;
-      for (int q = 0; p + q <= kOrder; ++q) {
-        out.xm[p][q] += xpyq * wx;
-        out.ym[p][q] += xpyq * wy;
-        xpyq *= y;
-      }
-      xp *= x;
-    }
+    const Eigen::Vector2d& prev = points[k == 0 ? n - 1 : k - 1];
+    const Eigen::Vector2d& next = points[k + 1 == n ? 0 : k + 1];
+    const Eigen::Vector2d K = normalToK(normals[k]);
+    // Trapezoid weights of vertex k in ∮ g Ky dx and ∮ g Kx dy (METHOD 4.1).
+    const Eigen::Array2d w(0.5 * (next.x() - prev.x()) * K.y(), 0.5 * (next.y() - prev.y()) * K.x());
+    const double x = points[k].x(), y = points[k].y();
+    const double xp[N + 1] = {1, x, x * x, x * x * x, x * x * x * x};
+    const double yq[N + 1] = {1, y, y * y, y * y * y, y * y * y * y};
+    for (int p = 0; p <= N; ++p)
+      for (int q = 0; q <= N; ++q)
+        if (p + q <= N) acc[p][q] += (xp[p] * yq[q]) * w;
   }
+  ContourIntegrals out;
+  for (int p = 0; p <= N; ++p)
+    for (int q = 0; p + q <= N; ++q) {
+      out.xm[p][q] = acc[p][q][0];
+      out.ym[p][q] = acc[p][q][1];
+    }
   return out;
 }
 

@@ -27,8 +27,8 @@ double signedArea(const std::vector<Eigen::Vector2d>& points);
 
 /// Checks a contour for use by the method: at least 3 finite vertices, non-zero area, no
 /// self-intersection, normals (if any) finite, one per vertex and not parallel to Z.
-/// Throws InvalidContour with a message that says what is wrong.
-void validateContour(const Contour& contour);
+/// Throws InvalidContour with a message that says what is wrong. Returns the signed area.
+double validateContour(const Contour& contour);
 
 /// Returns the contour oriented counter-clockwise (reverses points and normals if needed).
 Contour counterClockwise(Contour contour);

@@ -17,11 +17,17 @@ struct ContourIntegrals {
 };
 
 /// Kx, Ky of (3.28) from a surface normal (fx, fy, fz) in the probe frame.
-Eigen::Vector2d normalToK(const Eigen::Vector3d& normal);
+inline Eigen::Vector2d normalToK(const Eigen::Vector3d& f) {
+  const double in_plane = f.x() * f.x() + f.y() * f.y();
+  return {f.x() * f.z() / in_plane, f.y() * f.z() / in_plane};
+}
 
 /// Trapezoid discretisation of (3.35) on a polygon with per-vertex normals (METHOD 4.1). Written as
 /// Σ_k g_k (x_(k+1) - x_(k-1)) / 2, the same sum regrouped so one pass over the vertices suffices.
 ContourIntegrals contourIntegrals(const Contour& ccw_contour);
+/// The same with points and normals given separately (points may be shifted copies).
+ContourIntegrals contourIntegrals(const std::vector<Eigen::Vector2d>& ccw_points,
+                                  const std::vector<Eigen::Vector3d>& normals);
 
 /// L_mij for i + j <= 3 (3.34), columns (vx, vy, vz, wx, wy, wz).
 struct MomentInteraction {

@@ -29,6 +29,13 @@ RawMoments polygonMoments(const std::vector<Eigen::Vector2d>& vertices);
 /// The general-order polygon formula of METHOD 2.3 (any p, q >= 0), signed like polygonMoments.
 double polygonMoment(const std::vector<Eigen::Vector2d>& vertices, int p, int q);
 
+/// Raw moments about the origin from the moments about a point c (binomial shift: no cancellation
+/// when the moments about c are central moments).
+RawMoments shiftedMoments(const RawMoments& about_c, const Eigen::Vector2d& c);
+
+/// Area and centroid only (orders 0 and 1), one cheap pass.
+Eigen::Vector3d areaAndFirstMoments(const std::vector<Eigen::Vector2d>& vertices);
+
 /// Central moments from raw moments (METHOD 5.2 binomial expansion). Requires m00 != 0.
 CentralMoments centralMoments(const RawMoments& raw);
 

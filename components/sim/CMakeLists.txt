@@ -1,0 +1,13 @@
+# sonoservo_sim: the DDS-free simulated servo loop behind `sonoservo sim` (scenario files,
+# perception stages, results and plots).
+find_package(nlohmann_json REQUIRED)
+add_library(sonoservo_sim
+  src/yaml_fields.cpp
+  src/scenario.cpp
+  src/perception.cpp
+  src/servo_simulation.cpp
+  src/result_files.cpp
+  src/plots.cpp)
+target_include_directories(sonoservo_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(sonoservo_sim PUBLIC sonoservo_core sonoservo_phantom yaml-cpp
+                                    PRIVATE nlohmann_json::nlohmann_json PkgConfig::PLPLOT)

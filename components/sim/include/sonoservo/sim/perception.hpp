@@ -1,0 +1,66 @@
+#pragma once
+// The two perception stages of the simulated loop, behind interfaces so that the servo loop does
+// not know whether contours come from the exact slicer or from rendered and segmented images, nor
+// whether normals come from the model or from an online estimator.
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "sonoservo/core/contour.hpp"
+#include "sonoservo/core/pose.hpp"
+#include "sonoservo/phantom/phantom.hpp"
+
+namespace sonoservo::sim {
+
+/// Raised when the sensor sees no usable section (plane misses the object, track lost).
+class SectionLost : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Imaging + segmentation: the section contours (probe frame, CCW, no normals) seen at a pose.
+class SectionSensor {
+ public:
+  virtual ~SectionSensor() = default;
+  /// Sections ordered by decreasing area. Throws SectionLost.
+  virtual std::vector<Contour> observe(const Pose& world_T_probe) = 0;
+};
+
+/// Normals for each section: from the model, or estimated online from contours and odometry.
+class NormalProvider {
+ public:
+  virtual ~NormalProvider() = default;
+  /// Returns the sections with normals attached (the points may be resampled). Throws
+  /// std::runtime_error with the reason when no trustworthy normals can be given this frame.
+  virtual std::vector<Contour> attach(const std::vector<Contour>& sections, const Pose& world_T_probe) = 0;
+  /// True while the provider is still warming up (start-up estimation, METHOD 9.9).
+  virtual bool warmingUp() const { return false; }
+  virtual std::string status() const { return "ok"; }
+};
+
+/// Exact sections from the phantom, with optional white Gaussian noise on the points.
+class SlicerSensor : public SectionSensor {
+ public:
+  SlicerSensor(const phantom::Phantom& phantom, int points, double noise_std, unsigned long seed);
+  std::vector<Contour> observe(const Pose& world_T_probe) override;
+
+ private:
+  void addContourNoise(Contour& contour);
+  const phantom::Phantom& phantom_;
+  int points_;
+  double noise_std_;
+  std::mt19937_64 rng_;
+};
+
+/// Model-based normals (METHOD 7): the gradient of the owning shape at each contour point.
+class ModelNormals : public NormalProvider {
+ public:
+  explicit ModelNormals(const phantom::Phantom& phantom) : phantom_(phantom) {}
+  std::vector<Contour> attach(const std::vector<Contour>& sections, const Pose& world_T_probe) override;
+
+ private:
+  const phantom::Phantom& phantom_;
+};
+
+}  // namespace sonoservo::sim

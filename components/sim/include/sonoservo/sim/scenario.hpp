@@ -1,0 +1,66 @@
+#pragma once
+// A simulation scenario (the YAML format documented in the README, "Scenario files").
+#include <yaml-cpp/yaml.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sonoservo/core/control_law.hpp"
+#include "sonoservo/core/feature_set.hpp"
+#include "sonoservo/core/pose.hpp"
+#include "sonoservo/phantom/phantom.hpp"
+#include "sonoservo/sim/yaml_fields.hpp"
+
+namespace sonoservo::sim {
+
+struct TargetSpec {
+  Pose pose;               ///< the desired features are those seen at this pose
+  int hold_iterations = 0; ///< frames to stay still after reaching it (estimators keep running)
+};
+
+struct ControlSettings {
+  ControlLawParameters law;
+  double period = 0.04;      ///< s, one frame (25 Hz)
+  int max_iterations = 1000; ///< per target
+  double tolerance = 1e-6;   ///< on |s - s*|
+};
+
+struct NoiseSettings {
+  double contour_std = 0.0;  ///< m, per coordinate, white Gaussian (SCENARIOS: sigma = "amplitude")
+  unsigned long seed = 0;
+};
+
+struct ExcitationSettings {
+  Twist velocity = Twist::Zero();  ///< body-frame, m/s and rad/s
+  int iterations = 0;
+};
+
+struct Scenario {
+  std::string name;
+  phantom::Phantom phantom;
+  Pose start_pose;
+  std::vector<TargetSpec> targets;
+  std::vector<std::string> feature_names;
+  int sections = 1;             ///< sections stacked in the feature vector (METHOD 10.3)
+  std::string normals = "model";
+  YAML::Node estimator;         ///< raw `estimator:` map, validated by the estimator factory
+  ExcitationSettings excitation;
+  int contour_points = 400;
+  ControlSettings control;
+  NoiseSettings noise;
+  std::string imaging = "contour";
+  YAML::Node probe_image;       ///< raw `probe_image:` map (imaging: bmode)
+
+  FeatureSet featureSet() const { return FeatureSet::fromNames(feature_names, sections); }
+};
+
+/// Parses and validates a scenario; throws ConfigError (or phantom::InvalidPhantom) naming the key.
+Scenario scenarioFromYaml(const YAML::Node& root, const std::string& name = "scenario");
+Scenario loadScenarioFile(const std::string& path);
+
+/// The values `normals:` and `imaging:` accept in this build.
+std::vector<std::string> supportedNormalSources();
+std::vector<std::string> supportedImagingModes();
+
+}  // namespace sonoservo::sim

@@ -1,0 +1,77 @@
+#pragma once
+// The DDS-free simulated servo loop (issue: model-based servoing; METHOD 6, 1.4): observe the
+// section, attach normals, compute features and L, apply the control law, move the virtual probe.
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sonoservo/core/contour.hpp"
+#include "sonoservo/core/control_law.hpp"
+#include "sonoservo/sim/perception.hpp"
+#include "sonoservo/sim/scenario.hpp"
+
+namespace sonoservo::sim {
+
+enum class Phase { Excitation, Servo, Hold };
+std::string_view toString(Phase phase);
+
+/// One row of trace.csv: one frame of the loop.
+struct TraceRow {
+  double time = 0;
+  int target = 0;
+  int iteration = 0;  ///< frame index within the phase
+  Phase phase = Phase::Servo;
+  Eigen::VectorXd s, s_star, error;
+  Twist velocity = Twist::Zero();
+  Vector6d pose = Vector6d::Zero();  ///< probe pose [x, y, z, tux, tuy, tuz] when the frame was taken
+  std::string status;                ///< control status, or the fault reason
+  double normal_error_mean_deg = std::nan("");  ///< estimated vs true normals (model-free runs)
+  double normal_error_max_deg = std::nan("");
+};
+
+struct TargetResult {
+  bool converged = false;
+  int iterations = 0;  ///< servo commands sent before |s - s*| < tolerance
+  double time = 0;     ///< s, iterations * period
+  Eigen::VectorXd feature_error;
+  double feature_error_norm = 0;
+  double position_error = 0;  ///< m, reached pose vs the pose the target was captured at
+  double rotation_error = 0;  ///< rad
+  Pose target_pose, reached_pose;
+  std::string fault;  ///< why the target was abandoned, if it was
+  std::vector<Contour> desired_sections, reached_sections;
+  double final_normal_error_mean_deg = std::nan("");
+  double final_normal_error_max_deg = std::nan("");
+};
+
+struct SimulationResult {
+  bool ok = false;
+  std::vector<std::string> labels;  ///< feature row labels
+  std::vector<TargetResult> targets;
+  std::vector<TraceRow> trace;
+  std::vector<Contour> initial_sections;
+  std::string error;  ///< set when the run could not start (start pose sees nothing, ...)
+};
+
+/// Builds the perception stages a scenario asks for (imaging mode, normal source).
+struct Perception {
+  std::unique_ptr<SectionSensor> sensor;
+  std::unique_ptr<NormalProvider> normals;
+  /// Truth for judging estimated normals (nullptr when normals come from the model itself).
+  const phantom::Phantom* truth = nullptr;
+};
+using PerceptionFactory = std::function<Perception(const Scenario&)>;
+/// The factory for the modes built into this library (imaging: contour, normals: model). Other
+/// modes are added by registerPerception (the estimation and imaging libraries do).
+Perception makeDefaultPerception(const Scenario& scenario);
+void registerNormalSource(const std::string& name,
+                          std::function<std::unique_ptr<NormalProvider>(const Scenario&)> factory);
+void registerImagingMode(const std::string& name,
+                         std::function<std::unique_ptr<SectionSensor>(const Scenario&)> factory);
+
+SimulationResult runScenario(const Scenario& scenario);
+SimulationResult runScenario(const Scenario& scenario, Perception perception);
+
+}  // namespace sonoservo::sim

@@ -1,0 +1,95 @@
+#include "sonoservo/sim/result_files.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+namespace sonoservo::sim {
+namespace {
+
+nlohmann::json finiteOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+
+nlohmann::json vectorJson(const Eigen::VectorXd& v) {
+  nlohmann::json a = nlohmann::json::array();
+  for (int i = 0; i < v.size(); ++i) a.push_back(finiteOrNull(v[i]));
+  return a;
+}
+
+nlohmann::json targetJson(const TargetResult& t) {
+  nlohmann::json j;
+  j["converged"] = t.converged;
+  j["iterations"] = t.iterations;
+  j["time"] = t.time;
+  j["feature_error"] = vectorJson(t.feature_error);
+  j["feature_error_norm"] = finiteOrNull(t.feature_error_norm);
+  j["position_error"] = t.position_error;
+  j["rotation_error"] = t.rotation_error;
+  j["target_pose"] = vectorJson(t.target_pose.toVector());
+  j["reached_pose"] = vectorJson(t.reached_pose.toVector());
+  if (!t.fault.empty()) j["fault"] = t.fault;
+  if (std::isfinite(t.final_normal_error_mean_deg)) {
+    j["normal_error_mean_deg"] = t.final_normal_error_mean_deg;
+    j["normal_error_max_deg"] = t.final_normal_error_max_deg;
+  }
+  return j;
+}
+
+std::ofstream openForWriting(const std::filesystem::path& file) {
+  std::ofstream out(file);
+  if (!out) throw std::runtime_error("cannot write '" + file.string() + "'");
+  out << std::setprecision(17);
+  return out;
+}
+
+}  // namespace
+
+std::string summaryJson(const SimulationResult& result) {
+  nlohmann::json j;
+  j["ok"] = result.ok;
+  j["features"] = result.labels;
+  j["targets"] = nlohmann::json::array();
+  for (const auto& t : result.targets) j["targets"].push_back(targetJson(t));
+  if (!result.error.empty()) j["error"] = result.error;
+  return j.dump(2);
+}
+
+void writeSummary(const SimulationResult& result, const std::filesystem::path& file) {
+  openForWriting(file) << summaryJson(result) << "\n";
+}
+
+void writeTrace(const SimulationResult& result, const std::filesystem::path& file) {
+  std::ofstream out = openForWriting(file);
+  out << "time,target,phase,iteration";
+  for (const char* prefix : {"s_", "s_star_", "error_"})
+    for (const auto& label : result.labels) out << "," << prefix << label;
+  out << ",vx,vy,vz,wx,wy,wz,x,y,z,tux,tuy,tuz,normal_error_mean_deg,normal_error_max_deg,status\n";
+  const std::size_t k = result.labels.size();
+  auto put = [&](const Eigen::VectorXd& v) {
+    for (std::size_t i = 0; i < k; ++i) {
+      out << ",";
+      if (static_cast<std::size_t>(v.size()) == k && std::isfinite(v[i])) out << v[i];
+    }
+  };
+  auto putNumber = [&](double v) {
+    out << ",";
+    if (std::isfinite(v)) out << v;
+  };
+  for (const auto& r : result.trace) {
+    out << r.time << "," << r.target << "," << toString(r.phase) << "," << r.iteration;
+    put(r.s);
+    put(r.s_star);
+    put(r.error);
+    for (int i = 0; i < 6; ++i) out << "," << r.velocity[i];
+    for (int i = 0; i < 6; ++i) out << "," << r.pose[i];
+    putNumber(r.normal_error_mean_deg);
+    putNumber(r.normal_error_max_deg);
+    std::string status = r.status;
+    for (char& c : status)
+      if (c == ',' || c == '\n') c = ';';
+    out << "," << status << "\n";
+  }
+}
+
+}  // namespace sonoservo::sim

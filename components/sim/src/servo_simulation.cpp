@@ -1,0 +1,283 @@
+#include "sonoservo/sim/servo_simulation.hpp"
+
+#include <cmath>
+#include <map>
+#include <numbers>
+
+#include "sonoservo/phantom/slicer.hpp"
+
+namespace sonoservo::sim {
+namespace {
+
+using NormalFactory = std::function<std::unique_ptr<NormalProvider>(const Scenario&)>;
+using ImagingFactory = std::function<std::unique_ptr<SectionSensor>(const Scenario&)>;
+
+std::map<std::string, NormalFactory>& normalFactories() {
+  static std::map<std::string, NormalFactory> factories;
+  return factories;
+}
+std::map<std::string, ImagingFactory>& imagingFactories() {
+  static std::map<std::string, ImagingFactory> factories;
+  return factories;
+}
+
+// Frames of consecutive faults after which a target is abandoned (1 s at 25 Hz): the robot holds
+// still meanwhile, and a transient fault (one bad frame) does not end the run.
+constexpr int kMaxConsecutiveFaults = 25;
+
+struct Observation {
+  std::vector<SectionFeatures> features;
+  std::vector<Contour> sections;  ///< with normals
+  double normal_error_mean_deg = std::nan("");
+  double normal_error_max_deg = std::nan("");
+};
+
+void measureNormalError(Observation& obs, const phantom::Phantom& truth, const Pose& pose) {
+  double sum = 0, worst = 0;
+  std::size_t count = 0;
+  for (const auto& c : obs.sections) {
+    const auto exact = phantom::normalsAt(truth, pose, c.points);
+    for (std::size_t k = 0; k < c.points.size(); ++k) {
+      const double cosine = std::abs(exact[k].normalized().dot(c.normals[k].normalized()));  // sign-free (METHOD 9.11)
+      const double angle = std::acos(std::min(1.0, cosine)) * 180.0 / std::numbers::pi;
+      sum += angle;
+      worst = std::max(worst, angle);
+      ++count;
+    }
+  }
+  if (count > 0) {
+    obs.normal_error_mean_deg = sum / count;
+    obs.normal_error_max_deg = worst;
+  }
+}
+
+class Loop {
+ public:
+  Loop(const Scenario& scenario, Perception perception)
+      : scenario_(scenario),
+        perception_(std::move(perception)),
+        set_(scenario.featureSet()),
+        law_(scenario.control.law),
+        pose_(scenario.start_pose) {}
+
+  SimulationResult run() {
+    result_.labels = set_.labels();
+    try {
+      result_.initial_sections = perception_.sensor->observe(pose_);
+    } catch (const SectionLost& e) {
+      result_.error = std::string("the start pose sees no section: ") + e.what();
+      return result_;
+    }
+    std::vector<Eigen::VectorXd> desired;
+    for (const auto& target : scenario_.targets) {
+      try {
+        desired.push_back(captureTarget(target.pose));
+      } catch (const std::exception& e) {
+        result_.error = "target " + std::to_string(desired.size()) + " cannot be captured: " + e.what();
+        return result_;
+      }
+    }
+    excite(desired.front());
+    bool all = true;
+    for (std::size_t i = 0; i < scenario_.targets.size(); ++i) {
+      TargetResult r = servoTo(static_cast<int>(i), desired[i]);
+      all = all && r.converged;
+      const bool failed = !r.fault.empty();
+      result_.targets.push_back(std::move(r));
+      if (failed) break;  // the probe holds still on a fault: later targets are not attempted
+      hold(static_cast<int>(i), desired[i], scenario_.targets[i].hold_iterations);
+    }
+    result_.ok = all && result_.targets.size() == scenario_.targets.size();
+    return result_;
+  }
+
+ private:
+  // The desired features: noise-free exact section at the target pose, normals from the model.
+  Eigen::VectorXd captureTarget(const Pose& target) {
+    phantom::SliceOptions options;
+    options.points = scenario_.contour_points;
+    auto sections = phantom::slice(scenario_.phantom, target, options);
+    if (static_cast<int>(sections.size()) < set_.sections())
+      throw SectionLost("the target pose shows " + std::to_string(sections.size()) + " section(s), " +
+                        std::to_string(set_.sections()) + " needed");
+    sections.resize(set_.sections());
+    std::vector<SectionFeatures> features;
+    for (const auto& c : sections) features.push_back(computeSectionFeatures(Contour{c.points, {}}));
+    desired_sections_.push_back(sections);
+    return set_.value(features);
+  }
+
+  Observation observe() {
+    Observation obs;
+    auto raw = perception_.sensor->observe(pose_);
+    if (static_cast<int>(raw.size()) < set_.sections())
+      throw SectionLost("only " + std::to_string(raw.size()) + " section(s) visible, " +
+                        std::to_string(set_.sections()) + " needed");
+    raw.resize(set_.sections());
+    obs.sections = perception_.normals->attach(raw, pose_);
+    for (const auto& c : obs.sections) obs.features.push_back(computeSectionFeatures(c));
+    if (perception_.truth) measureNormalError(obs, *perception_.truth, pose_);
+    return obs;
+  }
+
+  TraceRow row(int target, int iteration, Phase phase) const {
+    TraceRow r;
+    r.time = frame_ * scenario_.control.period;
+    r.target = target;
+    r.iteration = iteration;
+    r.phase = phase;
+    r.pose = pose_.toVector();
+    return r;
+  }
+
+  void move(const Twist& v) {
+    pose_ = applyBodyTwist(pose_, v, scenario_.control.period);
+    ++frame_;
+  }
+
+  // Open-loop constant velocity before servoing (METHOD 9.9) while the estimators start up.
+  void excite(const Eigen::VectorXd& s_star) {
+    for (int k = 0; k < scenario_.excitation.iterations; ++k) {
+      TraceRow r = row(0, k, Phase::Excitation);
+      r.s_star = s_star;
+      try {
+        const Observation obs = observe();
+        r.s = set_.value(obs.features);
+        r.error = set_.error(r.s, s_star);
+        r.normal_error_mean_deg = obs.normal_error_mean_deg;
+        r.normal_error_max_deg = obs.normal_error_max_deg;
+        r.status = "excitation";
+        r.velocity = scenario_.excitation.velocity;
+      } catch (const std::exception& e) {
+        r.status = std::string("fault: ") + e.what();  // open loop stops too: hold still
+      }
+      result_.trace.push_back(r);
+      move(r.velocity);
+    }
+  }
+
+  // Still frames: the estimators keep receiving contours with no excitation (METHOD 9.7).
+  void hold(int target, const Eigen::VectorXd& s_star, int frames) {
+    for (int k = 0; k < frames; ++k) {
+      TraceRow r = row(target, k, Phase::Hold);
+      r.s_star = s_star;
+      try {
+        const Observation obs = observe();
+        r.s = set_.value(obs.features);
+        r.error = set_.error(r.s, s_star);
+        r.normal_error_mean_deg = obs.normal_error_mean_deg;
+        r.normal_error_max_deg = obs.normal_error_max_deg;
+        r.status = "hold";
+      } catch (const std::exception& e) {
+        r.status = std::string("fault: ") + e.what();
+      }
+      result_.trace.push_back(r);
+      move(Twist::Zero());
+    }
+  }
+
+  TargetResult servoTo(int index, const Eigen::VectorXd& s_star) {
+    TargetResult out;
+    out.target_pose = scenario_.targets[index].pose;
+    out.desired_sections = desired_sections_[index];
+    int faults = 0;
+    Observation last;
+    for (int k = 0;; ++k) {
+      TraceRow r = row(index, k, Phase::Servo);
+      r.s_star = s_star;
+      ControlCommand command;
+      try {
+        last = observe();
+        r.s = set_.value(last.features);
+        r.error = set_.error(r.s, s_star);
+        r.normal_error_mean_deg = last.normal_error_mean_deg;
+        r.normal_error_max_deg = last.normal_error_max_deg;
+        out.feature_error = r.error;
+        out.feature_error_norm = r.error.norm();
+        out.final_normal_error_mean_deg = last.normal_error_mean_deg;
+        out.final_normal_error_max_deg = last.normal_error_max_deg;
+        out.reached_sections = last.sections;
+        if (out.feature_error_norm < scenario_.control.tolerance && !perception_.normals->warmingUp()) {
+          out.converged = true;
+          out.iterations = k;
+          r.status = "converged";
+          result_.trace.push_back(r);
+          break;
+        }
+        command = law_.compute(set_.interaction(last.features), r.error);
+      } catch (const std::exception& e) {
+        command = holdStill(e.what());  // bad frame: the probe holds still (safe state)
+      }
+      r.velocity = command.velocity;
+      r.status = command.status == ControlStatus::Fault ? "fault: " + command.reason : std::string(toString(command.status));
+      result_.trace.push_back(r);
+      faults = command.status == ControlStatus::Fault ? faults + 1 : 0;
+      if (faults >= kMaxConsecutiveFaults) {
+        out.fault = command.reason;
+        out.iterations = k + 1;
+        break;
+      }
+      if (k + 1 >= scenario_.control.max_iterations) {
+        out.iterations = k + 1;
+        break;
+      }
+      move(command.velocity);
+    }
+    out.time = out.iterations * scenario_.control.period;
+    out.reached_pose = pose_;
+    out.position_error = positionDistance(pose_, out.target_pose);
+    out.rotation_error = rotationDistance(pose_, out.target_pose);
+    return out;
+  }
+
+  const Scenario& scenario_;
+  Perception perception_;
+  FeatureSet set_;
+  ControlLaw law_;
+  Pose pose_;
+  long frame_ = 0;
+  std::vector<std::vector<Contour>> desired_sections_;
+  SimulationResult result_;
+};
+
+}  // namespace
+
+std::string_view toString(Phase phase) {
+  switch (phase) {
+    case Phase::Excitation: return "excitation";
+    case Phase::Servo: return "servo";
+    case Phase::Hold: return "hold";
+  }
+  return "servo";
+}
+
+void registerNormalSource(const std::string& name, NormalFactory factory) { normalFactories()[name] = std::move(factory); }
+void registerImagingMode(const std::string& name, ImagingFactory factory) { imagingFactories()[name] = std::move(factory); }
+
+Perception makeDefaultPerception(const Scenario& s) {
+  Perception p;
+  if (s.imaging == "contour") {
+    p.sensor = std::make_unique<SlicerSensor>(s.phantom, s.contour_points, s.noise.contour_std, s.noise.seed);
+  } else if (auto it = imagingFactories().find(s.imaging); it != imagingFactories().end()) {
+    p.sensor = it->second(s);
+  } else {
+    throw ConfigError("imaging: '" + s.imaging + "' is not available in this build");
+  }
+  if (s.normals == "model") {
+    p.normals = std::make_unique<ModelNormals>(s.phantom);
+  } else if (auto it = normalFactories().find(s.normals); it != normalFactories().end()) {
+    p.normals = it->second(s);
+    p.truth = &s.phantom;
+  } else {
+    throw ConfigError("normals: '" + s.normals + "' is not available in this build");
+  }
+  return p;
+}
+
+SimulationResult runScenario(const Scenario& scenario) { return runScenario(scenario, makeDefaultPerception(scenario)); }
+
+SimulationResult runScenario(const Scenario& scenario, Perception perception) {
+  return Loop(scenario, std::move(perception)).run();
+}
+
+}  // namespace sonoservo::sim

@@ -1,0 +1,123 @@
+// Every feature's interaction row (METHOD 3-5) against central finite differences of re-sliced
+// phantoms, for all 6 DOF at random poses: the acceptance test of the exact interaction matrix.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "sonoservo/core/feature_set.hpp"
+#include "sonoservo/phantom/slicer.hpp"
+
+namespace sonoservo {
+namespace {
+
+using phantom::Phantom;
+
+struct Case {
+  std::string name;
+  std::function<Phantom()> make;
+  std::vector<Feature> features;
+};
+
+Pose poseOf(double x, double y, double z, double a, double b, double c) {
+  return Pose::fromVector(Vector6d((Vector6d() << x, y, z, a, b, c).finished()));
+}
+
+// Finite-difference row of every feature: slice at the pose displaced by +-d along DOF j
+// (METHOD 1.4: "a displacement d along DOF j" = unit twist e_j applied for time d), sampling
+// about a fixed point so that the sampling itself does not jump between the two slices.
+RowVector6d finiteDifferenceRow(const Phantom& ph, const Pose& pose, Feature f, const Eigen::Vector2d& centre,
+                                int points, double d) {
+  RowVector6d row;
+  phantom::SliceOptions options;
+  options.points = points;
+  options.polar_centre = centre;
+  for (int j = 0; j < 6; ++j) {
+    Twist e = Twist::Zero();
+    e[j] = 1.0;
+    const auto plus = computeSectionFeatures(Contour{phantom::slice(ph, applyBodyTwist(pose, e, d), options)[0].points, {}});
+    const auto minus = computeSectionFeatures(Contour{phantom::slice(ph, applyBodyTwist(pose, e, -d), options)[0].points, {}});
+    double diff = plus[f] - minus[f];
+    if (f == Feature::Alpha) diff = wrapHalfTurn(diff);
+    row[j] = diff / (2 * d);
+  }
+  return row;
+}
+
+double relativeError(const RowVector6d& analytic, const RowVector6d& fd) {
+  return (analytic - fd).cwiseAbs().maxCoeff() / fd.cwiseAbs().maxCoeff();
+}
+
+void checkRandomPoses(const Case& c, int poses, double tolerance, unsigned seed) {
+  const Phantom ph = c.make();
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> offset(-0.004, 0.004), angle(-0.5, 0.5);
+  int checked = 0;
+  for (int attempt = 0; checked < poses && attempt < 50 * poses; ++attempt) {
+    const Pose pose = poseOf(offset(rng), offset(rng), offset(rng), angle(rng), angle(rng), angle(rng));
+    std::vector<Contour> sections;
+    try {
+      sections = phantom::slice(ph, pose, {1000, std::nullopt});
+    } catch (const phantom::NoSection&) {
+      continue;
+    }
+    const SectionFeatures analytic = computeSectionFeatures(sections[0]);
+    bool all_usable = true;
+    for (Feature f : c.features) all_usable = all_usable && analytic.usable(f);
+    if (!all_usable) continue;
+    const Eigen::Vector2d centre(analytic[Feature::Xg], analytic[Feature::Yg]);
+    phantom::SliceOptions same_sampling{1000, centre};
+    const SectionFeatures at_pose = computeSectionFeatures(phantom::slice(ph, pose, same_sampling)[0]);
+    for (Feature f : c.features) {
+      const RowVector6d fd = finiteDifferenceRow(ph, pose, f, centre, 1000, 1e-5);
+      EXPECT_LT(relativeError(at_pose.row(f), fd), tolerance)
+          << c.name << " feature " << featureName(f) << " pose " << pose.toVector().transpose() << "\nanalytic "
+          << at_pose.row(f) << "\nfd       " << fd;
+    }
+    ++checked;
+  }
+  EXPECT_EQ(checked, poses) << c.name << ": not enough usable random poses";
+}
+
+const std::vector<Feature> kSymmetric = {Feature::Xg,  Feature::Yg,          Feature::Alpha, Feature::SqrtA,
+                                         Feature::L1, Feature::L1OverSqrtA, Feature::Phi1};
+const std::vector<Feature> kAll = {Feature::Xg,  Feature::Yg,          Feature::Alpha, Feature::SqrtA,
+                                   Feature::L1, Feature::L1OverSqrtA, Feature::Phi1,  Feature::Phi2};
+
+Phantom ellipsoid() {
+  Phantom p;
+  p.add(phantom::makeEllipsoid({0.01, 0.025, 0.04}, poseOf(0.001, -0.002, 0.0005, 0.2, -0.1, 0.3)));
+  return p;
+}
+Phantom sphere() {
+  Phantom p;
+  p.add(phantom::makeSphere(0.02, poseOf(0.002, 0.001, -0.003, 0, 0, 0)));
+  return p;
+}
+Phantom cylinder() {
+  Phantom p;
+  p.add(phantom::makeCylinder(0.012, 0.05, poseOf(0, 0, 0, 0.9, 0.3, 0)));
+  return p;
+}
+// Asymmetric union: an ellipsoid with an off-centre sphere bulging out of one side.
+Phantom asymmetricUnion() {
+  Phantom p;
+  p.add(phantom::makeEllipsoid({0.012, 0.02, 0.03}, poseOf(0, 0, 0, 0.1, 0.2, 0)));
+  p.add(phantom::makeSphere(0.009, poseOf(0.009, 0.008, 0.002, 0, 0, 0)));
+  return p;
+}
+
+TEST(InteractionFiniteDifferences, Ellipsoid) {
+  checkRandomPoses({"ellipsoid", ellipsoid, kSymmetric}, 4, 2e-3, 1);
+}
+TEST(InteractionFiniteDifferences, Sphere) {
+  checkRandomPoses({"sphere", sphere, {Feature::Xg, Feature::Yg, Feature::SqrtA}}, 4, 2e-3, 2);
+}
+TEST(InteractionFiniteDifferences, Cylinder) {
+  checkRandomPoses({"cylinder", cylinder, kSymmetric}, 4, 2e-3, 3);
+}
+TEST(InteractionFiniteDifferences, AsymmetricUnion) {
+  checkRandomPoses({"union", asymmetricUnion, kAll}, 4, 2e-3, 4);
+}
+
+}  // namespace
+}  // namespace sonoservo

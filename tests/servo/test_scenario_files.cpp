@@ -1,0 +1,94 @@
+// Scenario files: every shipped scenario loads, and bad files give errors that name the key.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "sonoservo/sim/scenario.hpp"
+
+namespace sonoservo::sim {
+namespace {
+
+const char* kValid = R"(
+phantom:
+  shapes:
+    - {type: ellipsoid, semi_axes: [0.01, 0.025, 0.04]}
+probe: {start_pose: [0.002, 0, 0.004, 0.1, -0.2, 0.1]}
+targets: [{pose: [0, 0, 0.002, 0, 0.1, 0]}]
+features: [xg, yg, alpha, sqrt_a, l1]
+control: {gain: 0.7, period: 0.04, max_iterations: 100, tolerance: 1.0e-5}
+)";
+
+std::string errorOf(const std::string& yaml) {
+  try {
+    scenarioFromYaml(YAML::Load(yaml));
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string withReplaced(const std::string& from, const std::string& to) {
+  std::string s = kValid;
+  s.replace(s.find(from), from.size(), to);
+  return s;
+}
+
+TEST(ScenarioFile, ValidFileLoads) {
+  const Scenario s = scenarioFromYaml(YAML::Load(kValid));
+  EXPECT_EQ(s.feature_names.size(), 5u);
+  EXPECT_DOUBLE_EQ(s.control.law.gain, 0.7);
+  EXPECT_EQ(s.contour_points, 400);
+  EXPECT_EQ(s.normals, "model");
+}
+
+TEST(ScenarioFile, ErrorsNameTheKey) {
+  EXPECT_NE(errorOf(std::string(kValid) + "colour: red\n").find("colour: unknown key"), std::string::npos);
+  EXPECT_NE(errorOf(withReplaced("gain: 0.7", "gian: 0.7")).find("control.gian"), std::string::npos);
+  EXPECT_NE(errorOf(withReplaced("gain: 0.7", "gain: fast")).find("control.gain"), std::string::npos);
+  EXPECT_NE(errorOf(withReplaced("gain: 0.7", "gain: -1")).find("control.gain"), std::string::npos);
+  EXPECT_NE(errorOf(withReplaced("probe: {start_pose: [0.002, 0, 0.004, 0.1, -0.2, 0.1]}", "")).find("probe: missing"),
+            std::string::npos);
+  EXPECT_NE(errorOf(withReplaced("[0.002, 0, 0.004, 0.1, -0.2, 0.1]", "[0.002, 0, 0.004]")).find("probe.start_pose"),
+            std::string::npos);
+  EXPECT_NE(errorOf(withReplaced("sqrt_a", "area")).find("unknown feature 'area'"), std::string::npos);
+  EXPECT_NE(errorOf(withReplaced("type: ellipsoid", "type: cube")).find("phantom"), std::string::npos);
+  EXPECT_NE(errorOf(std::string(kValid) + "normals: magic\n").find("normals"), std::string::npos);
+  EXPECT_NE(errorOf(withReplaced("targets: [{pose: [0, 0, 0.002, 0, 0.1, 0]}]", "targets: []")).find("targets"),
+            std::string::npos);
+  EXPECT_NE(errorOf(std::string(kValid) + "noise: {contour_std: -1}\n").find("noise.contour_std"), std::string::npos);
+}
+
+TEST(ScenarioFile, MalformedYamlIsReported) {
+  const auto path = std::filesystem::temp_directory_path() / "sonoservo_malformed.yaml";
+  {
+    std::ofstream(path) << "phantom: [unclosed\n  probe: {";
+  }
+  try {
+    loadScenarioFile(path.string());
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("not valid YAML"), std::string::npos);
+  }
+  std::filesystem::remove(path);
+  EXPECT_THROW(loadScenarioFile("/nonexistent/scenario.yaml"), ConfigError);
+}
+
+TEST(ScenarioFile, EveryShippedScenarioLoads) {
+  const std::filesystem::path dir = std::filesystem::path(SONOSERVO_SOURCE_DIR) / "bringup" / "scenarios";
+  int count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() != ".yaml") continue;
+    try {
+      loadScenarioFile(entry.path().string());
+    } catch (const ConfigError& e) {
+      // Scenarios for optional modes not in this build are allowed to say so.
+      EXPECT_NE(std::string(e.what()).find("not available"), std::string::npos) << entry.path() << ": " << e.what();
+    }
+    ++count;
+  }
+  EXPECT_GT(count, 0);
+}
+
+}  // namespace
+}  // namespace sonoservo::sim

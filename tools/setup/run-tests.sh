@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# The README's test command: installs what is missing, builds, runs the whole CTest suite.
+set -euo pipefail
+top=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+"$top/tools/setup/install-deps.sh"
+"$top/tools/setup/build.sh"
+cd "${BUILD_DIR:-$top/build}"
+ctest --output-on-failure -j "${JOBS:-$(nproc)}" --timeout 600

@@ -1,0 +1,58 @@
+// sonoservo sim: runs a scenario in the DDS-free simulated loop and writes its results and plots.
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+
+#include "commands.hpp"
+#include "sonoservo/sim/plots.hpp"
+#include "sonoservo/sim/result_files.hpp"
+#include "sonoservo/sim/servo_simulation.hpp"
+
+namespace sonoservo::cli {
+namespace {
+
+void printReport(const sim::SimulationResult& r, const std::filesystem::path& out) {
+  if (!r.error.empty()) std::cerr << "sonoservo sim: " << r.error << "\n";
+  for (std::size_t i = 0; i < r.targets.size(); ++i) {
+    const auto& t = r.targets[i];
+    std::cout << "target " << i + 1 << ": " << (t.converged ? "reached" : "NOT reached") << " after " << t.iterations
+              << " iterations (" << t.time << " s), |s - s*| = " << std::setprecision(3) << t.feature_error_norm
+              << ", pose error " << t.position_error << " m / " << t.rotation_error << " rad";
+    if (!t.fault.empty()) std::cout << ", fault: " << t.fault;
+    std::cout << "\n";
+  }
+  std::cout << "results: " << (out / "summary.json").string() << ", " << (out / "trace.csv").string() << "\n";
+}
+
+}  // namespace
+
+void addSimCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("sim",
+                                 "Run a scenario in the simulated servo loop (no DDS). Writes DIR/summary.json,\n"
+                                 "DIR/trace.csv and PNG plots (feature_errors, velocities, trajectory, contours,\n"
+                                 "and normal_errors for model-free runs). Exit status 0 when every target is\n"
+                                 "reached, 1 when not, 2 for a bad scenario.");
+  auto scenario = std::make_shared<std::string>();
+  auto out = std::make_shared<std::string>("sim_out");
+  auto no_plots = std::make_shared<bool>(false);
+  cmd->add_option("--scenario", *scenario, "scenario YAML file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--out", *out, "output directory (created)");
+  cmd->add_flag("--no-plots", *no_plots, "skip the PNG plots");
+  cmd->callback([=] {
+    const sim::Scenario s = sim::loadScenarioFile(*scenario);
+    const sim::SimulationResult r = sim::runScenario(s);
+    std::filesystem::create_directories(*out);
+    sim::writeSummary(r, std::filesystem::path(*out) / "summary.json");
+    sim::writeTrace(r, std::filesystem::path(*out) / "trace.csv");
+    if (!*no_plots) {
+      const auto files = sim::writePlots(r, *out);
+      std::cout << "plots:";
+      for (const auto& f : files) std::cout << " " << f.string();
+      std::cout << "\n";
+    }
+    printReport(r, *out);
+    if (!r.ok) throw CLI::RuntimeError(1);
+  });
+}
+
+}  // namespace sonoservo::cli

@@ -1,0 +1,14 @@
+#pragma once
+// Subcommands of the sonoservo CLI: each adds itself to the app and runs when selected.
+#include <CLI/CLI.hpp>
+
+namespace sonoservo::cli {
+
+void addInspectCommand(CLI::App& app);
+void addFeaturesCommand(CLI::App& app);
+void addSimCommand(CLI::App& app);
+
+/// Exit status for errors the user can fix (bad file, bad value); 1 is kept for failed runs.
+inline constexpr int kUsageError = 2;
+
+}  // namespace sonoservo::cli
