@@ -11,3 +11,10 @@ add_library(sonoservo_sim
 target_include_directories(sonoservo_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(sonoservo_sim PUBLIC sonoservo_core sonoservo_phantom yaml-cpp
                                     PRIVATE nlohmann_json::nlohmann_json PkgConfig::PLPLOT)
+
+# Model-free normals for the simulator, when the estimation library is in the build.
+if(TARGET sonoservo_estimation)
+  add_library(sonoservo_estimation_sim modes/src/model_free_provider.cpp)
+  target_include_directories(sonoservo_estimation_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/modes/include)
+  target_link_libraries(sonoservo_estimation_sim PUBLIC sonoservo_sim sonoservo_estimation)
+endif()

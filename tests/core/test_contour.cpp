@@ -48,6 +48,15 @@ TEST(Contour, SelfIntersectionDetectedInLargeContours) {
   EXPECT_TRUE(isSelfIntersecting(pts));
 }
 
+TEST(Contour, DuplicatedCornerVerticesAreAccepted) {
+  // A corner emitted twice (one normal per side) is a zero-length edge, not a self-intersection.
+  Contour c{{{0, 0}, {0.01, 0}, {0.01, 0}, {0.01, 0.01}, {0, 0.01}}, {}};
+  EXPECT_NO_THROW(validateContour(c));
+  EXPECT_FALSE(isSelfIntersecting(c.points));
+  c.points[3] = {0.0, -0.005};  // now the polygon folds through its first edge
+  EXPECT_TRUE(isSelfIntersecting(c.points));
+}
+
 TEST(Contour, OrientationIsNormalised) {
   Contour c = square();
   std::reverse(c.points.begin(), c.points.end());

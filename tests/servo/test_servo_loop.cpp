@@ -51,7 +51,8 @@ phantom:
   shapes:
     - {type: ellipsoid, semi_axes: [0.012, 0.02, 0.03]}
     - {type: sphere, radius: 0.009, pose: [0.009, 0.008, 0.002, 0, 0, 0]}
-probe: {start_pose: [0.003, -0.002, 0.004, 0.12, -0.1, 0.15]}
+    - {type: ellipsoid, semi_axes: [0.006, 0.004, 0.012], pose: [-0.01, -0.012, 0.0, 0.3, 0, 0]}
+probe: {start_pose: [-0.002, 0.003, -0.002, -0.08, 0.1, 0.0]}
 targets: [{pose: [0.001, 0.001, 0.0, 0.0, 0.05, -0.05]}]
 features: [xg, yg, alpha, sqrt_a, l1, phi2]
 control: {gain: 0.7, period: 0.04, max_iterations: 1500, tolerance: 1.0e-9}

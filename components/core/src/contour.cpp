@@ -32,6 +32,7 @@ bool isStarShapedAbout(const std::vector<Eigen::Vector2d>& points, const Eigen::
   int sign = 0, crossings = 0;
   for (std::size_t k = 0; k < n; ++k) {
     const Eigen::Vector2d a = points[k] - c, b = points[k + 1 == n ? 0 : k + 1] - c;
+    if (a == b) continue;  // a duplicated vertex (a corner carrying two normals) is no edge
     const double turn = cross(a, b);
     const int s = turn > 0 ? 1 : (turn < 0 ? -1 : 0);
     if (s == 0 || (sign != 0 && s != sign)) return false;
@@ -54,14 +55,26 @@ double signedArea(const std::vector<Eigen::Vector2d>& points) {
   return 0.5 * twice;
 }
 
-bool isSelfIntersecting(const std::vector<Eigen::Vector2d>& points) {
+// Consecutive duplicate vertices (zero-length edges) are allowed: the slicer emits each corner of a
+// union's section twice, once with each side's normal (METHOD 4.1 trapezoid weights then stay exact).
+std::vector<Eigen::Vector2d> withoutRepeats(const std::vector<Eigen::Vector2d>& points) {
+  std::vector<Eigen::Vector2d> out;
+  out.reserve(points.size());
+  for (const auto& p : points)
+    if (out.empty() || p != out.back()) out.push_back(p);
+  while (out.size() > 1 && out.back() == out.front()) out.pop_back();
+  return out;
+}
+
+bool isSelfIntersecting(const std::vector<Eigen::Vector2d>& input) {
   // Sweep over edges sorted by min x; only edges whose x-ranges overlap are tested. Contours are
   // smooth-ish so the active set stays small and this is close to O(n log n) in practice.
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (const auto& p : input) mean += p;
+  if (input.size() >= 4 && isStarShapedAbout(input, mean / static_cast<double>(input.size()))) return false;
+  const std::vector<Eigen::Vector2d> points = withoutRepeats(input);
   const std::size_t n = points.size();
   if (n < 4) return false;
-  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-  for (const auto& p : points) mean += p;
-  if (isStarShapedAbout(points, mean / static_cast<double>(n))) return false;
   std::vector<std::size_t> order(n);
   std::iota(order.begin(), order.end(), 0);
   auto minX = [&](std::size_t e) { return std::min(points[e].x(), points[(e + 1) % n].x()); };

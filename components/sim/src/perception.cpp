@@ -7,18 +7,28 @@ namespace sonoservo::sim {
 SlicerSensor::SlicerSensor(const phantom::Phantom& phantom, int points, double noise_std, unsigned long seed)
     : phantom_(phantom), points_(points), noise_std_(noise_std), rng_(seed) {}
 
-// White Gaussian noise of the thesis's simulations, applied along the local contour normal (the
-// component of isotropic point noise that changes the section): independent 2-D jitter of
-// sigma ~ 0.3 mm on points 0.4 mm apart would make the polygon self-intersect, which no
-// segmentation delivers and the method rejects.
+// White Gaussian noise of the thesis's simulations, applied to the polar radius about the
+// centroid (the contour is a polar curve r(theta), METHOD 9.2): independent 2-D jitter of
+// sigma ~ 0.3 mm on points 0.2-0.4 mm apart makes the polygon self-intersect, which no
+// segmentation delivers and the method rejects, whereas a perturbed r(theta) stays simple. A
+// section that is not star-shaped falls back to noise along the local normal; a draw that still
+// self-intersects is redrawn.
 void SlicerSensor::addContourNoise(Contour& c) {
   std::normal_distribution<double> noise(0.0, noise_std_);
   const std::vector<Eigen::Vector2d> clean = c.points;
   const std::size_t n = clean.size();
-  for (std::size_t k = 0; k < n; ++k) {
-    const Eigen::Vector2d chord = clean[(k + 1) % n] - clean[(k + n - 1) % n];
-    const Eigen::Vector2d outward = Eigen::Vector2d(chord.y(), -chord.x()).normalized();  // CCW contour
-    c.points[k] = clean[k] + noise(rng_) * outward;
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  for (const auto& p : clean) centre += p / static_cast<double>(n);
+  for (int attempt = 0; attempt < 10; ++attempt) {
+    for (std::size_t k = 0; k < n; ++k) {
+      Eigen::Vector2d direction = clean[k] - centre;
+      if (attempt >= 5) {  // local normal instead of the polar ray
+        const Eigen::Vector2d chord = clean[(k + 1) % n] - clean[(k + n - 1) % n];
+        direction = Eigen::Vector2d(chord.y(), -chord.x());
+      }
+      c.points[k] = clean[k] + noise(rng_) * direction.normalized();
+    }
+    if (!isSelfIntersecting(c.points)) return;
   }
 }
 

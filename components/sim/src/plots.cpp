@@ -20,10 +20,10 @@ struct Series {
 constexpr int kPalette[][3] = {{0, 0, 0},     {214, 39, 40},  {31, 119, 180}, {44, 160, 44}, {255, 127, 14},
                                {148, 103, 189}, {140, 86, 75}, {23, 190, 207}, {127, 127, 127}};
 
-void setUp(plstream& pls, const std::filesystem::path& file, int rows) {
+void setUp(plstream& pls, const std::filesystem::path& file, int rows, int width = 1100, int height = 420) {
   pls.sdev("pngcairo");
   pls.sfnam(file.c_str());
-  pls.spage(0, 0, 1100, 420 * rows, 0, 0);
+  pls.spage(0, 0, width, height * rows, 0, 0);
   pls.scolbg(255, 255, 255);
   for (int i = 0; i < 9; ++i) pls.scol0(i + 1, kPalette[i][0], kPalette[i][1], kPalette[i][2]);
   pls.ssub(1, rows);
@@ -52,6 +52,10 @@ void panel(plstream& pls, const std::vector<Series>& series, const char* xlabel,
            bool equal_axes = false) {
   double x0, x1, y0, y1;
   bounds(series, x0, x1, y0, y1);
+  if (equal_axes) {  // a square window around the data, so shapes are not distorted or cut
+    const double half = 0.6 * std::max(x1 - x0, y1 - y0), cx = 0.5 * (x0 + x1), cy = 0.5 * (y0 + y1);
+    x0 = cx - half, x1 = cx + half, y0 = cy - half, y1 = cy + half;
+  }
   pls.col0(1);
   pls.env(x0, x1, y0, y1, equal_axes ? 1 : 0, 2);  // 2: with grid lines
   pls.lab(xlabel, ylabel, title);
@@ -88,12 +92,20 @@ std::vector<double> column(const SimulationResult& r, auto get) {
   return out;
 }
 
+bool isLength(const std::string& label) {
+  const std::string name = label.substr(0, label.find('['));
+  return name == "xg" || name == "yg" || name == "sqrt_a" || name == "l1";
+}
+
+// Lengths in mm, like the thesis's cm plots, so they are visible next to angles and ratios.
 std::vector<Series> featureErrors(const SimulationResult& r, const std::vector<double>& t) {
   std::vector<Series> out;
-  for (std::size_t i = 0; i < r.labels.size(); ++i)
-    out.push_back({r.labels[i], t, column(r, [&](const TraceRow& row) {
-                     return row.error.size() > static_cast<long>(i) ? row.error[i] : std::nan("");
+  for (std::size_t i = 0; i < r.labels.size(); ++i) {
+    const double scale = isLength(r.labels[i]) ? 1e3 : 1.0;
+    out.push_back({r.labels[i] + (scale > 1 ? " (mm)" : ""), t, column(r, [&](const TraceRow& row) {
+                     return row.error.size() > static_cast<long>(i) ? scale * row.error[i] : std::nan("");
                    })});
+  }
   return out;
 }
 
@@ -124,7 +136,7 @@ std::vector<std::filesystem::path> writePlots(const SimulationResult& r, const s
     const auto file = dir / "feature_errors.png";
     plstream pls;
     setUp(pls, file, 1);
-    panel(pls, featureErrors(r, t), "time (s)", "s - s* (m, rad, -)", "Feature errors");
+    panel(pls, featureErrors(r, t), "time (s)", "s - s* (mm, rad, -)", "Feature errors");
     files.push_back(file);
   }
   {
@@ -134,7 +146,8 @@ std::vector<std::filesystem::path> writePlots(const SimulationResult& r, const s
     static const char* lin[] = {"vx", "vy", "vz"};
     static const char* ang[] = {"wx", "wy", "wz"};
     auto vel = [](const TraceRow& row) { return row.velocity; };
-    panel(pls, components(r, t, vel, 0, lin), "time (s)", "m/s", "Probe translational velocity (probe frame)");
+    auto vel_mm = [](const TraceRow& row) { return Twist(row.velocity * 1e3); };
+    panel(pls, components(r, t, vel_mm, 0, lin), "time (s)", "mm/s", "Probe translational velocity (probe frame)");
     panel(pls, components(r, t, vel, 3, ang), "time (s)", "rad/s", "Probe rotational velocity (probe frame)");
     files.push_back(file);
   }
@@ -145,14 +158,15 @@ std::vector<std::filesystem::path> writePlots(const SimulationResult& r, const s
     static const char* pos[] = {"x", "y", "z"};
     static const char* rot[] = {"tux", "tuy", "tuz"};
     auto pose = [](const TraceRow& row) { return row.pose; };
-    panel(pls, components(r, t, pose, 0, pos), "time (s)", "m", "Probe position (world frame)");
+    auto position_mm = [](const TraceRow& row) { return Vector6d(row.pose * 1e3); };
+    panel(pls, components(r, t, position_mm, 0, pos), "time (s)", "mm", "Probe position (world frame)");
     panel(pls, components(r, t, pose, 3, rot), "time (s)", "rad", "Probe orientation, theta u (world frame)");
     files.push_back(file);
   }
   if (!r.targets.empty()) {
     const auto file = dir / "contours.png";
     plstream pls;
-    setUp(pls, file, static_cast<int>(r.targets.size()));
+    setUp(pls, file, static_cast<int>(r.targets.size()), 760, 640);
     for (std::size_t i = 0; i < r.targets.size(); ++i) {
       std::vector<Series> s;
       const auto& start = i == 0 ? r.initial_sections : r.targets[i - 1].reached_sections;

@@ -37,7 +37,7 @@ ControlSettings parseControl(const YAML::Node& node) {
   if (!node || node.IsNull()) return c;
   const YamlFields f(node, "control");
   f.allowOnly({"gain", "period", "max_iterations", "tolerance", "max_linear_velocity", "max_angular_velocity",
-               "max_condition"});
+               "max_condition", "run_to_horizon"});
   c.law.gain = f.number("gain", c.law.gain);
   c.law.max_linear_velocity = f.number("max_linear_velocity", c.law.max_linear_velocity);
   c.law.max_angular_velocity = f.number("max_angular_velocity", c.law.max_angular_velocity);
@@ -45,7 +45,18 @@ ControlSettings parseControl(const YAML::Node& node) {
   c.period = f.number("period", c.period);
   c.max_iterations = f.integer("max_iterations", c.max_iterations);
   c.tolerance = f.number("tolerance", c.tolerance);
-  c.law.validate();
+  if (f.has("run_to_horizon")) {
+    try {
+      c.run_to_horizon = f.node("run_to_horizon").as<bool>();
+    } catch (const YAML::Exception&) {
+      throw ConfigError("control.run_to_horizon: expected true or false");
+    }
+  }
+  try {
+    c.law.validate();
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(e.what());
+  }
   if (!(c.period > 0)) throw ConfigError("control.period: must be positive (s)");
   if (c.max_iterations < 1) throw ConfigError("control.max_iterations: must be >= 1");
   if (!(c.tolerance > 0)) throw ConfigError("control.tolerance: must be positive");
@@ -111,6 +122,9 @@ Scenario scenarioFromYaml(const YAML::Node& root, const std::string& name) {
   if (f.has("estimator")) s.estimator = f.node("estimator");
   if (f.has("estimator") && s.normals == "model") throw ConfigError("estimator: only used when normals is a model-free estimator");
   s.excitation = parseExcitation(f.has("excitation") ? f.node("excitation") : YAML::Node());
+  if (s.normals != "model" && (s.excitation.iterations == 0 || s.excitation.velocity.isZero()))
+    throw ConfigError("excitation: model-free normals (normals: " + s.normals +
+                      ") need an open-loop excitation {velocity: [6 values], iterations: n} with out-of-plane motion");
   s.contour_points = f.integer("contour_points", 400);
   if (s.contour_points < 8) throw ConfigError("contour_points: must be >= 8");
   s.control = parseControl(f.has("control") ? f.node("control") : YAML::Node());

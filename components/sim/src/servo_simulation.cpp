@@ -24,6 +24,8 @@ std::map<std::string, ImagingFactory>& imagingFactories() {
 // Frames of consecutive faults after which a target is abandoned (1 s at 25 Hz): the robot holds
 // still meanwhile, and a transient fault (one bad frame) does not end the run.
 constexpr int kMaxConsecutiveFaults = 25;
+// Open-loop frames allowed beyond the configured excitation while the estimators warm up.
+constexpr int kMaxExtraExcitation = 250;
 
 struct Observation {
   std::vector<SectionFeatures> features;
@@ -36,6 +38,7 @@ void measureNormalError(Observation& obs, const phantom::Phantom& truth, const P
   double sum = 0, worst = 0;
   std::size_t count = 0;
   for (const auto& c : obs.sections) {
+    if (c.normals.size() != c.points.size()) continue;
     const auto exact = phantom::normalsAt(truth, pose, c.points);
     for (std::size_t k = 0; k < c.points.size(); ++k) {
       const double cosine = std::abs(exact[k].normalized().dot(c.normals[k].normalized()));  // sign-free (METHOD 9.11)
@@ -136,8 +139,10 @@ class Loop {
   }
 
   // Open-loop constant velocity before servoing (METHOD 9.9) while the estimators start up.
+  // The open loop lasts at least until the normal estimators have finished their start-up.
   void excite(const Eigen::VectorXd& s_star) {
-    for (int k = 0; k < scenario_.excitation.iterations; ++k) {
+    const int limit = scenario_.excitation.iterations + kMaxExtraExcitation;
+    for (int k = 0; k < scenario_.excitation.iterations || (perception_.normals->warmingUp() && k < limit); ++k) {
       TraceRow r = row(0, k, Phase::Excitation);
       r.s_star = s_star;
       try {
@@ -181,6 +186,7 @@ class Loop {
     out.target_pose = scenario_.targets[index].pose;
     out.desired_sections = desired_sections_[index];
     int faults = 0;
+    int first_within = -1;
     Observation last;
     for (int k = 0;; ++k) {
       TraceRow r = row(index, k, Phase::Servo);
@@ -197,8 +203,10 @@ class Loop {
         out.final_normal_error_mean_deg = last.normal_error_mean_deg;
         out.final_normal_error_max_deg = last.normal_error_max_deg;
         out.reached_sections = last.sections;
-        if (out.feature_error_norm < scenario_.control.tolerance && !perception_.normals->warmingUp()) {
-          out.converged = true;
+        const bool within = out.feature_error_norm < scenario_.control.tolerance && !perception_.normals->warmingUp();
+        if (within && first_within < 0) first_within = k;
+        out.converged = within;
+        if (within && !scenario_.control.run_to_horizon) {
           out.iterations = k;
           r.status = "converged";
           result_.trace.push_back(r);
@@ -214,11 +222,12 @@ class Loop {
       faults = command.status == ControlStatus::Fault ? faults + 1 : 0;
       if (faults >= kMaxConsecutiveFaults) {
         out.fault = command.reason;
+        out.converged = false;
         out.iterations = k + 1;
         break;
       }
       if (k + 1 >= scenario_.control.max_iterations) {
-        out.iterations = k + 1;
+        out.iterations = out.converged && first_within >= 0 ? first_within : k + 1;
         break;
       }
       move(command.velocity);

@@ -15,17 +15,29 @@ class NoSection : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Raised when a section exists but one closed contour cannot describe it (a section with a hole).
+class UnsupportedSection : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 struct SliceOptions {
   int points = 400;  ///< vertices per contour
   /// If set, sample each section at uniform polar angles about this probe-frame point
   /// (P1 on the +X ray, counter-clockwise, METHOD 7.2/9.2) instead of about its own centroid.
   /// Keeps the sampling fixed across nearby poses, which finite-difference tests need.
-  std::optional<Eigen::Vector2d> polar_centre;
+  std::optional<Eigen::Vector2d> polar_centre = std::nullopt;
 };
 
 /// Every section cut by the probe plane at world_T_probe, as counter-clockwise contours in the
 /// probe frame (metres) with the exact unit surface normal at each vertex (probe frame).
-/// Sections are ordered by decreasing area. Throws NoSection when the plane misses the phantom.
+/// Sections are ordered by decreasing area. Throws NoSection when the plane misses the phantom,
+/// std::invalid_argument for bad input (points < 3, non-finite pose or polar_centre, empty phantom,
+/// a polar_centre outside every section).
+/// Star-shaped sections (every section of a single sphere, ellipsoid or cylinder; most unions) use
+/// polar ray casting (METHOD 7.2) and vary smoothly with the pose. Other sections fall back to a
+/// grid outline projected onto the surface and resampled by arc length (exact vertices and
+/// normals, but the sampling is not smooth in the pose).
 std::vector<Contour> slice(const Phantom& phantom, const Pose& world_T_probe, const SliceOptions& options = {});
 
 /// Exact surface normals (unit, probe frame) at given probe-frame image points, from the owning

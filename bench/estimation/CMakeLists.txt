@@ -1,0 +1,2 @@
+add_executable(bench_estimation bench_estimation.cpp)
+target_link_libraries(bench_estimation PRIVATE sonoservo_estimation benchmark::benchmark)

@@ -1,0 +1,83 @@
+#pragma once
+// The model-free normal pipeline the simulator calls once per frame (METHOD 9.9 step 6):
+// resample the raw contour (9.2), move the points to {Ri} by odometry (9.3), update the L
+// estimators (9.4-9.8), guard |K| (12.1) and report the health the controller acts on.
+#include <Eigen/Core>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "sonoservo/core/contour.hpp"
+#include "sonoservo/core/pose.hpp"
+#include "sonoservo/estimation/normal_estimator.hpp"
+#include "sonoservo/estimation/normal_guard.hpp"
+#include "sonoservo/estimation/odometry.hpp"
+#include "sonoservo/estimation/parameters.hpp"
+#include "sonoservo/estimation/resampling.hpp"
+#include "sonoservo/estimation/status.hpp"
+
+namespace sonoservo::estimation {
+
+/// Limits of the safety checks (issue #3): what counts as a jump and as no excitation.
+struct HealthLimits {
+  /// Largest displacement (m) of a same-index point in {Ri} between frames before the frame is
+  /// a "contour jump" fault (0 disables). Servo motion moves points ~0.4 mm per 40 ms frame.
+  double max_point_jump = 5e-3;
+  /// Probe motion per frame (m of translation + length_scale * rad of rotation) below which a
+  /// frame brings no excitation.
+  double min_probe_motion = 1e-7;
+  /// Consecutive motionless frames after which the status says "degraded: no excitation".
+  int still_frames_for_degraded = 5;
+  /// Fraction of the L points hitting the |K| guard above which the status is degraded.
+  double max_guarded_fraction = 0.25;
+  void validate() const;  ///< throws std::invalid_argument naming the limit
+};
+
+struct ModelFreeConfig {
+  Method method = Method::CurvedLine;
+  EstimatorParameters estimator = EstimatorParameters::defaultsFor(Method::CurvedLine);
+  ResamplingOptions resampling;
+  KGuardOptions guard;
+  HealthLimits health;
+
+  /// The thesis tuning of `method` with every other setting at its default.
+  static ModelFreeConfig defaultsFor(Method method);
+  void validate() const;  ///< throws (InvalidParameter / std::invalid_argument) naming the problem
+};
+
+struct ModelFreeResult {
+  std::vector<Eigen::Vector2d> points;    ///< the L resampled probe-frame points (empty if unusable)
+  std::vector<Eigen::Vector3d> normals;   ///< estimated unit s∇F (probe frame); empty on Fault
+  std::vector<Eigen::Vector2d> tangents;  ///< in-image tangents s_di used
+  std::vector<Eigen::Vector3d> input_normals;  ///< input contour normals resampled (if it had any)
+  EstimationStatus status;
+};
+
+class ModelFreeNormals {
+ public:
+  explicit ModelFreeNormals(const ModelFreeConfig& config = {});
+
+  /// One frame: the raw contour in the probe frame and world_T_probe from odometry. The first
+  /// call freezes {Ri}. Bad input never throws: it yields a Fault status and leaves the
+  /// estimator state untouched.
+  ModelFreeResult update(const Contour& contour, const Pose& world_T_probe);
+  void reset();  ///< forgets {Ri} and all estimates
+
+  const NormalEstimator& estimator() const { return *estimator_; }
+  const InitialFrame& initialFrame() const { return initial_frame_; }
+  const ModelFreeConfig& config() const { return config_; }
+
+ private:
+  bool jumped(const Eigen::Matrix3Xd& points_initial, EstimationStatus& status) const;
+  void trackExcitation(const Pose& world_T_probe, EstimationStatus& status);
+
+  ModelFreeConfig config_;
+  std::unique_ptr<NormalEstimator> estimator_;
+  NormalGuard guard_;
+  InitialFrame initial_frame_;
+  std::optional<Eigen::Matrix3Xd> previous_points_initial_;
+  std::optional<Pose> previous_pose_;
+  int still_frames_ = 0;
+};
+
+}  // namespace sonoservo::estimation

@@ -1,0 +1,133 @@
+#include "sonoservo/estimation/model_free_normals.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace sonoservo::estimation {
+
+void HealthLimits::validate() const {
+  if (!(max_point_jump >= 0.0) || !std::isfinite(max_point_jump))
+    throw std::invalid_argument("health limit 'max_point_jump' must be finite and >= 0");
+  if (!(min_probe_motion >= 0.0) || !std::isfinite(min_probe_motion))
+    throw std::invalid_argument("health limit 'min_probe_motion' must be finite and >= 0");
+  if (still_frames_for_degraded < 1) throw std::invalid_argument("health limit 'still_frames_for_degraded' must be >= 1");
+  if (!(max_guarded_fraction >= 0.0 && max_guarded_fraction <= 1.0))
+    throw std::invalid_argument("health limit 'max_guarded_fraction' must lie in [0, 1]");
+}
+
+ModelFreeConfig ModelFreeConfig::defaultsFor(Method method) {
+  ModelFreeConfig config;
+  config.method = method;
+  config.estimator = EstimatorParameters::defaultsFor(method);
+  return config;
+}
+
+void ModelFreeConfig::validate() const {
+  estimator.validate(parameterDimension(method));
+  resampling.validate();
+  guard.validate();
+  health.validate();
+}
+
+namespace {
+const ModelFreeConfig& validated(const ModelFreeConfig& config) {
+  config.validate();
+  return config;
+}
+}  // namespace
+
+ModelFreeNormals::ModelFreeNormals(const ModelFreeConfig& config)
+    : config_(validated(config)),
+      estimator_(makeNormalEstimator(config.method, config.estimator, config.resampling.point_count)),
+      guard_(config.guard) {}
+
+void ModelFreeNormals::reset() {
+  estimator_->reset();
+  guard_.reset();
+  initial_frame_.reset();
+  previous_points_initial_.reset();
+  previous_pose_.reset();
+  still_frames_ = 0;
+}
+
+bool ModelFreeNormals::jumped(const Eigen::Matrix3Xd& points_initial, EstimationStatus& status) const {
+  if (config_.health.max_point_jump <= 0.0 || !previous_points_initial_) return false;
+  Eigen::Index worst = 0;
+  const double largest = (points_initial - *previous_points_initial_).colwise().norm().maxCoeff(&worst);
+  if (largest <= config_.health.max_point_jump) return false;
+  std::ostringstream why;
+  why << "contour jumped: point " << worst << " moved " << largest << " m in {Ri} (limit "
+      << config_.health.max_point_jump << " m)";
+  status.downgrade(Health::Fault, why.str());
+  return true;
+}
+
+void ModelFreeNormals::trackExcitation(const Pose& world_T_probe, EstimationStatus& status) {
+  if (previous_pose_) {
+    const double motion = positionDistance(*previous_pose_, world_T_probe) +
+                          config_.estimator.length_scale * rotationDistance(*previous_pose_, world_T_probe);
+    still_frames_ = motion < config_.health.min_probe_motion ? still_frames_ + 1 : 0;
+  }
+  previous_pose_ = world_T_probe;
+  if (still_frames_ >= config_.health.still_frames_for_degraded)
+    status.downgrade(Health::Degraded, "no excitation: probe still for " + std::to_string(still_frames_) + " frames");
+}
+
+ModelFreeResult ModelFreeNormals::update(const Contour& contour, const Pose& world_T_probe) {
+  ModelFreeResult result;
+  EstimationStatus& status = result.status;
+  status.health = Health::Ok;
+  status.frames_used = estimator_->framesUsed();
+  if (!world_T_probe.allFinite()) {
+    status.downgrade(Health::Fault, "probe pose is not finite");
+    return result;
+  }
+  const Pose initial_T_probe = initial_frame_.initialTProbe(world_T_probe);  // freezes {Ri} once
+
+  ResampledContour resampled;
+  try {
+    resampled = resampleContour(contour, config_.resampling);
+  } catch (const InvalidContour& error) {
+    status.downgrade(Health::Fault, std::string("section lost or invalid: ") + error.what());
+    return result;
+  }
+  result.points = resampled.points;
+  result.tangents = resampled.tangents;
+  result.input_normals = resampled.normals;
+  if (!resampled.star_shaped)
+    status.downgrade(Health::Degraded, "section not star-shaped about its centroid (outermost crossings used)");
+
+  EstimationFrame frame;
+  frame.points_initial = imagePointsInInitialFrame(resampled.points, initial_T_probe);
+  frame.image_tangents.resize(2, static_cast<Eigen::Index>(resampled.tangents.size()));
+  for (std::size_t i = 0; i < resampled.tangents.size(); ++i) frame.image_tangents.col(i) = resampled.tangents[i];
+  frame.probe_R_initial = initial_T_probe.rotation.transpose();  // sRi = (iRs)^T
+
+  const bool jump = jumped(frame.points_initial, status);
+  previous_points_initial_ = frame.points_initial;  // a lasting jump is accepted from the next frame on
+  if (jump) return result;
+  trackExcitation(world_T_probe, status);
+
+  estimator_->update(frame);
+  status.frames_used = estimator_->framesUsed();
+  status.repaired_points = estimator_->repairedPoints();
+  if (status.repaired_points > 0)
+    status.downgrade(Health::Degraded, std::to_string(status.repaired_points) + " point updates were non-finite and undone");
+  if (!estimator_->stateFinite()) {
+    status.downgrade(Health::Fault, "estimator state is not finite");
+    return result;
+  }
+  if (estimator_->warmingUp())
+    status.downgrade(Health::WarmingUp, "SLS start-up " + std::to_string(estimator_->framesUsed()) + "/" +
+                                            std::to_string(config_.estimator.n_ls));
+
+  Eigen::Matrix3Xd normals = estimator_->normals();
+  status.guarded_points = guard_.apply(normals, frame.image_tangents);
+  if (status.guarded_points > config_.health.max_guarded_fraction * static_cast<double>(normals.cols()))
+    status.downgrade(Health::Degraded, std::to_string(status.guarded_points) + " points hit the |K| guard");
+  result.normals.resize(static_cast<std::size_t>(normals.cols()));
+  for (Eigen::Index i = 0; i < normals.cols(); ++i) result.normals[static_cast<std::size_t>(i)] = normals.col(i);
+  return result;
+}
+
+}  // namespace sonoservo::estimation

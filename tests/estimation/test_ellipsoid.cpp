@@ -1,0 +1,150 @@
+// Each estimator on the ellipsoid (0.01, 0.025, 0.04) m crossed by a probe moving at constant
+// velocity with rotation (SCENARIOS 1b, METHOD 9.9), through the full pipeline; truth from the
+// closed-form section (METHOD 7.1) at the returned points.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "ellipsoid_section.hpp"
+#include "sonoservo/estimation/model_free_normals.hpp"
+
+namespace sonoservo::estimation {
+namespace {
+
+using testing::angleBetween;
+using testing::Ellipsoid;
+using testing::quantile;
+
+constexpr int kFrames = 150;
+
+struct RunResult {
+  double median_deg = 0, p90_deg = 0;
+  bool all_usable_after_warmup = true;
+};
+
+RunResult crossEllipsoid(const ModelFreeConfig& config, int frames, double noise, int input_points = 517) {
+  const Ellipsoid ellipsoid;
+  ModelFreeNormals pipeline(config);
+  std::mt19937 rng(7);
+  Pose pose = testing::ellipsoidStartPose();
+  RunResult out;
+  for (int k = 0; k < frames; ++k) {
+    const Contour contour = ellipsoid.section(pose, input_points, 0.37 + 0.01 * k, true, noise, &rng);
+    const ModelFreeResult result = pipeline.update(contour, pose);
+    if (k >= config.estimator.n_ls && !result.status.usable()) out.all_usable_after_warmup = false;
+    if (k == frames - 1) {
+      std::vector<double> errors;
+      for (std::size_t i = 0; i < result.points.size(); ++i)
+        errors.push_back(angleBetween(result.normals[i], ellipsoid.normalAt(pose, result.points[i])) * 180.0 / M_PI);
+      out.median_deg = quantile(errors, 0.5);
+      out.p90_deg = quantile(errors, 0.9);
+    }
+    pose = applyBodyTwist(pose, testing::ellipsoidCrossingTwist(), 0.04);
+  }
+  return out;
+}
+
+ModelFreeConfig configFor(Method method, bool noisy) {
+  ModelFreeConfig config = ModelFreeConfig::defaultsFor(method);
+  if (noisy) {  // METHOD 12.2: regularise the contour before taking tangents
+    config.resampling.tangent_source = TangentSource::FourierSmoothed;
+    config.resampling.smooth_points = true;
+    config.resampling.fourier_harmonics = 8;
+  }
+  return config;
+}
+
+void report(const char* name, const RunResult& r) {
+  std::printf("[ellipsoid] %-22s after %d frames: median %.3f deg, p90 %.3f deg\n", name, kFrames, r.median_deg,
+              r.p90_deg);
+}
+
+// Bounds measured with this implementation (fixed seed) plus a margin; thesis tunings of
+// SCENARIOS F1/C1/C10 and 0.4 mm noise (SCENARIOS F2, C2, C11).
+TEST(EllipsoidCrossing, NoiseFreeAllMethodsConvergeCurveBest) {
+  const RunResult curve = crossEllipsoid(configFor(Method::CurvedLine, false), kFrames, 0.0);
+  const RunResult line = crossEllipsoid(configFor(Method::StraightLine, false), kFrames, 0.0);
+  const RunResult quadric = crossEllipsoid(configFor(Method::Quadric, false), kFrames, 0.0);
+  const RunResult kalman = crossEllipsoid(configFor(Method::Kalman, false), kFrames, 0.0);
+  report("curved_line clean", curve);
+  report("straight_line clean", line);
+  report("quadric clean", quadric);
+  report("kalman clean", kalman);
+  for (const RunResult* r : {&curve, &line, &quadric, &kalman}) EXPECT_TRUE(r->all_usable_after_warmup);
+  EXPECT_LT(curve.median_deg, 0.1);
+  EXPECT_LT(curve.p90_deg, 0.5);
+  EXPECT_LT(line.median_deg, 1.5);
+  EXPECT_LT(line.p90_deg, 5.0);
+  EXPECT_LT(quadric.median_deg, 1.5);
+  EXPECT_LT(quadric.p90_deg, 5.0);
+  EXPECT_LT(kalman.median_deg, 0.2);
+  EXPECT_LT(kalman.p90_deg, 1.0);
+  // Thesis ranking (4.5): the curved line is the best of the three.
+  EXPECT_LT(curve.median_deg, line.median_deg);
+  EXPECT_LT(curve.median_deg, quadric.median_deg);
+}
+
+TEST(EllipsoidCrossing, CurvedLineIsAccurateRightAfterSlsStartUp) {
+  const ModelFreeConfig config = configFor(Method::CurvedLine, false);
+  const RunResult r = crossEllipsoid(config, config.estimator.n_ls + 1, 0.0);
+  EXPECT_LT(r.median_deg, 0.1);
+  EXPECT_LT(r.p90_deg, 0.5);
+}
+
+TEST(EllipsoidCrossing, NoisyContoursStayWithinBounds) {
+  const RunResult curve = crossEllipsoid(configFor(Method::CurvedLine, true), kFrames, 4e-4);
+  const RunResult line = crossEllipsoid(configFor(Method::StraightLine, true), kFrames, 4e-4);
+  const RunResult quadric = crossEllipsoid(configFor(Method::Quadric, true), kFrames, 4e-4);
+  const RunResult kalman = crossEllipsoid(configFor(Method::Kalman, true), kFrames, 4e-4);
+  report("curved_line noisy", curve);
+  report("straight_line noisy", line);
+  report("quadric noisy", quadric);
+  report("kalman noisy", kalman);
+  for (const RunResult* r : {&curve, &line, &quadric, &kalman}) EXPECT_TRUE(r->all_usable_after_warmup);
+  EXPECT_LT(curve.median_deg, 8.0);
+  EXPECT_LT(curve.p90_deg, 20.0);
+  EXPECT_LT(line.median_deg, 5.0);
+  EXPECT_LT(line.p90_deg, 10.0);
+  EXPECT_LT(quadric.median_deg, 12.0);
+  EXPECT_LT(quadric.p90_deg, 25.0);
+  EXPECT_LT(kalman.median_deg, 7.0);
+  EXPECT_LT(kalman.p90_deg, 12.0);
+  // Thesis (C11, 4.5): the quadric is the least robust to noise.
+  EXPECT_GT(quadric.median_deg, line.median_deg);
+  EXPECT_GT(quadric.median_deg, kalman.median_deg);
+}
+
+TEST(EllipsoidCrossing, SlsOnlyVariantsReproduceThesisRanking) {
+  // SCENARIOS N1/N2: without noise the line's SLS-only (beta 0.5) beats SLS->RLS ...
+  ModelFreeConfig line_sls = configFor(Method::StraightLine, false);
+  line_sls.estimator.start_up = StartUp::SlsOnly;
+  line_sls.estimator.beta = 0.5;
+  const RunResult line_sls_clean = crossEllipsoid(line_sls, kFrames, 0.0);
+  const RunResult line_rls_clean = crossEllipsoid(configFor(Method::StraightLine, false), kFrames, 0.0);
+  report("straight_line SLS clean", line_sls_clean);
+  EXPECT_LT(line_sls_clean.median_deg, 0.2);
+  EXPECT_LT(line_sls_clean.median_deg, line_rls_clean.median_deg);
+  // ... N3/N4: with noise the ranking reverses: SLS-only fails, SLS->RLS works.
+  ModelFreeConfig line_sls_noisy = configFor(Method::StraightLine, true);
+  line_sls_noisy.estimator.start_up = StartUp::SlsOnly;
+  line_sls_noisy.estimator.beta = 0.5;
+  const RunResult sls_noisy = crossEllipsoid(line_sls_noisy, kFrames, 4e-4);
+  const RunResult rls_noisy = crossEllipsoid(configFor(Method::StraightLine, true), kFrames, 4e-4);
+  report("straight_line SLS noisy", sls_noisy);
+  EXPECT_GT(sls_noisy.median_deg, 10.0);
+  EXPECT_GT(sls_noisy.median_deg, 3.0 * rls_noisy.median_deg);
+  // N6: the curve's SLS-only is good without noise.
+  ModelFreeConfig curve_sls = configFor(Method::CurvedLine, false);
+  curve_sls.estimator.start_up = StartUp::SlsOnly;
+  EXPECT_LT(crossEllipsoid(curve_sls, kFrames, 0.0).median_deg, 0.1);
+}
+
+TEST(EllipsoidCrossing, RawCentralDifferenceTangentsFailUnderNoise) {
+  // METHOD 12.2: without regularising the contour, s_di is mostly noise at 0.4 mm.
+  const RunResult raw = crossEllipsoid(configFor(Method::CurvedLine, false), kFrames, 4e-4);
+  const RunResult smoothed = crossEllipsoid(configFor(Method::CurvedLine, true), kFrames, 4e-4);
+  EXPECT_GT(raw.median_deg, 3.0 * smoothed.median_deg);
+}
+
+}  // namespace
+}  // namespace sonoservo::estimation
