@@ -1,0 +1,2 @@
+add_executable(bench_dds_transport bench_dds_transport.cpp)
+target_link_libraries(bench_dds_transport PRIVATE sonoservo_runtime benchmark::benchmark)

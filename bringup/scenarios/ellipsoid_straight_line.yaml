@@ -1,0 +1,17 @@
+description: >
+  Thesis C.1, Figs C.1-C.2 (C1): model-free straight-line servoing on the ellipsoid
+  (beta 0.95, f0 1e8, epsilon0 1e-10, N_LS 10), S5a, gain 0.7, no noise.
+phantom:
+  shapes:
+    - {type: ellipsoid, semi_axes: [0.01, 0.025, 0.04], pose: [0, 0, 0, 0, 0, 0]}
+probe:
+  start_pose: [0.006, -0.004, 0.012, 0.25, -0.45, 0.35]
+targets:
+  - pose: [-0.002, 0.003, 0.004, -0.15, 0.2, -0.2]
+features: [xg, yg, alpha, sqrt_a, l1]
+normals: straight_line
+estimator: {beta: 0.95, f0: 1.0e8, epsilon0: 1.0e-10, n_ls: 10}
+excitation: {velocity: [-0.004, 0, -0.003, 0, 0, 0], iterations: 10}
+contour_points: 400
+control: {gain: 0.7, period: 0.04, max_iterations: 1000, tolerance: 1.0e-6}
+imaging: contour

@@ -1,0 +1,40 @@
+# Plain vendor programs for the interop tests: each is generated from idl/ by its vendor's own
+# generator and shares no code with the project (neither sonoservo_idl_* nor sonoservo_runtime).
+find_package(fastrtps REQUIRED)
+find_package(CycloneDDS REQUIRED)
+find_program(INTEROP_FASTDDSGEN fastddsgen REQUIRED)
+
+set(idl_dir ${CMAKE_SOURCE_DIR}/idl)
+if(DEFINED SONOSERVO_IDL_DIR)
+  set(idl_dir ${SONOSERVO_IDL_DIR})
+endif()
+set(interop_idls builtin_interfaces std_msgs geometry_msgs)
+
+# Cyclone: idlc through CycloneDDS's own CMake function.
+set(cyclone_idl_files "")
+foreach(name ${interop_idls})
+  list(APPEND cyclone_idl_files ${idl_dir}/${name}.idl)
+endforeach()
+idlc_generate(TARGET interop_cyclone_types FILES ${cyclone_idl_files} INCLUDES ${idl_dir})
+add_executable(interop_cyclone_echo interop_cyclone_echo.c)
+target_link_libraries(interop_cyclone_echo PRIVATE interop_cyclone_types CycloneDDS::ddsc)
+
+# Fast DDS: fastddsgen into a private directory.
+set(fast_gen ${CMAKE_CURRENT_BINARY_DIR}/fastdds_gen)
+set(fast_outputs "")
+set(fast_idl_files "")
+foreach(name ${interop_idls})
+  list(APPEND fast_idl_files ${idl_dir}/${name}.idl)
+  list(APPEND fast_outputs ${fast_gen}/${name}.cxx ${fast_gen}/${name}PubSubTypes.cxx)
+endforeach()
+add_custom_command(
+  OUTPUT ${fast_outputs}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${fast_gen}
+  COMMAND ${INTEROP_FASTDDSGEN} -replace -d ${fast_gen} -I ${idl_dir} ${fast_idl_files}
+  DEPENDS ${fast_idl_files}
+  COMMENT "fastddsgen: types for the plain Fast DDS interop program"
+  VERBATIM)
+add_executable(interop_fastdds_echo interop_fastdds_echo.cpp ${fast_outputs})
+target_include_directories(interop_fastdds_echo PRIVATE ${fast_gen})
+target_link_libraries(interop_fastdds_echo PRIVATE fastrtps fastcdr)
+set_source_files_properties(${fast_outputs} PROPERTIES COMPILE_OPTIONS -w)

@@ -1,0 +1,2 @@
+add_executable(sonoservo_volume sonoservo_volume.cpp)
+target_link_libraries(sonoservo_volume PRIVATE sonoservo_imaging CLI11::CLI11)
