@@ -18,3 +18,10 @@ if(TARGET sonoservo_estimation)
   target_include_directories(sonoservo_estimation_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/modes/include)
   target_link_libraries(sonoservo_estimation_sim PUBLIC sonoservo_sim sonoservo_estimation)
 endif()
+
+# `imaging: bmode` for the simulator, when the imaging and probe libraries are in the build.
+if(TARGET sonoservo_imaging AND TARGET sonoservo_probe_sim)
+  add_library(sonoservo_imaging_sim modes/src/bmode_sensor.cpp)
+  target_include_directories(sonoservo_imaging_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/modes/include)
+  target_link_libraries(sonoservo_imaging_sim PUBLIC sonoservo_sim sonoservo_imaging sonoservo_probe_sim)
+endif()

@@ -1,0 +1,51 @@
+#include <gtest/gtest.h>
+
+#include "sonoservo/estimation_sim/register.hpp"
+#include "sonoservo/imaging_sim/register.hpp"
+#include "sonoservo/sim/servo_simulation.hpp"
+
+namespace sonoservo::sim {
+namespace {
+
+Scenario load(const std::string& name) {
+  estimation_sim::registerNormalSources();
+  imaging_sim::registerImagingModes();
+  return loadScenarioFile(std::string(SONOSERVO_SOURCE_DIR) + "/bringup/scenarios/" + name + ".yaml");
+}
+
+TEST(ModelFree, CurvedLineReachesTheTargetAndEstimatesNormals) {
+  const SimulationResult r = runScenario(load("ellipsoid_curved_line"));
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_LT(r.targets[0].feature_error_norm, 1e-6);
+  EXPECT_LT(r.targets[0].iterations, 520);  // ideal exponential decay: 470
+  EXPECT_LT(r.targets[0].final_normal_error_mean_deg, 1.0);
+}
+
+TEST(ModelFree, StillPeriodBetweenTargetsKeepsTheEstimatorUsable) {
+  const SimulationResult r = runScenario(load("ellipsoid_two_targets_hold"));
+  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_EQ(r.targets.size(), 2u);
+  EXPECT_LT(r.targets[1].feature_error_norm, 1e-6);
+  for (const auto& row : r.trace) EXPECT_TRUE(row.velocity.allFinite());
+}
+
+TEST(ModelFree, MissingExcitationIsAConfigError) {
+  Scenario s = load("ellipsoid_curved_line");
+  YAML::Node root = YAML::LoadFile(std::string(SONOSERVO_SOURCE_DIR) + "/bringup/scenarios/ellipsoid_curved_line.yaml");
+  root.remove("excitation");
+  EXPECT_THROW(scenarioFromYaml(root), ConfigError);
+}
+
+TEST(BMode, RenderedImagesAndSnakeInTheLoopConverge) {
+  Scenario s = load("ellipsoid_model_l1_bmode");
+  s.control.max_iterations = 200;
+  const SimulationResult r = runScenario(s);
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  ASSERT_EQ(r.targets.size(), 1u);
+  EXPECT_TRUE(r.targets[0].fault.empty()) << r.targets[0].fault;
+  const double start = r.trace.front().error.head<2>().norm(), end = r.trace.back().error.head<2>().norm();
+  EXPECT_LT(end, 0.1 * start);  // centroid error: 10.6 mm down to the segmentation noise floor
+}
+
+}  // namespace
+}  // namespace sonoservo::sim
