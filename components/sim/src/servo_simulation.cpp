@@ -24,6 +24,7 @@ std::map<std::string, ImagingFactory>& imagingFactories() {
 // Frames of consecutive faults after which a target is abandoned (1 s at 25 Hz): the robot holds
 // still meanwhile, and a transient fault (one bad frame) does not end the run.
 constexpr int kMaxConsecutiveFaults = 25;
+constexpr std::string_view kFaultPrefix = "fault: ";  // trace status of a frame that held the probe still
 // Open-loop frames allowed beyond the configured excitation while the estimators warm up.
 constexpr int kMaxExtraExcitation = 250;
 
@@ -80,7 +81,7 @@ class Loop {
         return result_;
       }
     }
-    excite(desired.front());
+    openLoop(Phase::Excitation, 0, desired.front(), scenario_.excitation.iterations, scenario_.excitation.velocity);
     bool all = true;
     for (std::size_t i = 0; i < scenario_.targets.size(); ++i) {
       TargetResult r = servoTo(static_cast<int>(i), desired[i]);
@@ -88,7 +89,7 @@ class Loop {
       const bool failed = !r.fault.empty();
       result_.targets.push_back(std::move(r));
       if (failed) break;  // the probe holds still on a fault: later targets are not attempted
-      hold(static_cast<int>(i), desired[i], scenario_.targets[i].hold_iterations);
+      openLoop(Phase::Hold, static_cast<int>(i), desired[i], scenario_.targets[i].hold_iterations, Twist::Zero());
     }
     result_.ok = all && result_.targets.size() == scenario_.targets.size();
     return result_;
@@ -138,46 +139,38 @@ class Loop {
     ++frame_;
   }
 
-  // Open-loop constant velocity before servoing (METHOD 9.9) while the estimators start up.
-  // The open loop lasts at least until the normal estimators have finished their start-up.
-  void excite(const Eigen::VectorXd& s_star) {
-    const int limit = scenario_.excitation.iterations + kMaxExtraExcitation;
-    for (int k = 0; k < scenario_.excitation.iterations || (perception_.normals->warmingUp() && k < limit); ++k) {
-      TraceRow r = row(0, k, Phase::Excitation);
-      r.s_star = s_star;
-      try {
-        const Observation obs = observe();
-        r.s = set_.value(obs.features);
-        r.error = set_.error(r.s, s_star);
-        r.normal_error_mean_deg = obs.normal_error_mean_deg;
-        r.normal_error_max_deg = obs.normal_error_max_deg;
-        r.status = "excitation";
-        r.velocity = scenario_.excitation.velocity;
-      } catch (const std::exception& e) {
-        r.status = std::string("fault: ") + e.what();  // open loop stops too: hold still
-      }
-      result_.trace.push_back(r);
-      move(r.velocity);
+  // Observes the current frame into a trace row (features, error, normal error); false on a
+  // bad frame, whose reason becomes the row's fault status.
+  bool observeInto(TraceRow& r, Observation& obs) {
+    try {
+      obs = observe();
+      r.s = set_.value(obs.features);
+      r.error = set_.error(r.s, r.s_star);
+      r.normal_error_mean_deg = obs.normal_error_mean_deg;
+      r.normal_error_max_deg = obs.normal_error_max_deg;
+      return true;
+    } catch (const std::exception& e) {
+      r.status = std::string(kFaultPrefix) + e.what();
+      return false;
     }
   }
 
-  // Still frames: the estimators keep receiving contours with no excitation (METHOD 9.7).
-  void hold(int target, const Eigen::VectorXd& s_star, int frames) {
-    for (int k = 0; k < frames; ++k) {
-      TraceRow r = row(target, k, Phase::Hold);
+  // Frames without servoing: the open loop at constant velocity before servoing, which lasts at
+  // least until the normal estimators have finished their start-up (METHOD 9.9), or still frames
+  // after a target, during which the estimators keep receiving contours with no excitation (9.7).
+  // A bad frame stops the probe in either case.
+  void openLoop(Phase phase, int target, const Eigen::VectorXd& s_star, int frames, const Twist& velocity) {
+    const int limit = frames + kMaxExtraExcitation;
+    for (int k = 0; k < frames || (phase == Phase::Excitation && perception_.normals->warmingUp() && k < limit); ++k) {
+      TraceRow r = row(target, k, phase);
       r.s_star = s_star;
-      try {
-        const Observation obs = observe();
-        r.s = set_.value(obs.features);
-        r.error = set_.error(r.s, s_star);
-        r.normal_error_mean_deg = obs.normal_error_mean_deg;
-        r.normal_error_max_deg = obs.normal_error_max_deg;
-        r.status = "hold";
-      } catch (const std::exception& e) {
-        r.status = std::string("fault: ") + e.what();
+      Observation obs;
+      if (observeInto(r, obs)) {
+        r.status = std::string(toString(phase));
+        r.velocity = velocity;
       }
       result_.trace.push_back(r);
-      move(Twist::Zero());
+      move(r.velocity);
     }
   }
 
@@ -191,13 +184,10 @@ class Loop {
     for (int k = 0;; ++k) {
       TraceRow r = row(index, k, Phase::Servo);
       r.s_star = s_star;
-      ControlCommand command;
-      try {
-        last = observe();
-        r.s = set_.value(last.features);
-        r.error = set_.error(r.s, s_star);
-        r.normal_error_mean_deg = last.normal_error_mean_deg;
-        r.normal_error_max_deg = last.normal_error_max_deg;
+      ControlCommand command = holdStill("");
+      if (!observeInto(r, last)) {
+        command = holdStill(r.status.substr(kFaultPrefix.size()));  // bad frame: the probe holds still
+      } else {
         out.feature_error = r.error;
         out.feature_error_norm = r.error.norm();
         out.final_normal_error_mean_deg = last.normal_error_mean_deg;
@@ -212,12 +202,14 @@ class Loop {
           result_.trace.push_back(r);
           break;
         }
-        command = law_.compute(set_.interaction(last.features), r.error);
-      } catch (const std::exception& e) {
-        command = holdStill(e.what());  // bad frame: the probe holds still (safe state)
+        try {
+          command = law_.compute(set_.interaction(last.features), r.error);
+        } catch (const std::exception& e) {
+          command = holdStill(e.what());
+        }
       }
       r.velocity = command.velocity;
-      r.status = command.status == ControlStatus::Fault ? "fault: " + command.reason : std::string(toString(command.status));
+      r.status = command.status == ControlStatus::Fault ? std::string(kFaultPrefix) + command.reason : std::string(toString(command.status));
       result_.trace.push_back(r);
       faults = command.status == ControlStatus::Fault ? faults + 1 : 0;
       if (faults >= kMaxConsecutiveFaults) {
