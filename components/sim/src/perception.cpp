@@ -21,6 +21,10 @@ void SlicerSensor::addContourNoise(Contour& c) {
   for (const auto& p : clean) centre += p / static_cast<double>(n);
   for (int attempt = 0; attempt < 10; ++attempt) {
     for (std::size_t k = 0; k < n; ++k) {
+      if (k > 0 && clean[k] == clean[k - 1]) {  // a corner's second copy moves with the first
+        c.points[k] = c.points[k - 1];
+        continue;
+      }
       Eigen::Vector2d direction = clean[k] - centre;
       if (attempt >= 5) {  // local normal instead of the polar ray
         const Eigen::Vector2d chord = clean[(k + 1) % n] - clean[(k + n - 1) % n];
@@ -41,16 +45,20 @@ std::vector<Contour> SlicerSensor::observe(const Pose& world_T_probe) {
   } catch (const phantom::NoSection& e) {
     throw SectionLost(e.what());
   }
-  for (auto& c : sections) {
-    c.normals.clear();  // normals are the NormalProvider's job
-    if (noise_std_ > 0) addContourNoise(c);
-  }
+  // Noise-free sections keep the slicer's exact normals (each corner carries one per side); noisy
+  // points are off the surface, so their normals are the NormalProvider's job.
+  for (auto& c : sections)
+    if (noise_std_ > 0) {
+      c.normals.clear();
+      addContourNoise(c);
+    }
   return sections;
 }
 
 std::vector<Contour> ModelNormals::attach(const std::vector<Contour>& sections, const Pose& world_T_probe) {
   std::vector<Contour> out = sections;
-  for (auto& c : out) c.normals = phantom::normalsAt(phantom_, world_T_probe, c.points);
+  for (auto& c : out)
+    if (c.normals.size() != c.points.size()) c.normals = phantom::normalsAt(phantom_, world_T_probe, c.points);
   return out;
 }
 

@@ -39,7 +39,8 @@ class NormalProvider {
   virtual std::string status() const { return "ok"; }
 };
 
-/// Exact sections from the phantom, with optional white Gaussian noise on the points.
+/// Exact sections from the phantom (with their exact normals), or with white Gaussian noise on
+/// the points (then without normals).
 class SlicerSensor : public SectionSensor {
  public:
   SlicerSensor(const phantom::Phantom& phantom, int points, double noise_std, unsigned long seed);
@@ -53,7 +54,8 @@ class SlicerSensor : public SectionSensor {
   std::mt19937_64 rng_;
 };
 
-/// Model-based normals (METHOD 7): the gradient of the owning shape at each contour point.
+/// Model-based normals (METHOD 7): the gradient of the owning shape at each contour point (kept
+/// as delivered when the sensor already attached exact ones, e.g. one per side of a corner).
 class ModelNormals : public NormalProvider {
  public:
   explicit ModelNormals(const phantom::Phantom& phantom) : phantom_(phantom) {}
