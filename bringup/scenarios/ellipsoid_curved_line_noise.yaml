@@ -11,7 +11,7 @@ targets:
   - pose: [-0.002, 0.003, 0.004, -0.15, 0.2, -0.2]
 features: [xg, yg, alpha, sqrt_a, l1]
 normals: curved_line
-estimator: {beta: 0.95, f0: 1.0e2, epsilon0: 1.0e-10, n_ls: 20, tangent: fourier, smooth_points: true}
+estimator: {beta: 0.95, f0: 1.0e2, epsilon0: 1.0e-10, n_ls: 20, tangent: fourier}
 excitation: {velocity: [-0.004, 0, -0.003, 0, 0, 0], iterations: 20}
 contour_points: 400
 control: {gain: 0.7, period: 0.04, max_iterations: 600, tolerance: 1.0e-2, run_to_horizon: true}
