@@ -9,6 +9,7 @@ set(phantom_sources
   src/phantom_yaml.cpp
   src/conic_section.cpp
   src/plane_restriction.cpp
+  src/corners.cpp
   src/polar_slicer.cpp
   src/grid_slicer.cpp
   src/slicer.cpp

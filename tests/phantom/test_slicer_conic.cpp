@@ -1,8 +1,11 @@
 // Sections of single quadrics against the closed-form conic of METHOD 7.1 / 8.1 / 8.2.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <numbers>
 #include <random>
+#include <vector>
 
 #include "phantom_test_support.hpp"
 #include "sonoservo/phantom/conic_section.hpp"
@@ -18,6 +21,9 @@ using testing::signedAreaOf;
 using testing::worldPoint;
 
 constexpr double kPi = std::numbers::pi;
+/// Arc-length position error allowed, as a fraction of the vertex spacing (the slicer inverts a
+/// chord table of 8 L rays by linear interpolation).
+constexpr double kArcLengthTolerance = 1e-2;
 
 Phantom singleShape(std::unique_ptr<Shape> shape) {
   Phantom phantom;
@@ -25,14 +31,54 @@ Phantom singleShape(std::unique_ptr<Shape> shape) {
   return phantom;
 }
 
-/// Every vertex against the conic's own polar sampling about its centre: r(θ_i), θ_i = 2π i / L.
-void expectVerticesOnConic(const Contour& contour, const ConicSection& conic, double tolerance) {
-  const int points = static_cast<int>(contour.size());
-  for (int i = 0; i < points; ++i) {
-    const double theta = 2.0 * kPi * i / points;
-    ASSERT_LT((contour.points[i] - conic.pointAt(theta)).norm(), tolerance) << "vertex " << i;
-    ASSERT_LT((contour.normals[i] - conic.unitNormalAt(contour.points[i])).norm(), 1e-12) << "vertex " << i;
+/// Arc length along the conic from polar angle 0 (about its centre) to each angle of a table,
+/// by a dense chord sum of the closed form (independent of the slicer's own table).
+class ConicArcLength {
+ public:
+  explicit ConicArcLength(const ConicSection& conic, int segments = 50000) : conic_(conic), length_(segments + 1, 0.0) {
+    for (int k = 0; k < segments; ++k) {
+      length_[k + 1] = length_[k] + (conic.pointAt(angleOf(k + 1)) - conic.pointAt(angleOf(k))).norm();
+    }
   }
+  double perimeter() const { return length_.back(); }
+  /// Arc length from angle 0 to the point p of the conic (counter-clockwise, in [0, perimeter)).
+  double at(const Eigen::Vector2d& p) const {
+    const Eigen::Vector2d d = p - conic_.centre;
+    double theta = std::atan2(d.y(), d.x());
+    if (theta < 0.0) theta += 2.0 * kPi;
+    const double index = theta / step();
+    const auto k = std::min(static_cast<std::size_t>(index), length_.size() - 2);
+    return length_[k] + (index - static_cast<double>(k)) * (length_[k + 1] - length_[k]);
+  }
+
+ private:
+  double step() const { return 2.0 * kPi / static_cast<double>(length_.size() - 1); }
+  double angleOf(int k) const { return step() * k; }
+  const ConicSection& conic_;
+  std::vector<double> length_;
+};
+
+/// Vertices on the conic, at uniform arc length from vertex 0 (counter-clockwise): vertex i is
+/// i / L of the perimeter on, to within `spacing_tolerance` of the vertex spacing.
+void expectUniformArcLengthOnConic(const Contour& contour, const ConicSection& conic, double spacing_tolerance) {
+  const int points = static_cast<int>(contour.size());
+  const ConicArcLength arc(conic);
+  const double spacing = arc.perimeter() / points;
+  const double start = arc.at(contour.points[0]);
+  for (int i = 0; i < points; ++i) {
+    const Eigen::Vector2d d = contour.points[i] - conic.centre;
+    ASSERT_NEAR(d.dot(conic.Q2 * d) / conic.kappa, 1.0, 1e-11) << "vertex " << i;
+    ASSERT_LT((contour.normals[i] - conic.unitNormalAt(contour.points[i])).norm(), 1e-12) << "vertex " << i;
+    const double along = std::remainder(arc.at(contour.points[i]) - start - i * spacing, arc.perimeter());
+    ASSERT_LT(std::abs(along), spacing_tolerance * spacing) << "vertex " << i;
+  }
+}
+
+/// Vertex 0 is where the +X ray from `centre` crosses the contour.
+void expectFirstVertexOnPlusXRay(const Contour& contour, const Eigen::Vector2d& centre) {
+  const Eigen::Vector2d d = contour.points[0] - centre;
+  EXPECT_GT(d.x(), 0.0);
+  EXPECT_LT(std::abs(d.y()), 1e-14);
 }
 
 TEST(SlicerConic, EllipsoidSectionsMatchClosedFormForRandomPoses) {
@@ -52,8 +98,9 @@ TEST(SlicerConic, EllipsoidSectionsMatchClosedFormForRandomPoses) {
     ASSERT_EQ(contour.size(), 400u);
     ASSERT_EQ(contour.normals.size(), 400u);
     // Recentred on the centroid: for even L the sampled ellipse is centrally symmetric, so its
-    // polygon centroid is the conic's centre and the samples are the conic's polar samples.
-    expectVerticesOnConic(contour, conic, 1e-14);
+    // polygon centroid is the conic's centre; P_0 on the +X ray from it, then uniform arc length.
+    expectFirstVertexOnPlusXRay(contour, conic.centre);
+    expectUniformArcLengthOnConic(contour, conic, kArcLengthTolerance);
     const double area = signedAreaOf(contour.points);
     EXPECT_GT(area, 0.0);  // counter-clockwise
     EXPECT_NEAR(area / conic.area(), 1.0, 1e-3);  // inscribed polygon, O(1/L^2) (METHOD 2.3, 13.2)
@@ -72,16 +119,12 @@ TEST(SlicerConic, PolarCentreFixesTheSampling) {
   const Eigen::Vector2d centre = conic.centre + Eigen::Vector2d(0.002, -0.001);  // inside, off-centre
   const auto contours = slice(phantom, probe, {.points = 101, .polar_centre = centre});
   ASSERT_EQ(contours.size(), 1u);
-  const int points = 101;
-  for (int i = 0; i < points; ++i) {
-    const Eigen::Vector2d offset = contours[0].points[i] - centre;
-    // Uniform polar angles about the given centre, P_0 on the +X ray, counter-clockwise.
-    const double expected_angle = 2.0 * kPi * i / points;
-    EXPECT_NEAR(std::remainder(std::atan2(offset.y(), offset.x()) - expected_angle, 2.0 * kPi), 0.0, 1e-12);
-    // And on the conic: (p - c)^T Q2 (p - c) = kappa.
-    const Eigen::Vector2d d = contours[0].points[i] - conic.centre;
-    EXPECT_NEAR(d.dot(conic.Q2 * d) / conic.kappa, 1.0, 1e-11);
-  }
+  // P_0 on the +X ray from the given centre, then uniform arc length counter-clockwise.
+  expectFirstVertexOnPlusXRay(contours[0], centre);
+  expectUniformArcLengthOnConic(contours[0], conic, kArcLengthTolerance);
+  // The sampling is anchored on that centre, not the centroid: a different centre moves P_0.
+  const auto about_centroid = slice(phantom, probe, {.points = 101, .polar_centre = conic.centre});
+  EXPECT_GT((about_centroid[0].points[0] - contours[0].points[0]).norm(), 1e-4);
 }
 
 TEST(SlicerConic, SphereSectionIsTheCircleOfMethod81) {
@@ -115,7 +158,8 @@ TEST(SlicerConic, CylinderSideSectionIsTheEllipseOfMethod82) {
   const ConicSection conic = conicSection(infinite_cylinder, cylinder_pose, probe);
   const auto contours = slice(phantom, probe, {.points = 400});
   ASSERT_EQ(contours.size(), 1u);
-  expectVerticesOnConic(contours[0], conic, 1e-14);
+  expectFirstVertexOnPlusXRay(contours[0], conic.centre);
+  expectUniformArcLengthOnConic(contours[0], conic, kArcLengthTolerance);
   // a = π a1 a2 / |uz| with u the axis in {Rs} (METHOD 8.2).
   const Eigen::Vector3d axis = probe.rotation.transpose() * cylinder_pose.rotation * Eigen::Vector3d::UnitZ();
   EXPECT_NEAR(conic.area(), kPi * radius * radius / std::abs(axis.z()), 1e-18);
@@ -135,6 +179,7 @@ TEST(SlicerConic, PlaneThroughACapHasAxialNormalsOnTheCapPart) {
   for (std::size_t i = 0; i < contours[0].size(); ++i) {
     const Eigen::Vector3d local = worldPoint(probe, contours[0].points[i]);  // cylinder frame = world
     const Eigen::Vector3d& n = contours[0].normals[i];
+    if (testing::isCornerCopy(contours[0].points, i)) continue;  // on the rim: see test_slicer_corners
     if (std::abs(local.z() - half_length) < 1e-14) {
       ++cap_vertices;
       EXPECT_LT((n - axis_in_probe).norm(), 1e-14);  // +axis on the top cap
@@ -162,6 +207,7 @@ TEST(SlicerConic, CylinderAlongThePlaneGivesARectangle) {
   for (std::size_t i = 0; i < contours[0].size(); ++i) {
     const Eigen::Vector2d& p = contours[0].points[i];
     const Eigen::Vector3d& n = contours[0].normals[i];
+    if (testing::isCornerCopy(contours[0].points, i)) continue;  // the rectangle's corners: see test_slicer_corners
     if (std::abs(std::abs(p.x()) - half_length) < 1e-15) {
       ++on_caps;
       EXPECT_LE(std::abs(p.y()), half_width);
@@ -175,10 +221,8 @@ TEST(SlicerConic, CylinderAlongThePlaneGivesARectangle) {
   }
   EXPECT_GT(on_caps, 20);
   EXPECT_GT(on_side, 200);
-  // Only the four corners are cut: the polygon misses a little of the 4 H w rectangle.
-  const double rectangle = 4.0 * half_length * half_width;
-  EXPECT_LT(signedAreaOf(contours[0].points), rectangle);
-  EXPECT_GT(signedAreaOf(contours[0].points), rectangle * (1 - 1e-3));
+  // The four corners are exact, so the polygon is the 4 H w rectangle itself.
+  EXPECT_NEAR(signedAreaOf(contours[0].points) / (4.0 * half_length * half_width), 1.0, 1e-14);
 }
 
 TEST(SlicerConic, ConicSectionRejectsDegenerateInput) {

@@ -44,15 +44,23 @@ TEST(SlicerNonConvex, StarShapedCloverIsSampledOnItsSurface) {
   ASSERT_EQ(contours.size(), 1u);
   const Contour& contour = contours[0];
   ASSERT_EQ(contour.size(), 400u);
+  double perimeter = 0.0;
+  for (std::size_t i = 0; i < contour.size(); ++i) {
+    perimeter += (contour.points[(i + 1) % contour.size()] - contour.points[i]).norm();
+  }
+  const double spacing = perimeter / 400.0;
   for (std::size_t i = 0; i < contour.size(); ++i) {
     const Eigen::Vector3d p(contour.points[i].x(), contour.points[i].y(), 0.0);
     EXPECT_LT(std::abs(phantom.value(p)), 1e-12) << "vertex " << i;
     EXPECT_LT((contour.normals[i] - phantom.gradient(p).normalized()).norm(), 1e-12);
-    // Polar samples (not the arc-length fallback): uniform angles about the centroid, which the
-    // three-fold symmetry puts at the origin (to within the odd L = 400 vs 3 mismatch).
-    const double angle_error = std::remainder(std::atan2(p.y(), p.x()) - 2.0 * kPi * i / 400.0, 2.0 * kPi);
-    EXPECT_LT(std::abs(angle_error), 1e-4) << "vertex " << i;
+    // Polar samples (not the grid fallback): in increasing angle about the centroid, which the
+    // three-fold symmetry puts at the origin (to within the L = 400 vs 3 mismatch), P_0 on +X.
+    const Eigen::Vector2d& q = contour.points[(i + 1) % contour.size()];
+    EXPECT_GT(std::remainder(std::atan2(q.y(), q.x()) - std::atan2(p.y(), p.x()), 2.0 * kPi), 0.0) << i;
+    // At uniform arc length: every edge one spacing (the polygon's perimeter / 400).
+    EXPECT_NEAR((q - contour.points[i]).norm() / spacing, 1.0, 1e-2) << "edge " << i;
   }
+  EXPECT_LT(std::abs(std::atan2(contour.points[0].y(), contour.points[0].x())), 1e-4);
   // ½ ∫ r(φ)^2 dφ = π R^2 (1 + e^2 / 2); the polygon is inscribed, so slightly less.
   const double exact_area = kPi * radius * radius * (1.0 + lobe * lobe / 2.0);
   const double area = signedAreaOf(contour.points);

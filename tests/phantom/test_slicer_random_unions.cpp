@@ -53,8 +53,15 @@ TEST(SlicerRandomUnions, EveryReturnedContourIsValid) {
       for (std::size_t i = 0; i < contour.size(); ++i) {
         const Eigen::Vector3d world = testing::worldPoint(probe, contour.points[i]);
         ASSERT_LT(std::abs(phantom.value(world)), 1e-11) << "trial " << trial << " vertex " << i;
-        ASSERT_LT((contour.normals[i] - (probe.rotation.transpose() * phantom.gradient(world)).normalized()).norm(),
-                  1e-12);
+        // An ordinary vertex carries its owner's normal; a corner copy the normal of one of the
+        // surfaces that meet there (which side is checked on known geometry in test_slicer_corners).
+        if (!testing::isCornerCopy(contour.points, i)) {
+          ASSERT_LT((contour.normals[i] - (probe.rotation.transpose() * phantom.gradient(world)).normalized()).norm(),
+                    1e-12) << "trial " << trial << " vertex " << i;
+        } else {
+          ASSERT_TRUE(testing::isNormalOfASurfaceThrough(phantom, probe, world, contour.normals[i]))
+              << "trial " << trial << " vertex " << i;
+        }
       }
     }
   }

@@ -35,9 +35,13 @@ TEST(SlicerUnion, NormalSwitchesShapeWhereTheBoundaryDoes) {
     const bool on_left = std::abs(distance_left) < 1e-15 && distance_right >= -1e-15;
     const bool on_right = std::abs(distance_right) < 1e-15 && distance_left >= -1e-15;
     ASSERT_TRUE(on_left || on_right) << "vertex " << i;
-    const Eigen::Vector3d expected = on_left ? (p - left).normalized() : (p - right).normalized();
-    EXPECT_LT((contour.normals[i] - expected).norm(), 1e-12);
-    owner_of_vertex.push_back(on_left ? 0 : 1);
+    // A corner (on both circles) comes twice: each copy carries its own side's normal, which the
+    // sphere of the normal tells (the vertex is then on both spheres).
+    const Eigen::Vector3d left_normal = (p - left).normalized(), right_normal = (p - right).normalized();
+    const bool left_owned = on_left && (contour.normals[i] - left_normal).norm() < 1e-12;
+    const bool right_owned = on_right && (contour.normals[i] - right_normal).norm() < 1e-12;
+    ASSERT_TRUE(left_owned != right_owned) << "vertex " << i;
+    owner_of_vertex.push_back(left_owned ? 0 : 1);
   }
   int switches = 0;
   for (std::size_t i = 0; i < owner_of_vertex.size(); ++i) {
@@ -87,22 +91,30 @@ TEST(SlicerUnion, NonStarShapedSectionUsesTheArcLengthFallback) {
   ASSERT_EQ(contours.size(), 1u);
   const Contour& contour = contours[0];
   ASSERT_EQ(contour.size(), 400u);
-  // Union of three rectangles: 6e-4 + 2 (5e-4 - 5e-5) m^2; the polygon cuts corners slightly.
-  EXPECT_NEAR(signedAreaOf(contour.points) / 1.5e-3, 1.0, 5e-3);
+  // Union of three rectangles: 6e-4 + 2 (5e-4 - 5e-5) m^2, exact: every edge is straight and the
+  // 8 corners (4 outer rims, 4 inner corners where arm meets bar) are in the contour.
+  // (more pairs where an arm's side is flush with the bar's cap and the owner flips at rounding)
+  EXPECT_GE(testing::cornerPairStarts(contour.points).size(), 8u);
+  EXPECT_NEAR(signedAreaOf(contour.points) / 1.5e-3, 1.0, 1e-12);
   double longest_edge = 0.0, shortest_edge = 1.0;
   for (std::size_t i = 0; i < contour.size(); ++i) {
     const Eigen::Vector3d world = worldPoint(Pose::identity(), contour.points[i]);
     EXPECT_LT(std::abs(phantom.value(world)), 1e-9) << "vertex " << i;
-    const Eigen::Vector3d expected = phantom.gradient(world).normalized();
-    EXPECT_LT((contour.normals[i] - expected).norm(), 1e-12);
+    if (const auto expected = testing::expectedVertexNormal(phantom, Pose::identity(), contour.points, i)) {
+      EXPECT_LT((contour.normals[i] - *expected).norm(), 1e-12) << "vertex " << i;
+    }
     EXPECT_NEAR(contour.normals[i].z(), 0.0, 1e-12);  // every shape's surface is vertical here
     const double edge = (contour.points[(i + 1) % contour.size()] - contour.points[i]).norm();
     longest_edge = std::max(longest_edge, edge);
-    shortest_edge = std::min(shortest_edge, edge);
+    // Arc-length spacing away from corners; next to one, the replaced samples lengthen or
+    // shorten the edges (down to zero between a corner's copies).
+    const bool by_a_corner = testing::isCornerCopy(contour.points, i) ||
+                             testing::isCornerCopy(contour.points, (i + 1) % contour.size());
+    if (!by_a_corner) shortest_edge = std::min(shortest_edge, edge);
   }
   // Perimeter 0.32 m over 400 vertices: about 0.8 mm apart, roughly uniform by arc length.
   EXPECT_NO_THROW(validateContour(contour));  // in particular, not self-intersecting
-  EXPECT_LT(longest_edge, 1.5 * 0.32 / 400);
+  EXPECT_LT(longest_edge, 3.5 * 0.32 / 400);  // corners close together take the samples beyond
   EXPECT_GT(shortest_edge, 0.3 * 0.32 / 400);
 }
 

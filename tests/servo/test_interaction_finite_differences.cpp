@@ -25,8 +25,8 @@ Pose poseOf(double x, double y, double z, double a, double b, double c) {
 // Finite-difference row of every feature: slice at the pose displaced by +-d along DOF j
 // (METHOD 1.4: "a displacement d along DOF j" = unit twist e_j applied for time d), sampling
 // about a fixed point so that the sampling itself does not jump between the two slices.
-RowVector6d finiteDifferenceRow(const Phantom& ph, const Pose& pose, Feature f, const Eigen::Vector2d& centre,
-                                int points, double d) {
+RowVector6d finiteDifferenceRow(const Phantom& ph, const Pose& pose, Feature f,
+                                const std::optional<Eigen::Vector2d>& centre, int points, double d) {
   RowVector6d row;
   phantom::SliceOptions options;
   options.points = points;
@@ -47,7 +47,9 @@ double relativeError(const RowVector6d& analytic, const RowVector6d& fd) {
   return (analytic - fd).cwiseAbs().maxCoeff() / fd.cwiseAbs().maxCoeff();
 }
 
-void checkRandomPoses(const Case& c, int poses, double tolerance, unsigned seed) {
+// `fixed_centre`: sample every re-slice about the unperturbed section's centroid; otherwise each
+// slice is sampled as `sonoservo inspect` does (about its own centroid, from its +X ray).
+void checkRandomPoses(const Case& c, int poses, double tolerance, unsigned seed, bool fixed_centre) {
   const Phantom ph = c.make();
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> offset(-0.004, 0.004), angle(-0.5, 0.5);
@@ -64,9 +66,9 @@ void checkRandomPoses(const Case& c, int poses, double tolerance, unsigned seed)
     bool all_usable = true;
     for (Feature f : c.features) all_usable = all_usable && analytic.usable(f);
     if (!all_usable) continue;
-    const Eigen::Vector2d centre(analytic[Feature::Xg], analytic[Feature::Yg]);
-    phantom::SliceOptions same_sampling{1000, centre};
-    const SectionFeatures at_pose = computeSectionFeatures(phantom::slice(ph, pose, same_sampling)[0]);
+    std::optional<Eigen::Vector2d> centre;
+    if (fixed_centre) centre = Eigen::Vector2d(analytic[Feature::Xg], analytic[Feature::Yg]);
+    const SectionFeatures at_pose = computeSectionFeatures(phantom::slice(ph, pose, {1000, centre})[0]);
     for (Feature f : c.features) {
       const RowVector6d fd = finiteDifferenceRow(ph, pose, f, centre, 1000, 1e-5);
       EXPECT_LT(relativeError(at_pose.row(f), fd), tolerance)
@@ -106,18 +108,27 @@ Phantom asymmetricUnion() {
   return p;
 }
 
-TEST(InteractionFiniteDifferences, Ellipsoid) {
-  checkRandomPoses({"ellipsoid", ellipsoid, kSymmetric}, 4, 2e-3, 1);
+class InteractionFiniteDifferences : public ::testing::TestWithParam<bool> {};
+
+TEST_P(InteractionFiniteDifferences, Ellipsoid) {
+  checkRandomPoses({"ellipsoid", ellipsoid, kSymmetric}, 4, 2e-3, 1, GetParam());
 }
-TEST(InteractionFiniteDifferences, Sphere) {
-  checkRandomPoses({"sphere", sphere, {Feature::Xg, Feature::Yg, Feature::SqrtA}}, 4, 2e-3, 2);
+TEST_P(InteractionFiniteDifferences, Sphere) {
+  checkRandomPoses({"sphere", sphere, {Feature::Xg, Feature::Yg, Feature::SqrtA}}, 4, 2e-3, 2, GetParam());
 }
-TEST(InteractionFiniteDifferences, Cylinder) {
-  checkRandomPoses({"cylinder", cylinder, kSymmetric}, 4, 2e-3, 3);
+TEST_P(InteractionFiniteDifferences, Cylinder) {
+  checkRandomPoses({"cylinder", cylinder, kSymmetric}, 4, 2e-3, 3, GetParam());
 }
-TEST(InteractionFiniteDifferences, AsymmetricUnion) {
-  checkRandomPoses({"union", asymmetricUnion, kAll}, 4, 2e-3, 4);
+TEST_P(InteractionFiniteDifferences, AsymmetricUnion) {
+  // With a fixed sampling centre, in-plane motion slides the samples past the union's corners,
+  // and the polygon's O(kappa h^3) chord error near a corner depends on that phase: the finite
+  // differences then carry up to 2.8e-3 of discretisation (measured), the analytic rows do not.
+  // Sampled as the slicer does by default (about the section's own centroid) it stays below 2e-3.
+  checkRandomPoses({"union", asymmetricUnion, kAll}, 4, GetParam() ? 3.5e-3 : 2e-3, 4, GetParam());
 }
+
+INSTANTIATE_TEST_SUITE_P(Sampling, InteractionFiniteDifferences, ::testing::Values(false, true),
+                         [](const auto& info) { return info.param ? "FixedCentre" : "AsInspect"; });
 
 }  // namespace
 }  // namespace sonoservo

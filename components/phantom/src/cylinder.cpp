@@ -23,7 +23,15 @@ Eigen::Vector3d Cylinder::gradient(const Eigen::Vector3d& world_point) const {
 }
 
 Eigen::Vector3d Cylinder::localGradient(const Eigen::Vector3d& p) const {
-  if (sideTerm(p) >= capTerm(p)) return {2.0 * inv_radius2_ * p.x(), 2.0 * inv_radius2_ * p.y(), 0.0};
+  return localPieceGradient(activePiece(p), p);
+}
+
+double Cylinder::localPieceValue(int piece, const Eigen::Vector3d& p) const {
+  return piece == kSidePiece ? sideTerm(p) : capTerm(p);
+}
+
+Eigen::Vector3d Cylinder::localPieceGradient(int piece, const Eigen::Vector3d& p) const {
+  if (piece == kSidePiece) return {2.0 * inv_radius2_ * p.x(), 2.0 * inv_radius2_ * p.y(), 0.0};
   return {0.0, 0.0, 2.0 * inv_half_length2_ * p.z()};
 }
 

@@ -6,6 +6,7 @@
 #include <optional>
 #include <opencv2/imgproc.hpp>
 
+#include "corners.hpp"
 #include "polygon_measures.hpp"
 #include "sonoservo/phantom/slicer.hpp"
 
@@ -189,7 +190,19 @@ SectionSamples resampleOutline(const PlaneUnion& field, std::vector<Eigen::Vecto
   startOnPositiveXRay(outline, measures.centroid);
   SectionSamples samples;
   samples.points = projectAlongNormals(field, resampleByArcLength(outline, points), reach);
-  for (const auto& p : samples.points) samples.owners.push_back(field.shapes[field.owner(p)]);
+  // Between two samples, the boundary is traced across the chord, along the chord's normal.
+  const std::vector<Eigen::Vector2d> sampled = samples.points;
+  auto chord_of = [&](std::size_t k) -> Eigen::Vector2d { return sampled[(k + 1) % sampled.size()] - sampled[k]; };
+  auto across_chord = [&](std::size_t k, double s) -> std::optional<Eigen::Vector2d> {
+    const Eigen::Vector2d chord = chord_of(k);
+    if (!(chord.norm() > 0.0)) return std::nullopt;
+    return boundaryAlongLine(field, sampled[k] + s * chord, Eigen::Vector2d(-chord.y(), chord.x()).normalized(), reach);
+  };
+  auto fraction_along_chord = [&](std::size_t k, const Eigen::Vector2d& p) {
+    const Eigen::Vector2d chord = chord_of(k);
+    return chord.squaredNorm() > 0.0 ? (p - sampled[k]).dot(chord) / chord.squaredNorm() : 0.5;
+  };
+  attachOwnersAndCorners(field, samples, {across_chord, fraction_along_chord});
   return samples;
 }
 

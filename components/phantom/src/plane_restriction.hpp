@@ -38,6 +38,19 @@ class ShapeInPlane {
     return shape_R_probe_.transpose() * shape_->localGradient(shapePoint(p));
   }
 
+  /// The smooth pieces of F (Shape::pieceCount): which is active at p, and each one's value,
+  /// in-plane gradient and probe-frame gradient (the normal of that part of the surface).
+  int pieceCount() const { return shape_->pieceCount(); }
+  int activePiece(const Eigen::Vector2d& p) const { return shape_->activePiece(shapePoint(p)); }
+  double pieceValueAndPlaneGradient(int piece, const Eigen::Vector2d& p, Eigen::Vector2d& plane_gradient) const {
+    const Eigen::Vector3d q = shapePoint(p);
+    plane_gradient = in_plane_axes_.transpose() * shape_->localPieceGradient(piece, q);
+    return shape_->localPieceValue(piece, q);
+  }
+  Eigen::Vector3d probePieceGradient(int piece, const Eigen::Vector2d& p) const {
+    return shape_R_probe_.transpose() * shape_->localPieceGradient(piece, shapePoint(p));
+  }
+
   /// Does the shape's bounding ball reach the plane? If not, F > 0 on the whole plane.
   bool reachesPlane() const { return disk_radius_ > 0.0; }
   /// The bounding ball's disc in the plane (centre, radius): the shape's section lies inside it.

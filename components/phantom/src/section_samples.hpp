@@ -11,9 +11,19 @@
 
 namespace sonoservo::phantom::detail {
 
+/// Who owns the boundary at a vertex: a shape, and the smooth piece of its F that is active there
+/// (Shape::pieceCount). The vertex normal is that piece's gradient.
+struct BoundaryOwner {
+  const ShapeInPlane* shape = nullptr;
+  int piece = 0;
+  bool operator==(const BoundaryOwner&) const = default;
+};
+
+/// The slicing paths fill `points` only; `owners` is attached with the corners (corners.hpp).
+/// At a corner the contour holds two vertices at the same point, owned by the two sides.
 struct SectionSamples {
   std::vector<Eigen::Vector2d> points;
-  std::vector<const ShapeInPlane*> owners;
+  std::vector<BoundaryOwner> owners;
 };
 
 /// Moves p onto the zero set of the field by Newton steps along the in-plane gradient, each step at

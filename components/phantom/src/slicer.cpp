@@ -1,7 +1,8 @@
 // Sections of the phantom by the probe plane (METHOD 7). All shapes built in are convex, so a
 // section is a union of convex pieces: each piece is found exactly by convex minimisation of its
 // shape's F over the plane, touching pieces are grouped into connected sections, and each section
-// is sampled by polar ray casting (METHOD 7.2), or by the grid path when it is not star-shaped.
+// is sampled by polar ray casting (METHOD 7.2) at uniform arc length, or by the grid path when it
+// is not star-shaped.
 // Phantoms holding a non-convex shape use the grid for the topology.
 #include "sonoservo/phantom/slicer.hpp"
 
@@ -18,6 +19,7 @@
 namespace sonoservo::phantom {
 namespace {
 
+using detail::BoundaryOwner;
 using detail::Box2;
 using detail::PlaneUnion;
 using detail::SectionSamples;
@@ -107,8 +109,7 @@ SectionSamples sampleSection(const PlaneUnion& section, const Eigen::Vector2d& s
   std::optional<SectionSamples> samples;
   if (options.polar_centre && section.value(*options.polar_centre) < 0.0) {
     used_polar_centre = true;
-    samples = convex_shapes ? detail::castPolarConvex(section, *options.polar_centre, options.points)
-                            : detail::castPolarSampled(section, *options.polar_centre, options.points);
+    samples = detail::arcLengthSection(section, *options.polar_centre, options.points, convex_shapes);
   } else {
     samples = detail::polarSection(section, seed, options.points, convex_shapes);
   }
@@ -148,7 +149,7 @@ std::vector<SectionSamples> sampledSections(const std::vector<ShapeInPlane>& in_
     if (options.polar_centre && all.value(*options.polar_centre) < 0.0 &&
         detail::polygonContains(outline, *options.polar_centre)) {
       used_polar_centre = true;
-      samples = detail::castPolarSampled(all, *options.polar_centre, options.points);
+      samples = detail::arcLengthSection(all, *options.polar_centre, options.points, false);
     } else if (all.value(centroid) < 0.0) {
       samples = detail::polarSection(all, centroid, options.points, false);
     }
@@ -166,7 +167,8 @@ Contour toContour(const SectionSamples& samples) {
   contour.points = samples.points;
   contour.normals.reserve(samples.points.size());
   for (std::size_t k = 0; k < samples.points.size(); ++k) {
-    contour.normals.push_back(samples.owners[k]->probeGradient(samples.points[k]).normalized());
+    const BoundaryOwner& owner = samples.owners[k];  // at a corner, the side this copy belongs to
+    contour.normals.push_back(owner.shape->probePieceGradient(owner.piece, samples.points[k]).normalized());
   }
   return contour;
 }

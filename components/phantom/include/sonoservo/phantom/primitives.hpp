@@ -62,6 +62,15 @@ class Cylinder final : public Shape {
   double boundingRadius() const override;
   std::string kind() const override { return "cylinder"; }
   bool isConvex() const override { return true; }
+  /// Piece 0 is the side term, piece 1 the caps term (both caps: z^2/H^2 - 1 vanishes on each).
+  static constexpr int kSidePiece = 0;
+  static constexpr int kCapPiece = 1;
+  int pieceCount() const override { return 2; }
+  int activePiece(const Eigen::Vector3d& p) const override {
+    return sideTerm(p) >= capTerm(p) ? kSidePiece : kCapPiece;
+  }
+  double localPieceValue(int piece, const Eigen::Vector3d& p) const override;
+  Eigen::Vector3d localPieceGradient(int piece, const Eigen::Vector3d& p) const override;
   double radius() const { return radius_; }
   double halfLength() const { return half_length_; }
 

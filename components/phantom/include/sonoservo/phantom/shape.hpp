@@ -34,6 +34,21 @@ class Shape {
   /// sections exactly by convex minimisation; otherwise it falls back to sampling a grid.
   virtual bool isConvex() const { return false; }
 
+  /// F may be the maximum of several smooth pieces (the capped cylinder: side and caps). Where the
+  /// active piece changes, the section's contour has a corner and the normal jumps; the slicer
+  /// locates those corners from these functions. A smooth shape has one piece, F itself.
+  virtual int pieceCount() const { return 1; }
+  /// The piece attaining F at a shape-frame point (ties go to the piece whose gradient
+  /// localGradient returns there).
+  virtual int activePiece(const Eigen::Vector3d& /*shape_point*/) const { return 0; }
+  /// Value and gradient (shape frame) of one smooth piece, extended beyond where it is active.
+  virtual double localPieceValue(int /*piece*/, const Eigen::Vector3d& shape_point) const {
+    return localValue(shape_point);
+  }
+  virtual Eigen::Vector3d localPieceGradient(int /*piece*/, const Eigen::Vector3d& shape_point) const {
+    return localGradient(shape_point);
+  }
+
  protected:
   explicit Shape(const Pose& world_T_shape) : world_T_shape_(world_T_shape) {}
   Pose world_T_shape_;

@@ -22,10 +22,14 @@ class UnsupportedSection : public std::runtime_error {
 };
 
 struct SliceOptions {
-  int points = 400;  ///< vertices per contour
-  /// If set, sample each section at uniform polar angles about this probe-frame point
-  /// (P1 on the +X ray, counter-clockwise, METHOD 7.2/9.2) instead of about its own centroid.
-  /// Keeps the sampling fixed across nearby poses, which finite-difference tests need.
+  /// Vertices per contour. A corner (the normal jumps: union of shapes, cylinder rim) appears as
+  /// two consecutive vertices at the same point, one per side's normal, within that count; only
+  /// when the corners outnumber points / 2 is the count larger (README, "Corners").
+  int points = 400;
+  /// Each section is sampled at uniform arc length, P_0 where the +X ray from its centroid crosses
+  /// it, counter-clockwise (METHOD 7.2/9.2). If set, the rays are cast from this probe-frame point
+  /// instead of the centroid (P_0 on its +X ray, still uniform arc length). Keeps the sampling
+  /// anchored across nearby poses, which finite-difference tests need.
   std::optional<Eigen::Vector2d> polar_centre = std::nullopt;
 };
 
@@ -35,7 +39,7 @@ struct SliceOptions {
 /// std::invalid_argument for bad input (points < 3, non-finite pose or polar_centre, empty phantom,
 /// a polar_centre outside every section).
 /// Star-shaped sections (every section of a single sphere, ellipsoid or cylinder; most unions) use
-/// polar ray casting (METHOD 7.2) and vary smoothly with the pose. Other sections fall back to a
+/// polar ray casting (METHOD 7.2) at uniform arc length and vary smoothly with the pose. Other sections fall back to a
 /// grid outline projected onto the surface and resampled by arc length (exact vertices and
 /// normals, but the sampling is not smooth in the pose).
 std::vector<Contour> slice(const Phantom& phantom, const Pose& world_T_probe, const SliceOptions& options = {});
