@@ -27,15 +27,33 @@ TEST(Pose, ExpMapMatchesFineIntegration) {
   EXPECT_LT(rotationDistance(exact, fine), 1e-9);
 }
 
-TEST(Pose, SmallRotationSeriesIsContinuous) {
-  Twist xi;
-  xi << 0.01, 0.02, 0.03, 1e-5, 0, 0;
-  Twist xi2 = xi;
-  xi2[3] = 1.0001e-4;
-  EXPECT_LT((expSE3(xi).translation - expSE3(xi2 * (1e-5 / 1.0001e-4) + xi * 0).translation).norm(), 1.0);
-  EXPECT_TRUE(expSE3(xi).allFinite());
-  const Pose z = expSE3(Twist::Zero());
-  EXPECT_TRUE(z.rotation.isIdentity());
+// (1 - cos t)/t^2 and (t - sin t)/t^3 by their Taylor series in long double (no cancellation).
+void referenceCoefficients(long double t, long double& a, long double& b) {
+  a = b = 0;
+  long double term_a = 0.5L, term_b = 1.0L / 6;
+  for (int k = 0; k < 12; ++k) {
+    a += term_a;
+    b += term_b;
+    term_a *= -t * t / ((2 * k + 3) * (2 * k + 4));
+    term_b *= -t * t / ((2 * k + 4) * (2 * k + 5));
+  }
+}
+
+TEST(Pose, ExpMapIsAccurateForSmallAndLargeRotations) {
+  // expSE3 switches from series to closed-form coefficients at 1e-2 rad (METHOD 1.4).
+  for (double th : {1e-7, 1e-4, 0.99e-2, 1.01e-2, 0.3, 2.0}) {
+    Twist xi;
+    xi << 0.01, 0.02, 0.03, th * 0.6, -th * 0.8, 0.0;
+    long double a, b;
+    referenceCoefficients(th, a, b);
+    const Eigen::Matrix3d W = skew(xi.tail<3>());
+    const Eigen::Vector3d expected =
+        (Eigen::Matrix3d::Identity() + double(a) * W + double(b) * W * W) * Eigen::Vector3d(xi.head<3>());
+    // Relative to |v T|: 1e-14 leaves room for the closed form just above the switch; a switch at
+    // 1e-4 rad (where the closed form loses 1e-8 of a) gives 3e-13 and fails.
+    EXPECT_LT((expSE3(xi).translation - expected).norm(), 1e-14 * xi.head<3>().norm()) << th;
+  }
+  EXPECT_TRUE(expSE3(Twist::Zero()).rotation.isIdentity());
 }
 
 TEST(Pose, ParseRejectsMalformedText) {

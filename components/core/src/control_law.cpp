@@ -47,7 +47,6 @@ ControlCommand ControlLaw::compute(const Eigen::MatrixXd& L, const Eigen::Vector
   const double sigma_min = sigma[sigma.size() - 1];
   ControlCommand out;
   out.condition_number = sigma_min > 0 ? sigma_max / sigma_min : INFINITY;
-  if (L.rows() > 6 && sigma.size() < 6) return holdStill("interaction matrix has rank < 6");
   if (!(sigma_max > 0.0) || !(out.condition_number <= parameters_.max_condition)) {
     std::ostringstream why;
     why << "interaction matrix is rank deficient or ill-conditioned (condition number " << out.condition_number

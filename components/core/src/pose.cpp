@@ -60,9 +60,11 @@ Pose expSE3(const Twist& xi) {
   const Eigen::Vector3d phi = xi.tail<3>();
   const double th = phi.norm();
   const Eigen::Matrix3d W = skew(phi);
-  // Series forms below 1e-4 rad keep full precision where (1-cos)/th^2 and (th-sin)/th^3 cancel.
-  const double a = th < 1e-4 ? 0.5 - th * th / 24.0 : (1.0 - std::cos(th)) / (th * th);
-  const double b = th < 1e-4 ? 1.0 / 6.0 - th * th / 120.0 : (th - std::sin(th)) / (th * th * th);
+  // Below 1e-2 rad the closed forms (1-cos)/th^2 and (th-sin)/th^3 lose digits to cancellation
+  // (1e-8 relative at 1e-4); their Taylor series to th^4 are exact to ~1e-17 there.
+  const double t2 = th * th;
+  const double a = th < 1e-2 ? 0.5 - t2 / 24.0 + t2 * t2 / 720.0 : (1.0 - std::cos(th)) / t2;
+  const double b = th < 1e-2 ? 1.0 / 6.0 - t2 / 120.0 + t2 * t2 / 5040.0 : (th - std::sin(th)) / (t2 * th);
   Pose d;
   d.rotation = rotationFromVector(phi);
   d.translation = (Eigen::Matrix3d::Identity() + a * W + b * W * W) * v;
