@@ -94,7 +94,7 @@ TEST(ServoLoopSafety, LostSectionHoldsStillThenReportsTheFault) {
   const Scenario s = ellipsoidScenario("l1");
   Perception p = makeDefaultPerception(s);
   p.sensor = std::make_unique<FlakySensor>(s.phantom, 10);
-  const SimulationResult r = runScenario(s, std::move(p));
+  const SimulationResult r = runScenario(s, p);
   EXPECT_FALSE(r.ok);
   ASSERT_EQ(r.targets.size(), 1u);
   EXPECT_NE(r.targets[0].fault.find("lost the section"), std::string::npos);

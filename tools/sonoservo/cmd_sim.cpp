@@ -30,7 +30,9 @@ void addSimCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("sim",
                                  "Run a scenario in the simulated servo loop (no DDS). Writes DIR/summary.json,\n"
                                  "DIR/trace.csv and PNG plots (feature_errors, velocities, trajectory, contours,\n"
-                                 "and normal_errors for model-free runs). Exit status 0 when every target is\n"
+                                 "and normal_errors for model-free runs; with imaging: bmode also the images\n"
+                                 "initial.png, target_<k>.png, reached_<k>.png with the current contour in\n"
+                                 "green and the desired one in red). Exit status 0 when every target is\n"
                                  "reached, 1 when not, 2 for a bad scenario.");
   auto scenario = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>("sim_out");
@@ -40,7 +42,8 @@ void addSimCommand(CLI::App& app) {
   cmd->add_flag("--no-plots", *no_plots, "skip the PNG plots");
   cmd->callback([=] {
     const sim::Scenario s = sim::loadScenarioFile(*scenario);
-    const sim::SimulationResult r = sim::runScenario(s);
+    sim::Perception perception = sim::makeDefaultPerception(s);
+    const sim::SimulationResult r = sim::runScenario(s, perception);
     std::filesystem::create_directories(*out);
     sim::writeSummary(r, std::filesystem::path(*out) / "summary.json");
     sim::writeTrace(r, std::filesystem::path(*out) / "trace.csv");
@@ -48,6 +51,7 @@ void addSimCommand(CLI::App& app) {
       const auto files = sim::writePlots(r, *out);
       std::cout << "plots:";
       for (const auto& f : files) std::cout << " " << f.string();
+      for (const auto& f : sim::writeSnapshots(s, r, *perception.sensor, *out)) std::cout << " " << f;
       std::cout << "\n";
     }
     printReport(r, *out);

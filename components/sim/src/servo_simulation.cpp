@@ -57,9 +57,9 @@ void measureNormalError(Observation& obs, const phantom::Phantom& truth, const P
 
 class Loop {
  public:
-  Loop(const Scenario& scenario, Perception perception)
+  Loop(const Scenario& scenario, Perception& perception)
       : scenario_(scenario),
-        perception_(std::move(perception)),
+        perception_(perception),
         set_(scenario.featureSet()),
         law_(scenario.control.law),
         pose_(scenario.start_pose) {}
@@ -232,7 +232,7 @@ class Loop {
   }
 
   const Scenario& scenario_;
-  Perception perception_;
+  Perception& perception_;
   FeatureSet set_;
   ControlLaw law_;
   Pose pose_;
@@ -275,10 +275,32 @@ Perception makeDefaultPerception(const Scenario& s) {
   return p;
 }
 
-SimulationResult runScenario(const Scenario& scenario) { return runScenario(scenario, makeDefaultPerception(scenario)); }
+SimulationResult runScenario(const Scenario& scenario) {
+  Perception perception = makeDefaultPerception(scenario);
+  return runScenario(scenario, perception);
+}
 
-SimulationResult runScenario(const Scenario& scenario, Perception perception) {
-  return Loop(scenario, std::move(perception)).run();
+SimulationResult runScenario(const Scenario& scenario, Perception& perception) {
+  return Loop(scenario, perception).run();
+}
+
+std::vector<std::string> writeSnapshots(const Scenario& scenario, const SimulationResult& result,
+                                        SectionSensor& sensor, const std::string& dir) {
+  std::vector<std::string> files;
+  auto write = [&](const Pose& pose, const std::vector<Contour>& current, const std::vector<Contour>& desired,
+                   const std::string& name) {
+    const std::string path = dir + "/" + name + ".png";
+    if (sensor.writeSnapshot(pose, current, desired, path)) files.push_back(path);
+  };
+  const std::vector<Contour> none;
+  const auto& first_desired = result.targets.empty() ? none : result.targets.front().desired_sections;
+  write(scenario.start_pose, result.initial_sections, first_desired, "initial");
+  for (std::size_t i = 0; i < result.targets.size(); ++i) {
+    const auto& t = result.targets[i];
+    write(t.target_pose, t.desired_sections, t.desired_sections, "target_" + std::to_string(i + 1));
+    write(t.reached_pose, t.reached_sections, t.desired_sections, "reached_" + std::to_string(i + 1));
+  }
+  return files;
 }
 
 }  // namespace sonoservo::sim

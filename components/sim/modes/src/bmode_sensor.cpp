@@ -1,6 +1,7 @@
 #include <memory>
 
 #include "sonoservo/hardware/bmode_probe.hpp"
+#include "sonoservo/imaging/contour_overlay.hpp"
 #include "sonoservo/imaging/phantom_field.hpp"
 #include "sonoservo/imaging/polar_snake.hpp"
 #include "sonoservo/imaging_sim/register.hpp"
@@ -91,6 +92,13 @@ class BModeSensor : public sim::SectionSensor {
     }
     if (r.status == imaging::TrackStatus::Lost) throw sim::SectionLost("snake lost the section: " + r.reason);
     return {r.contour};
+  }
+
+  bool writeSnapshot(const Pose& world_T_probe, const std::vector<Contour>& current,
+                     const std::vector<Contour>& desired, const std::string& png_path) override {
+    imaging::writeContourOverlayPng(png_path, probe_.acquire(world_T_probe, frame_), probe_.geometry(), current,
+                                    desired);
+    return true;
   }
 
  private:

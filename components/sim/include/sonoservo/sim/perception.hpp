@@ -25,6 +25,12 @@ class SectionSensor {
   virtual ~SectionSensor() = default;
   /// Sections ordered by decreasing area. Throws SectionLost.
   virtual std::vector<Contour> observe(const Pose& world_T_probe) = 0;
+  /// Sensors that form images write the image seen at a pose as a PNG with the current contours in
+  /// green and the desired ones in red (thesis figures); returns false when there is no image.
+  virtual bool writeSnapshot(const Pose& /*world_T_probe*/, const std::vector<Contour>& /*current*/,
+                             const std::vector<Contour>& /*desired*/, const std::string& /*png_path*/) {
+    return false;
+  }
 };
 
 /// Normals for each section: from the model, or estimated online from contours and odometry.

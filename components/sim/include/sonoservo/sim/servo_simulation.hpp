@@ -72,6 +72,12 @@ void registerImagingMode(const std::string& name,
                          std::function<std::unique_ptr<SectionSensor>(const Scenario&)> factory);
 
 SimulationResult runScenario(const Scenario& scenario);
-SimulationResult runScenario(const Scenario& scenario, Perception perception);
+/// Runs with a perception the caller builds and keeps (e.g. to write image snapshots afterwards).
+SimulationResult runScenario(const Scenario& scenario, Perception& perception);
+
+/// For imaging sensors: initial.png, target_<k>.png and reached_<k>.png in `dir` (the images at the
+/// start, capture and reached poses with current contours green, desired red). Returns the files.
+std::vector<std::string> writeSnapshots(const Scenario& scenario, const SimulationResult& result,
+                                        SectionSensor& sensor, const std::string& dir);
 
 }  // namespace sonoservo::sim
