@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "sonoservo/estimation_sim/register.hpp"
 #include "sonoservo/imaging_sim/register.hpp"
 #include "sonoservo/sim/servo_simulation.hpp"
@@ -39,12 +41,26 @@ TEST(ModelFree, MissingExcitationIsAConfigError) {
 TEST(BMode, RenderedImagesAndSnakeInTheLoopConverge) {
   Scenario s = load("ellipsoid_model_l1_bmode");
   s.control.max_iterations = 200;
-  const SimulationResult r = runScenario(s);
+  Perception perception = makeDefaultPerception(s);
+  const SimulationResult r = runScenario(s, perception);
   ASSERT_TRUE(r.error.empty()) << r.error;
   ASSERT_EQ(r.targets.size(), 1u);
   EXPECT_TRUE(r.targets[0].fault.empty()) << r.targets[0].fault;
   const double start = r.trace.front().error.head<2>().norm(), end = r.trace.back().error.head<2>().norm();
   EXPECT_LT(end, 0.1 * start);  // centroid error: 10.6 mm down to the segmentation noise floor
+
+  const auto dir = std::filesystem::temp_directory_path() / "sonoservo_bmode_snapshots";
+  std::filesystem::create_directories(dir);
+  const auto files = writeSnapshots(s, r, *perception.sensor, dir.string());
+  ASSERT_EQ(files.size(), 3u);  // initial, target_1, reached_1
+  for (const auto& f : files) EXPECT_GT(std::filesystem::file_size(f), 10000u) << f;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(BMode, ExactSensorsWriteNoSnapshots) {
+  const Scenario s = load("ellipsoid_model_l1");
+  Perception perception = makeDefaultPerception(s);
+  EXPECT_FALSE(perception.sensor->writeSnapshot(s.start_pose, {}, {}, "/tmp/unused.png"));
 }
 
 }  // namespace
