@@ -35,61 +35,57 @@ CentralRows centralRows(const CentralMoments& c, double a, const MomentInteracti
   return r;
 }
 
-void setValues(SectionFeatures& out, double a) {
-  const CentralMoments& c = out.central;
-  const double mu20 = c(2, 0), mu02 = c(0, 2), mu11 = c(1, 1);
-  const double diff = mu20 - mu02;
-  const double D = std::sqrt(diff * diff + 4 * mu11 * mu11);
-  const double l1 = std::sqrt((2 / a) * (mu20 + mu02 + D));  // (5.11)
-  const double A3 = c(3, 0) - 3 * c(1, 2), B3 = 3 * c(2, 1) - c(0, 3);
-  const double C3 = c(3, 0) + c(1, 2), D3 = c(2, 1) + c(0, 3);
-  const double I1 = mu11 * mu11 - mu20 * mu02, I2 = 4 * mu11 * mu11 + diff * diff;
-  const double I3 = A3 * A3 + B3 * B3, I4 = C3 * C3 + D3 * D3;
+// The combinations of central moments the features are built from (METHOD 5.3-5.8), derived once
+// and shared by the values and their rows.
+struct MomentInvariants {
+  double mu20, mu02, mu11, diff, I2, D;  // second order: diff = mu20 - mu02, I2 = D^2
+  double A3, B3, C3, D3, I3, I4;         // third order (5.8)
+
+  explicit MomentInvariants(const CentralMoments& c)
+      : mu20(c(2, 0)), mu02(c(0, 2)), mu11(c(1, 1)), diff(mu20 - mu02), I2(diff * diff + 4 * mu11 * mu11),
+        D(std::sqrt(I2)), A3(c(3, 0) - 3 * c(1, 2)), B3(3 * c(2, 1) - c(0, 3)), C3(c(3, 0) + c(1, 2)),
+        D3(c(2, 1) + c(0, 3)), I3(A3 * A3 + B3 * B3), I4(C3 * C3 + D3 * D3) {}
+};
+
+void setValues(SectionFeatures& out, const MomentInvariants& m, double a) {
+  const double l1 = std::sqrt((2 / a) * (m.mu20 + m.mu02 + m.D));  // (5.11)
   auto& v = out.value;
-  v[0] = c.xg;
-  v[1] = c.yg;
-  v[2] = 0.5 * std::atan2(2 * mu11, diff);  // (5.4) with the erratum of METHOD 5.3
+  v[0] = out.central.xg;
+  v[1] = out.central.yg;
+  v[2] = 0.5 * std::atan2(2 * m.mu11, m.diff);  // (5.4) with the erratum of METHOD 5.3
   v[3] = std::sqrt(a);
   v[4] = l1;
   v[5] = l1 / std::sqrt(a);
-  v[6] = I1 / I2;  // (5.8)
-  v[7] = I3 / I4;
-  const bool isotropic = D <= kIsotropyTolerance * (mu20 + mu02);
-  if (isotropic) {
+  v[6] = (m.mu11 * m.mu11 - m.mu20 * m.mu02) / m.I2;  // (5.8): I1 / I2
+  v[7] = m.I3 / m.I4;
+  if (m.D <= kIsotropyTolerance * (m.mu20 + m.mu02)) {
     const std::string why = "the section has isotropic inertia (mu20 = mu02, mu11 = 0)";
     out.undefined_reason[2] = "alpha is undefined: " + why;
     out.undefined_reason[4] = "l1 has no interaction row: " + why;
     out.undefined_reason[5] = "l1_over_sqrt_a has no interaction row: " + why;
     out.undefined_reason[6] = "phi1 is undefined: " + why;
   }
-  if (I4 <= kSymmetryTolerance * std::pow(a, 5))
+  if (m.I4 <= kSymmetryTolerance * std::pow(a, 5))
     out.undefined_reason[7] = "phi2 is undefined: the section is centrally symmetric (third-order moments vanish)";
 }
 
-void setRows(SectionFeatures& out, double a, const CentralRows& r, const RowVector6d& L00) {
-  const CentralMoments& c = out.central;
-  const double mu20 = c(2, 0), mu02 = c(0, 2), mu11 = c(1, 1);
-  const double diff = mu20 - mu02;
-  const double D = std::sqrt(diff * diff + 4 * mu11 * mu11);
+void setRows(SectionFeatures& out, const MomentInvariants& m, double a, const CentralRows& r, const RowVector6d& L00) {
   const double l1 = out.value[4];
-  const double A3 = c(3, 0) - 3 * c(1, 2), B3 = 3 * c(2, 1) - c(0, 3);
-  const double C3 = c(3, 0) + c(1, 2), D3 = c(2, 1) + c(0, 3);
-  const double I2 = 4 * mu11 * mu11 + diff * diff, I4 = C3 * C3 + D3 * D3;
   const RowVector6d dDiff = r.mu20 - r.mu02;
   auto& L = out.interaction;
   L[0] = r.xg;                                                                   // (3.48)
   L[1] = r.yg;
-  L[2] = (diff * r.mu11 - mu11 * dDiff) / (diff * diff + 4 * mu11 * mu11);       // METHOD 5.3
+  L[2] = (m.diff * r.mu11 - m.mu11 * dDiff) / m.I2;                              // METHOD 5.3
   L[3] = L00 / (2 * std::sqrt(a));                                               // METHOD 5.4
-  const RowVector6d LD = (diff * dDiff + 4 * mu11 * r.mu11) / D;                 // METHOD 5.5
+  const RowVector6d LD = (m.diff * dDiff + 4 * m.mu11 * r.mu11) / m.D;           // METHOD 5.5
   L[4] = ((2 / a) * (r.mu20 + r.mu02 + LD) - (l1 * l1 / a) * L00) / (2 * l1);
   L[5] = L[4] / std::sqrt(a) - l1 / (2 * std::pow(a, 1.5)) * L00;                // METHOD 5.6
-  const RowVector6d LI1 = 2 * mu11 * r.mu11 - mu02 * r.mu20 - mu20 * r.mu02;     // METHOD 5.7
-  const RowVector6d LI2 = 8 * mu11 * r.mu11 + 2 * diff * dDiff;
-  L[6] = (LI1 - out.value[6] * LI2) / I2;
-  const RowVector6d LI3 = 2 * A3 * (r.mu30 - 3 * r.mu12) + 2 * B3 * (3 * r.mu21 - r.mu03);  // METHOD 5.8
-  const RowVector6d LI4 = 2 * C3 * (r.mu30 + r.mu12) + 2 * D3 * (r.mu21 + r.mu03);
-  L[7] = (LI3 - out.value[7] * LI4) / I4;
+  const RowVector6d LI1 = 2 * m.mu11 * r.mu11 - m.mu02 * r.mu20 - m.mu20 * r.mu02;  // METHOD 5.7
+  const RowVector6d LI2 = 8 * m.mu11 * r.mu11 + 2 * m.diff * dDiff;
+  L[6] = (LI1 - out.value[6] * LI2) / m.I2;
+  const RowVector6d LI3 = 2 * m.A3 * (r.mu30 - 3 * r.mu12) + 2 * m.B3 * (3 * r.mu21 - r.mu03);  // METHOD 5.8
+  const RowVector6d LI4 = 2 * m.C3 * (r.mu30 + r.mu12) + 2 * m.D3 * (r.mu21 + r.mu03);
+  L[7] = (LI3 - out.value[7] * LI4) / m.I4;
 }
 
 // Row of a feature measured in a frame translated by c in the image plane, mapped to the probe
@@ -133,14 +129,15 @@ SectionFeatures computeSectionFeatures(const Contour& input) {
   out.moments = shiftedMoments(centred_moments, centroid);
   out.central.xg += centroid.x();
   out.central.yg += centroid.y();
-  setValues(out, a);
+  const MomentInvariants invariants(out.central);
+  setValues(out, invariants, a);
 
   if (contour.hasNormals()) {
     const MomentInteraction L = momentInteraction(centred_moments, contourIntegrals(centred, contour.normals));
     CentralMoments local = out.central;
     local.xg -= centroid.x();
     local.yg -= centroid.y();
-    setRows(out, a, centralRows(local, a, L), L(0, 0));
+    setRows(out, invariants, a, centralRows(local, a, L), L(0, 0));
     const Eigen::Vector3d shift(centroid.x(), centroid.y(), 0.0);
     for (auto& row : out.interaction) row = toProbeFrame(row, shift);
     out.has_interaction = true;
