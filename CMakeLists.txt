@@ -39,7 +39,11 @@ sonoservo_add_subdirectory_if_present(components/sim)
 if(SONOSERVO_WITH_DDS)
   sonoservo_add_subdirectory_if_present(idl)
   sonoservo_add_subdirectory_if_present(components/runtime)
-  sonoservo_add_subdirectory_if_present(components/graph)
+  # The graph's components: thin wrappers moving data between DDS and the core above.
+  sonoservo_add_subdirectory_if_present(components/perception)
+  sonoservo_add_subdirectory_if_present(components/robot)
+  sonoservo_add_subdirectory_if_present(components/control)
+  sonoservo_add_subdirectory_if_present(components/launch)
 endif()
 sonoservo_add_subdirectory_if_present(tools)
 
