@@ -204,7 +204,7 @@ class CycloneReader final : public RawReader {
 }  // namespace
 
 CycloneTransport::CycloneTransport(const TransportOptions& options) : domain_(options.domain) {
-  ensureCycloneDomain(options.domain, options.loopbackOnly);
+  ensureCycloneDomain(options.domain, options.network);
   dds_qos_t* qos = dds_create_qos();
   dds_qset_entity_name(qos, options.participantName.c_str());
   participant_ = dds_create_participant(static_cast<dds_domainid_t>(options.domain), qos, nullptr);

@@ -15,17 +15,18 @@ constexpr uint32_t kSocketBufferBytes = 4 * 1024 * 1024;
 // Participants probed at each initial peer (default 4): graphs + tools exceed that on one host.
 constexpr uint32_t kInitialPeersRange = 32;
 
-eprosima::fastrtps::rtps::Locator_t loopbackLocator() {
+eprosima::fastrtps::rtps::Locator_t udpLocator(const std::string& address) {
   eprosima::fastrtps::rtps::Locator_t locator;
   locator.kind = LOCATOR_KIND_UDPv4;
-  eprosima::fastrtps::rtps::IPLocator::setIPv4(locator, 127, 0, 0, 1);
+  eprosima::fastrtps::rtps::IPLocator::setIPv4(locator, address);
   return locator;
 }
 
 }  // namespace
 
-// Loopback only, unicast discovery through 127.0.0.1 (research §0), built in code so no XML file has
-// to be found at run time; bringup/dds/fastdds_loopback.xml is the same profile for external tools.
+// One interface (127.0.0.1 by default), unicast discovery through the peers, no multicast
+// (research §0), built in code so no XML file has to be found at run time;
+// bringup/dds/fastdds_loopback.xml is the default profile for external tools.
 dds::DomainParticipantQos fastddsParticipantQos(const TransportOptions& options) {
   dds::DomainParticipantQos qos = dds::PARTICIPANT_QOS_DEFAULT;
   qos.name(options.participantName);
@@ -33,12 +34,12 @@ dds::DomainParticipantQos fastddsParticipantQos(const TransportOptions& options)
   udp->sendBufferSize = kSocketBufferBytes;
   udp->receiveBufferSize = kSocketBufferBytes;
   udp->maxInitialPeersRange = kInitialPeersRange;
-  if (options.loopbackOnly) {
-    udp->interfaceWhiteList.push_back("127.0.0.1");
-    qos.wire_protocol().builtin.metatrafficUnicastLocatorList.push_back(loopbackLocator());
-    qos.wire_protocol().builtin.initialPeersList.push_back(loopbackLocator());
-    qos.wire_protocol().default_unicast_locator_list.push_back(loopbackLocator());
-  }
+  const std::string& address = options.network.interfaceAddress;
+  udp->interfaceWhiteList.push_back(address);
+  qos.wire_protocol().builtin.metatrafficUnicastLocatorList.push_back(udpLocator(address));
+  qos.wire_protocol().default_unicast_locator_list.push_back(udpLocator(address));
+  for (const auto& peer : options.network.discoveryPeers())
+    qos.wire_protocol().builtin.initialPeersList.push_back(udpLocator(peer));
   // Discovery that recovers quickly from a missed first announcement (default: one per 3 s), which
   // made Fast -> Cyclone matches take ~3 s when Cyclone came up a moment later. Cheap on loopback.
   auto& discovery = qos.wire_protocol().builtin.discovery_config;

@@ -91,7 +91,7 @@ void readEndpoints(dds_entity_t reader, TopicTable& table, bool writers) {
 }
 
 void discoverWithCyclone(const TransportOptions& options, std::chrono::milliseconds listenFor, TopicTable& table) {
-  ensureCycloneDomain(options.domain, options.loopbackOnly);
+  ensureCycloneDomain(options.domain, options.network);
   const dds_entity_t participant = dds_create_participant(static_cast<dds_domainid_t>(options.domain), nullptr, nullptr);
   if (participant < 0) throw std::runtime_error(std::string("Cyclone: no participant: ") + dds_strretcode(participant));
   const dds_entity_t publications = dds_create_reader(participant, DDS_BUILTIN_TOPIC_DCPSPUBLICATION, nullptr, nullptr);

@@ -3,6 +3,8 @@
 #include "cyclone_transport.hpp"
 #include "fastdds_transport.hpp"
 
+#include <arpa/inet.h>
+
 #include <algorithm>
 #include <cctype>
 #include <iostream>
@@ -15,6 +17,31 @@ void TransportOptions::validate() const {
   if (domain < 0 || domain > 232)
     throw std::invalid_argument("DDS domain must be in [0, 232], got " + std::to_string(domain));
   if (participantName.empty()) throw std::invalid_argument("participant name must not be empty");
+  network.validate();
+}
+
+namespace {
+bool isIPv4Address(const std::string& text) {
+  in_addr parsed{};
+  return inet_pton(AF_INET, text.c_str(), &parsed) == 1;
+}
+}  // namespace
+
+void NetworkOptions::validate() const {
+  if (!isIPv4Address(interfaceAddress))
+    throw std::invalid_argument("DDS interface must be an IPv4 address (e.g. 127.0.0.1), got '" + interfaceAddress + "'");
+  for (const auto& peer : peers)
+    if (!isIPv4Address(peer))
+      throw std::invalid_argument("DDS peer must be an IPv4 address, got '" + peer + "'");
+}
+
+std::vector<std::string> NetworkOptions::discoveryPeers() const {
+  std::vector<std::string> all = peers;
+  all.push_back(interfaceAddress);
+  std::vector<std::string> unique;
+  for (const auto& peer : all)
+    if (std::find(unique.begin(), unique.end(), peer) == unique.end()) unique.push_back(peer);
+  return unique;
 }
 
 void validateTopicName(const std::string& topic) {

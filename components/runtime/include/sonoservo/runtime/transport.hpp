@@ -14,14 +14,30 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace sonoservo::runtime {
+
+/// Where DDS traffic goes. Both vendors use exactly one interface and unicast discovery through
+/// the listed peers, never multicast. The default keeps everything on 127.0.0.1 (research §0); a
+/// graph split across hosts names each host's own address and the other hosts as peers.
+struct NetworkOptions {
+  std::string interfaceAddress = "127.0.0.1";  ///< IPv4 address of the one interface to use
+  /// Hosts (IPv4) where other participants may run. The interface's own address is always added,
+  /// so participants on the same host find each other.
+  std::vector<std::string> peers;
+  bool isLoopback() const { return interfaceAddress == "127.0.0.1" && peers.empty(); }
+  /// Peers plus the interface itself, without duplicates, in order.
+  std::vector<std::string> discoveryPeers() const;
+  /// Throws std::invalid_argument naming the bad address.
+  void validate() const;
+};
 
 struct TransportOptions {
   Vendor vendor = Vendor::FastDds;
   int domain = 0;                   ///< DDS domain id, [0, 232]; graphs on different domains never meet
   std::string participantName = "sonoservo";
-  bool loopbackOnly = true;         ///< all traffic on 127.0.0.1, unicast discovery, no multicast (research §0)
+  NetworkOptions network;           ///< default: all traffic on 127.0.0.1, unicast discovery, no multicast
   /// Throws std::invalid_argument naming the bad option.
   void validate() const;
 };

@@ -1,0 +1,11 @@
+# Multi-host deployment, simulated with network namespaces and a veth pair (needs root; skips
+# otherwise). Separate processes per "host" (tests/netns/dds_netns_peer).
+if(TARGET sonoservo_runtime)
+  add_executable(dds_netns_peer dds_netns_peer.cpp)
+  target_link_libraries(dds_netns_peer PRIVATE sonoservo_runtime)
+  sonoservo_add_gtest(test_netns SOURCES test_netns.cpp LABELS dds netns)
+  target_compile_definitions(test_netns PRIVATE SONOSERVO_NETNS_PEER="$<TARGET_FILE:dds_netns_peer>")
+  add_dependencies(test_netns dds_netns_peer)
+  # Namespace and veth names carry the test process's pid; each namespace pair is its own network
+  # stack, so tests can run in parallel.
+endif()
