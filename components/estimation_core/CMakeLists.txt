@@ -7,6 +7,7 @@ add_library(sonoservo_estimation
   src/odometry.cpp
   src/normal_estimator.cpp
   src/normal_guard.cpp
+  src/normal_outliers.cpp
   src/model_free_normals.cpp)
 target_include_directories(sonoservo_estimation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(sonoservo_estimation PUBLIC sonoservo_core Eigen3::Eigen)

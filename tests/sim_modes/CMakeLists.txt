@@ -4,3 +4,21 @@ if(TARGET sonoservo_estimation_sim AND TARGET sonoservo_imaging_sim)
     LIBS sonoservo_estimation_sim sonoservo_imaging_sim LABELS servo)
   target_compile_definitions(test_sim_modes PRIVATE SONOSERVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# Imaging sources in the simulator (volumes, binary images, captured s*, frames, bad input through
+# `sonoservo sim`) and the thesis 5.3 / 5.4 reproductions on images.
+if(TARGET sonoservo_estimation_sim AND TARGET sonoservo_imaging_sim)
+  find_package(nlohmann_json REQUIRED)
+  sonoservo_add_gtest(test_sim_imaging SOURCES test_sim_imaging.cpp test_imaging_reproductions.cpp
+    LIBS sonoservo_estimation_sim sonoservo_imaging_sim nlohmann_json::nlohmann_json LABELS imaging)
+  add_dependencies(test_sim_imaging sonoservo)
+  target_compile_definitions(test_sim_imaging PRIVATE SONOSERVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                      SONOSERVO_BIN="$<TARGET_FILE:sonoservo>")
+endif()
+
+# Diagnosis tool (not a test): success rates of six-feature model-free runs on random asymmetric
+# unions (issue #3). bin/model_free_union_batch --cases N --seed S --methods model,curved_line
+if(TARGET sonoservo_estimation_sim)
+  add_executable(model_free_union_batch model_free_union_batch.cpp)
+  target_link_libraries(model_free_union_batch PRIVATE sonoservo_estimation_sim)
+endif()

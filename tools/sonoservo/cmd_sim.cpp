@@ -1,4 +1,5 @@
 // sonoservo sim: runs a scenario in the DDS-free simulated loop and writes its results and plots.
+#include <cstdio>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -24,6 +25,24 @@ void printReport(const sim::SimulationResult& r, const std::filesystem::path& ou
   std::cout << "results: " << (out / "summary.json").string() << ", " << (out / "trace.csv").string() << "\n";
 }
 
+// One picture per observed frame, numbered by frame (an image sensor is needed: exact contours
+// form no image).
+void addFrameWriter(const sim::Scenario& scenario, sim::Perception& perception, const std::filesystem::path& dir) {
+  if (scenario.imaging == "contour")
+    throw sim::ConfigError("--frames: this scenario forms no images (imaging: contour); use bmode or binary");
+  std::filesystem::create_directories(dir);
+  sim::SectionSensor* sensor = perception.sensor.get();
+  // Numbered by observation (one per trace row that saw an image), not by time step: a target's last
+  // frame and the next phase's first are taken at the same time step.
+  auto count = std::make_shared<long>(0);
+  perception.on_frame = [sensor, dir, count](long /*time step*/, const Pose& pose, const std::vector<Contour>& current,
+                                             const std::vector<Contour>& desired) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%05ld.png", (*count)++);
+    (void)sensor->writeSnapshot(pose, current, desired, (dir / name).string());
+  };
+}
+
 }  // namespace
 
 void addSimCommand(CLI::App& app) {
@@ -40,9 +59,14 @@ void addSimCommand(CLI::App& app) {
   cmd->add_option("--scenario", *scenario, "scenario YAML file")->required()->check(CLI::ExistingFile);
   cmd->add_option("--out", *out, "output directory (created)");
   cmd->add_flag("--no-plots", *no_plots, "skip the PNG plots");
+  auto frames = std::make_shared<std::string>();
+  cmd->add_option("--frames", *frames,
+                  "imaging runs: also write every frame's image as DIR/frame_<n>.png (current contour green,\n"
+                  "desired red), for an animation (created)");
   cmd->callback([=] {
     const sim::Scenario s = sim::loadScenarioFile(*scenario);
     sim::Perception perception = sim::makeDefaultPerception(s);
+    if (!frames->empty()) addFrameWriter(s, perception, *frames);
     const sim::SimulationResult r = sim::runScenario(s, perception);
     std::filesystem::create_directories(*out);
     sim::writeSummary(r, std::filesystem::path(*out) / "summary.json");

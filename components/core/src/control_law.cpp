@@ -30,6 +30,22 @@ ControlCommand holdStill(std::string reason) {
   return c;
 }
 
+double equilibratedConditionNumber(const Eigen::MatrixXd& L) {
+  Eigen::MatrixXd scaled = L;
+  for (Eigen::Index r = 0; r < scaled.rows(); ++r) {
+    const double norm = scaled.row(r).norm();
+    if (!(norm > 0.0)) return INFINITY;  // a feature that no motion changes
+    scaled.row(r) /= norm;
+  }
+  // A zero column stays zero: harmless for k < 6 rows, rank-deficient (infinite) for k >= 6.
+  for (Eigen::Index c = 0; c < scaled.cols(); ++c)
+    if (const double norm = scaled.col(c).norm(); norm > 0.0) scaled.col(c) /= norm;
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(scaled);
+  const Eigen::VectorXd& sigma = svd.singularValues();
+  const double sigma_min = sigma[sigma.size() - 1];
+  return sigma_min > 0.0 ? sigma[0] / sigma_min : INFINITY;
+}
+
 ControlLaw::ControlLaw(ControlLawParameters parameters) : parameters_(parameters) { parameters_.validate(); }
 
 ControlCommand ControlLaw::compute(const Eigen::MatrixXd& L, const Eigen::VectorXd& error) const {
@@ -46,8 +62,8 @@ ControlCommand ControlLaw::compute(const Eigen::MatrixXd& L, const Eigen::Vector
   const double sigma_max = sigma[0];
   const double sigma_min = sigma[sigma.size() - 1];
   ControlCommand out;
-  out.condition_number = sigma_min > 0 ? sigma_max / sigma_min : INFINITY;
-  if (!(sigma_max > 0.0) || !(out.condition_number <= parameters_.max_condition)) {
+  out.condition_number = equilibratedConditionNumber(L);
+  if (!(sigma_max > 0.0) || !(sigma_min > 0.0) || !(out.condition_number <= parameters_.max_condition)) {
     std::ostringstream why;
     why << "interaction matrix is rank deficient or ill-conditioned (condition number " << out.condition_number
         << " > " << parameters_.max_condition << ")";

@@ -26,6 +26,7 @@ void ModelFreeConfig::validate() const {
   estimator.validate(parameterDimension(method));
   resampling.validate();
   guard.validate();
+  outliers.validate();
   health.validate();
 }
 
@@ -122,6 +123,7 @@ ModelFreeResult ModelFreeNormals::update(const Contour& contour, const Pose& wor
                                             std::to_string(config_.estimator.n_ls));
 
   Eigen::Matrix3Xd normals = estimator_->normals();
+  status.outlier_points = replaceNormalOutliers(normals, config_.outliers);  // before |K|: the guard sees the repaired normals
   status.guarded_points = guard_.apply(normals, frame.image_tangents);
   if (status.guarded_points > config_.health.max_guarded_fraction * static_cast<double>(normals.cols()))
     status.downgrade(Health::Degraded, std::to_string(status.guarded_points) + " points hit the |K| guard");

@@ -28,6 +28,8 @@ nlohmann::json targetJson(const TargetResult& t) {
   j["rotation_error"] = t.rotation_error;
   j["target_pose"] = vectorJson(t.target_pose.toVector());
   j["reached_pose"] = vectorJson(t.reached_pose.toVector());
+  j["desired_features"] = vectorJson(t.desired_features);
+  if (t.exact_desired_features.size() > 0) j["exact_desired_features"] = vectorJson(t.exact_desired_features);
   if (!t.fault.empty()) j["fault"] = t.fault;
   if (std::isfinite(t.final_normal_error_mean_deg)) {
     j["normal_error_mean_deg"] = t.final_normal_error_mean_deg;

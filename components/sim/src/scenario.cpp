@@ -22,11 +22,15 @@ std::vector<TargetSpec> parseTargets(const YAML::Node& node) {
   std::vector<TargetSpec> targets;
   for (std::size_t i = 0; i < node.size(); ++i) {
     const YamlFields t(node[i], "targets[" + std::to_string(i) + "]");
-    t.allowOnly({"pose", "hold"});
+    t.allowOnly({"pose", "hold", "seed_point"});
     TargetSpec spec;
     spec.pose = Pose::fromVector(sixVector(t.node("pose"), t.keyPath("pose")));
     spec.hold_iterations = t.integer("hold", 0);
     if (spec.hold_iterations < 0) throw ConfigError(t.keyPath("hold") + ": must be >= 0");
+    if (t.has("seed_point")) {
+      const auto seed = t.numbers("seed_point", 2);
+      spec.seed_point = Eigen::Vector2d(seed[0], seed[1]);
+    }
     targets.push_back(spec);
   }
   return targets;
@@ -93,18 +97,23 @@ ExcitationSettings parseExcitation(const YAML::Node& node) {
 std::vector<std::string> supportedNormalSources() {
   return {"model", "straight_line", "curved_line", "quadric", "kalman"};
 }
-std::vector<std::string> supportedImagingModes() { return {"contour", "bmode"}; }
+std::vector<std::string> supportedImagingModes() { return {"contour", "bmode", "binary"}; }
 
 Scenario scenarioFromYaml(const YAML::Node& root, const std::string& name) {
   const YamlFields f(root, "");
   f.allowOnly({"phantom", "probe", "targets", "features", "sections", "normals", "estimator", "excitation",
-               "contour_points", "control", "noise", "imaging", "probe_image", "description"});
+               "contour_points", "control", "noise", "imaging", "probe_image", "volume", "capture",
+               "description"});
   Scenario s;
   s.name = name;
-  try {
-    s.phantom = phantom::phantomFromYaml(f.node("phantom"));
-  } catch (const phantom::InvalidPhantom& e) {
-    throw ConfigError(std::string("phantom: ") + e.what());
+  if (f.has("volume")) s.volume = f.node("volume");
+  if (!f.has("phantom") && !f.has("volume")) throw ConfigError("phantom: missing (required unless a volume is the image source)");
+  if (f.has("phantom")) {
+    try {
+      s.phantom = phantom::phantomFromYaml(f.node("phantom"));
+    } catch (const phantom::InvalidPhantom& e) {
+      throw ConfigError(std::string("phantom: ") + e.what());
+    }
   }
   const YamlFields probe(f.node("probe"), "probe");
   probe.allowOnly({"start_pose"});
@@ -119,6 +128,8 @@ Scenario scenarioFromYaml(const YAML::Node& root, const std::string& name) {
   }
   s.normals = f.text("normals", "model");
   requireOneOf(s.normals, supportedNormalSources(), "normals");
+  if (s.normals == "model" && !s.hasPhantom())
+    throw ConfigError("normals: 'model' needs the analytic phantom (a volume has no model normals; use an estimator)");
   if (f.has("estimator")) s.estimator = f.node("estimator");
   if (f.has("estimator") && s.normals == "model") throw ConfigError("estimator: only used when normals is a model-free estimator");
   s.excitation = parseExcitation(f.has("excitation") ? f.node("excitation") : YAML::Node());
@@ -132,7 +143,13 @@ Scenario scenarioFromYaml(const YAML::Node& root, const std::string& name) {
   s.imaging = f.text("imaging", "contour");
   requireOneOf(s.imaging, supportedImagingModes(), "imaging");
   if (f.has("probe_image")) s.probe_image = f.node("probe_image");
-  if (f.has("probe_image") && s.imaging != "bmode") throw ConfigError("probe_image: only used with imaging: bmode");
+  if (f.has("probe_image") && s.imaging == "contour") throw ConfigError("probe_image: only used with imaging: bmode or binary");
+  if (f.has("volume") && s.imaging == "contour")
+    throw ConfigError("volume: a volume is imaged; use imaging: bmode (intensity or labels) or binary (labels)");
+  s.capture = f.text("capture", s.imaging == "contour" ? "exact" : "image");
+  requireOneOf(s.capture, {"image", "exact"}, "capture");
+  if (s.capture == "image" && s.imaging == "contour") throw ConfigError("capture: 'image' needs an imaging mode (bmode or binary)");
+  if (s.capture == "exact" && !s.hasPhantom()) throw ConfigError("capture: 'exact' needs the analytic phantom");
   return s;
 }
 
@@ -144,7 +161,9 @@ Scenario loadScenarioFile(const std::string& path) {
   } catch (const YAML::Exception& e) {
     throw ConfigError("scenario file '" + path + "' is not valid YAML: " + e.what());
   }
-  return scenarioFromYaml(root, std::filesystem::path(path).stem().string());
+  Scenario s = scenarioFromYaml(root, std::filesystem::path(path).stem().string());
+  s.directory = std::filesystem::absolute(path).parent_path().string();
+  return s;
 }
 
 }  // namespace sonoservo::sim

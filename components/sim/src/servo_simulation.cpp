@@ -3,6 +3,7 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <tuple>
 
 #include "sonoservo/phantom/slicer.hpp"
 
@@ -75,7 +76,9 @@ class Loop {
     std::vector<Eigen::VectorXd> desired;
     for (const auto& target : scenario_.targets) {
       try {
-        desired.push_back(captureTarget(target.pose));
+        desired.push_back(captureTarget(target));
+      } catch (const ConfigError&) {
+        throw;  // a bad seed point is the scenario's fault, not the run's
       } catch (const std::exception& e) {
         result_.error = "target " + std::to_string(desired.size()) + " cannot be captured: " + e.what();
         return result_;
@@ -96,19 +99,41 @@ class Loop {
   }
 
  private:
-  // The desired features: noise-free exact section at the target pose, normals from the model.
-  Eigen::VectorXd captureTarget(const Pose& target) {
-    phantom::SliceOptions options;
-    options.points = scenario_.contour_points;
-    auto sections = phantom::slice(scenario_.phantom, target, options);
-    if (static_cast<int>(sections.size()) < set_.sections())
-      throw SectionLost("the target pose shows " + std::to_string(sections.size()) + " section(s), " +
-                        std::to_string(set_.sections()) + " needed");
-    sections.resize(set_.sections());
-    std::vector<SectionFeatures> features;
-    for (const auto& c : sections) features.push_back(computeSectionFeatures(Contour{c.points, {}}));
-    desired_sections_.push_back(sections);
-    return set_.value(features);
+  // The desired features: by default the noise-free exact section at the target pose; with
+  // `capture: image` those segmented from the image acquired there (the thesis's desired image).
+  // Both are kept when both exist.
+  Eigen::VectorXd captureTarget(const TargetSpec& target) {
+    std::vector<Contour> exact;
+    if (scenario_.hasPhantom()) {
+      phantom::SliceOptions options;
+      options.points = scenario_.contour_points;
+      try {
+        exact = phantom::slice(scenario_.phantom, target.pose, options);
+      } catch (const phantom::NoSection&) {
+        if (scenario_.capture == "exact") throw;
+      }
+    }
+    const auto featuresOf = [this](std::vector<Contour> sections) {
+      if (static_cast<int>(sections.size()) < set_.sections())
+        throw SectionLost("the target pose shows " + std::to_string(sections.size()) + " section(s), " +
+                          std::to_string(set_.sections()) + " needed");
+      sections.resize(set_.sections());
+      std::vector<SectionFeatures> features;
+      for (const auto& c : sections) features.push_back(computeSectionFeatures(Contour{c.points, {}}));
+      return std::make_pair(set_.value(features), sections);
+    };
+    Eigen::VectorXd exact_value;
+    std::vector<Contour> exact_sections;
+    if (static_cast<int>(exact.size()) >= set_.sections()) std::tie(exact_value, exact_sections) = featuresOf(exact);
+    exact_desired_.push_back(exact_value);
+    if (scenario_.capture == "image") {
+      auto [value, sections] = featuresOf(perception_.sensor->capture(target.pose, target.seed_point));
+      desired_sections_.push_back(sections);
+      return value;
+    }
+    if (exact_value.size() == 0) (void)featuresOf(exact);  // throws: too few sections
+    desired_sections_.push_back(exact_sections);
+    return exact_value;
   }
 
   Observation observe() {
@@ -148,11 +173,12 @@ class Loop {
       r.error = set_.error(r.s, r.s_star);
       r.normal_error_mean_deg = obs.normal_error_mean_deg;
       r.normal_error_max_deg = obs.normal_error_max_deg;
-      return true;
     } catch (const std::exception& e) {
       r.status = std::string(kFaultPrefix) + e.what();
       return false;
     }
+    if (perception_.on_frame) perception_.on_frame(frame_, pose_, obs.sections, current_desired_);  // outside: not a bad frame
+    return true;
   }
 
   // Frames without servoing: the open loop at constant velocity before servoing, which lasts at
@@ -160,6 +186,7 @@ class Loop {
   // after a target, during which the estimators keep receiving contours with no excitation (9.7).
   // A bad frame stops the probe in either case.
   void openLoop(Phase phase, int target, const Eigen::VectorXd& s_star, int frames, const Twist& velocity) {
+    current_desired_ = desired_sections_[target];
     const int limit = frames + kMaxExtraExcitation;
     for (int k = 0; k < frames || (phase == Phase::Excitation && perception_.normals->warmingUp() && k < limit); ++k) {
       TraceRow r = row(target, k, phase);
@@ -178,6 +205,9 @@ class Loop {
     TargetResult out;
     out.target_pose = scenario_.targets[index].pose;
     out.desired_sections = desired_sections_[index];
+    out.desired_features = s_star;
+    out.exact_desired_features = exact_desired_[index];
+    current_desired_ = out.desired_sections;
     int faults = 0;
     int first_within = -1;
     Observation last;
@@ -238,6 +268,8 @@ class Loop {
   Pose pose_;
   long frame_ = 0;
   std::vector<std::vector<Contour>> desired_sections_;
+  std::vector<Eigen::VectorXd> exact_desired_;  ///< per target; empty when there is no exact section
+  std::vector<Contour> current_desired_;        ///< the active target's sections (frame pictures)
   SimulationResult result_;
 };
 
@@ -268,7 +300,7 @@ Perception makeDefaultPerception(const Scenario& s) {
     p.normals = std::make_unique<ModelNormals>(s.phantom);
   } else if (auto it = normalFactories().find(s.normals); it != normalFactories().end()) {
     p.normals = it->second(s);
-    p.truth = &s.phantom;
+    p.truth = s.hasPhantom() ? &s.phantom : nullptr;  // a volume alone has no known normals
   } else {
     throw ConfigError("normals: '" + s.normals + "' is not available in this build");
   }

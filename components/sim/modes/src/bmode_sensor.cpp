@@ -1,128 +1,93 @@
-#include <memory>
+// `imaging: bmode`: B-mode images (rendered from the phantom, or resliced from a volume) with the
+// polar snake tracking the section from frame to frame (issue #5 item 4).
+#include "bmode_sensor.hpp"
 
-#include "sonoservo/hardware/bmode_probe.hpp"
 #include "sonoservo/imaging/contour_overlay.hpp"
-#include "sonoservo/imaging/phantom_field.hpp"
-#include "sonoservo/imaging/polar_snake.hpp"
-#include "sonoservo/imaging_sim/register.hpp"
+#include "sonoservo/imaging/errors.hpp"
 #include "sonoservo/phantom/slicer.hpp"
-#include "sonoservo/sim/servo_simulation.hpp"
-#include "sonoservo/sim/yaml_fields.hpp"
 
 namespace sonoservo::imaging_sim {
 namespace {
 
 using sim::ConfigError;
 
-struct BModeSettings {
-  ImageGeometry geometry;
-  imaging::BModeParameters bmode;
-  imaging::PolarSnakeOptions snake;
-};
+// Refinement passes of a fresh snake on the (still) desired image, so that s* is the snake's
+// converged answer on that image rather than its first guess.
+constexpr int kCaptureRefinePasses = 8;
+// Frame indices of captured images: apart from the loop's frames, so per-frame noise differs.
+constexpr std::uint64_t kCaptureFrameBase = std::uint64_t{1} << 40;
 
-// probe_image: {width: m, depth: m, pixels: [w, h], origin: [x, y], seed, frame_noise,
-//               inside_echogenicity, harmonics}. The image is centred on the probe origin by
-// default so that any `imaging: contour` scenario also runs on rendered images.
-BModeSettings settingsFromYaml(const sim::Scenario& s) {
-  BModeSettings out;
-  out.snake.output_points = s.contour_points;
-  if (!s.probe_image || s.probe_image.IsNull()) {
-    out.geometry.origin = {-out.geometry.width() / 2, -out.geometry.depth() / 2};
-    return out;
-  }
-  const sim::YamlFields f(s.probe_image, "probe_image");
-  f.allowOnly({"width", "depth", "pixels", "origin", "seed", "frame_noise", "inside_echogenicity", "harmonics"});
-  ImageGeometry& g = out.geometry;
-  if (f.has("pixels")) {
-    const auto px = f.numbers("pixels", 2);
-    g.width_px = static_cast<int>(px[0]);
-    g.height_px = static_cast<int>(px[1]);
-  }
-  const double width = f.number("width", g.width()), depth = f.number("depth", g.depth());
-  if (g.width_px < 16 || g.height_px < 16) throw ConfigError("probe_image.pixels: at least 16 x 16");
-  if (!(width > 0) || !(depth > 0)) throw ConfigError("probe_image.width/depth: must be positive (m)");
-  g.spacing_x = width / g.width_px;
-  g.spacing_y = depth / g.height_px;
-  g.origin = {-width / 2, -depth / 2};
-  if (f.has("origin")) {
-    const auto o = f.numbers("origin", 2);
-    g.origin = {o[0], o[1]};
-  }
-  const int seed = f.integer("seed", 1);
-  if (seed < 0) throw ConfigError("probe_image.seed: must be >= 0");
-  out.bmode.seed = static_cast<std::uint64_t>(seed);
-  out.bmode.frame_noise = f.number("frame_noise", out.bmode.frame_noise);
-  out.bmode.inside_echogenicity = f.number("inside_echogenicity", out.bmode.inside_echogenicity);
-  out.snake.harmonics = f.integer("harmonics", out.snake.harmonics);
-  try {
-    g.validate();
-    out.bmode.validate();
-    out.snake.validate();
-  } catch (const std::invalid_argument& e) {
-    throw ConfigError(std::string("probe_image: ") + e.what());
-  }
-  return out;
+}  // namespace
+
+SnakeSensor::SnakeSensor(const sim::Scenario& scenario, const ImagingSettings& settings,
+                         std::unique_ptr<hardware::ProbeDriver> probe)
+    : scenario_(scenario), settings_(settings), probe_(std::move(probe)), snake_(probe_->geometry(), settings.snake) {
+  if (!settings_.seed_point && !scenario_.hasPhantom())
+    throw ConfigError("probe_image.seed_point: required with a volume and no phantom (where the snake starts)");
 }
 
-// Renders a B-mode frame at each pose and tracks the section with the polar snake. The snake is
-// started once from the exact section at the start pose, standing in for the user's click in the
-// thesis's interface (Fig. 5.15); after that it only sees images.
-class BModeSensor : public sim::SectionSensor {
- public:
-  BModeSensor(const sim::Scenario& s, const BModeSettings& settings)
-      : scenario_(s),
-        probe_(std::make_shared<imaging::PhantomField>(
-                   std::shared_ptr<const phantom::Phantom>(&s.phantom, [](const phantom::Phantom*) {})),
-               settings.geometry, settings.bmode),
-        snake_(settings.geometry, settings.snake) {}
+cv::Mat SnakeSensor::acquire(const Pose& world_T_probe) {
+  last_image_ = probe_->acquire(world_T_probe, frame_++);
+  last_pose_ = world_T_probe;
+  return last_image_;
+}
 
-  std::vector<Contour> observe(const Pose& world_T_probe) override {
-    const cv::Mat image = probe_.acquire(world_T_probe, frame_++);
-    imaging::SnakeResult r;
-    if (!snake_.initialised()) {
-      std::vector<Contour> exact;
-      try {
-        exact = phantom::slice(scenario_.phantom, world_T_probe, {scenario_.contour_points, std::nullopt});
-      } catch (const phantom::NoSection& e) {
-        throw sim::SectionLost(e.what());
-      }
-      r = start(image, exact.front());
-    } else {
-      r = snake_.track(image);
-    }
-    if (r.status == imaging::TrackStatus::Lost) throw sim::SectionLost("snake lost the section: " + r.reason);
-    return {r.contour};
-  }
+std::vector<Contour> SnakeSensor::observe(const Pose& world_T_probe) {
+  const cv::Mat image = acquire(world_T_probe);
+  imaging::SnakeResult r = snake_.initialised() ? snake_.track(image)
+                                                : start(snake_, image, world_T_probe, settings_.seed_point,
+                                                        "probe_image.seed_point");
+  if (r.status == imaging::TrackStatus::Lost) throw sim::SectionLost("snake lost the section: " + r.reason);
+  return {r.contour};
+}
 
-  bool writeSnapshot(const Pose& world_T_probe, const std::vector<Contour>& current,
-                     const std::vector<Contour>& desired, const std::string& png_path) override {
-    imaging::writeContourOverlayPng(png_path, probe_.acquire(world_T_probe, frame_), probe_.geometry(), current,
-                                    desired);
-    return true;
-  }
+std::vector<Contour> SnakeSensor::capture(const Pose& world_T_probe, const std::optional<Eigen::Vector2d>& seed_point) {
+  const cv::Mat image = probe_->acquire(world_T_probe, kCaptureFrameBase + captures_++);
+  imaging::PolarSnake snake(probe_->geometry(), settings_.snake);
+  // The user's click on the desired image: the target's seed, else the exact section, else the
+  // start image's seed.
+  const std::optional<Eigen::Vector2d> seed =
+      seed_point ? seed_point : (scenario_.hasPhantom() ? std::nullopt : settings_.seed_point);
+  imaging::SnakeResult r = start(snake, image, world_T_probe, seed, "targets[].seed_point");
+  for (int pass = 0; pass < kCaptureRefinePasses && r.tracking(); ++pass) r = snake.track(image);
+  if (!r.tracking()) throw sim::SectionLost("the snake finds no section in the target image: " + r.reason);
+  return {r.contour};
+}
 
- private:
-  imaging::SnakeResult start(const cv::Mat& image, const Contour& exact) {
+imaging::SnakeResult SnakeSensor::start(imaging::PolarSnake& snake, const cv::Mat& image, const Pose& world_T_probe,
+                                        const std::optional<Eigen::Vector2d>& seed, const std::string& seed_key) {
+  imaging::SnakeResult r;
+  if (seed) {
     try {
-      return snake_.initialiseFromContour(image, exact);
+      r = snake.initialiseFromSeed(image, *seed);
+    } catch (const std::exception& e) {  // seed outside the image or outside the object
+      throw ConfigError(seed_key + ": cannot start the segmentation there: " + e.what());
+    }
+  } else {
+    // The exact section stands in for the user's outline in the thesis's interface (Fig. 5.15).
+    std::vector<Contour> exact;
+    try {
+      exact = phantom::slice(scenario_.phantom, world_T_probe, {scenario_.contour_points, std::nullopt});
+    } catch (const phantom::NoSection& e) {
+      throw sim::SectionLost(e.what());
+    }
+    try {
+      r = snake.initialiseFromContour(image, exact.front());
     } catch (const std::exception& e) {  // the section does not fit the image, no edges, ...
       throw sim::SectionLost(e.what());
     }
   }
+  if (!r.tracking()) throw sim::SectionLost("the snake cannot start: " + r.reason);
+  return r;
+}
 
-  const sim::Scenario& scenario_;
-  hardware::BModeProbe probe_;
-  imaging::PolarSnake snake_;
-  std::uint64_t frame_ = 0;
-};
-
-}  // namespace
-
-void registerImagingModes() {
-  sim::registerImagingMode("bmode", [](const sim::Scenario& s) -> std::unique_ptr<sim::SectionSensor> {
-    if (s.sections != 1) throw ConfigError("imaging: bmode tracks one section (sections: 1)");
-    return std::make_unique<BModeSensor>(s, settingsFromYaml(s));
-  });
+bool SnakeSensor::writeSnapshot(const Pose& world_T_probe, const std::vector<Contour>& current,
+                                const std::vector<Contour>& desired, const std::string& png_path) {
+  // The frame the loop just saw when asked about that pose (animation frames), else a new image.
+  const bool seen = !last_image_.empty() && last_pose_.toVector() == world_T_probe.toVector();
+  const cv::Mat image = seen ? last_image_ : probe_->acquire(world_T_probe, frame_);
+  imaging::writeContourOverlayPng(png_path, image, probe_->geometry(), current, desired);
+  return true;
 }
 
 }  // namespace sonoservo::imaging_sim

@@ -48,7 +48,7 @@ estimation::ModelFreeConfig configFromYaml(const std::string& method_name, const
     const sim::YamlFields f(node, "estimator");
     f.allowOnly({"beta", "beta0", "f0", "epsilon0", "n_ls", "segment_points", "start_up", "length_scale",
                  "kalman_measurement_sigma", "kalman_process_sigma", "tangent", "fourier_harmonics", "smooth_points",
-                 "k_guard", "k_max", "max_point_jump"});
+                 "k_guard", "k_max", "max_point_jump", "outlier_angle", "outlier_window"});
     auto& e = c.estimator;
     e.beta = f.number("beta", e.beta);
     if (f.has("beta0")) e.beta0 = f.number("beta0");
@@ -66,6 +66,8 @@ estimation::ModelFreeConfig configFromYaml(const std::string& method_name, const
       throw ConfigError(std::string("estimator: ") + err.what());
     }
     c.guard.k_max = f.number("k_max", c.guard.k_max);
+    c.outliers.max_angle = f.number("outlier_angle", c.outliers.max_angle);
+    c.outliers.window = f.integer("outlier_window", c.outliers.window);
     c.health.max_point_jump = f.number("max_point_jump", c.health.max_point_jump);
     const std::string tangent = f.text("tangent", "central_difference");
     if (tangent == "fourier") {

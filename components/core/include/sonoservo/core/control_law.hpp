@@ -2,6 +2,14 @@
 // The visual servoing law v = -lambda pinv(L) (s - s*) (METHOD 6, (5.1)-(5.3)) with the safety
 // checks a patient-facing robot needs: a rank-deficient or ill-conditioned L, or a non-finite
 // input, yields a zero twist and a fault instead of a huge command.
+//
+// Conditioning rule: L mixes units (rows of m, rad and dimensionless features; columns of m/s and
+// rad/s), so its raw sigma_max / sigma_min mostly measures the units: on an organ-sized union
+// with phi2 it is 1e7-1e8 where the geometry is perfectly regular. The check therefore uses the
+// condition number of the equilibrated L (every row scaled to unit norm, then every non-zero
+// column): that number does not depend on the units of the features or of the twist, it is
+// infinite for a rank-deficient L and large only when the features are nearly dependent.
+// The command itself is the plain (pseudo-)inverse of the raw L (5.3), unchanged.
 #include <Eigen/Core>
 #include <string>
 
@@ -11,7 +19,7 @@ namespace sonoservo {
 
 struct ControlLawParameters {
   double gain = 0.7;                   ///< lambda, 1/s
-  double max_condition = 1e8;          ///< above this sigma_max / sigma_min, L is ill-conditioned
+  double max_condition = 1e6;          ///< above this equilibrated sigma_max / sigma_min, L is ill-conditioned
   double max_linear_velocity = 0.1;    ///< m/s; the twist is scaled down uniformly beyond it
   double max_angular_velocity = 1.0;   ///< rad/s
   /// Throws std::invalid_argument naming the bad parameter.
@@ -25,8 +33,12 @@ struct ControlCommand {
   Twist velocity = Twist::Zero();
   ControlStatus status = ControlStatus::Fault;
   std::string reason;              ///< why a fault (empty otherwise)
-  double condition_number = 0.0;   ///< of L
+  double condition_number = 0.0;   ///< of the equilibrated L (the number the check uses)
 };
+
+/// sigma_max / sigma_min of L with unit rows, then unit non-zero columns (see the rule above);
+/// +inf for a zero row or a rank-deficient L.
+double equilibratedConditionNumber(const Eigen::MatrixXd& L);
 
 class ControlLaw {
  public:

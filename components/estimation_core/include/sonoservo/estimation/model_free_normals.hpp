@@ -11,6 +11,7 @@
 #include "sonoservo/core/pose.hpp"
 #include "sonoservo/estimation/normal_estimator.hpp"
 #include "sonoservo/estimation/normal_guard.hpp"
+#include "sonoservo/estimation/normal_outliers.hpp"
 #include "sonoservo/estimation/odometry.hpp"
 #include "sonoservo/estimation/parameters.hpp"
 #include "sonoservo/estimation/resampling.hpp"
@@ -38,6 +39,7 @@ struct ModelFreeConfig {
   EstimatorParameters estimator = EstimatorParameters::defaultsFor(Method::CurvedLine);
   ResamplingOptions resampling;
   KGuardOptions guard;
+  NormalOutlierOptions outliers;
   HealthLimits health;
 
   /// The thesis tuning of `method` with every other setting at its default.

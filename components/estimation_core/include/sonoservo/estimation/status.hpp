@@ -20,6 +20,7 @@ struct EstimationStatus {
   std::string reason;        ///< why the health is not Ok (empty when Ok)
   long frames_used = 0;      ///< frames that updated the estimators since the last reset
   int guarded_points = 0;    ///< points whose |K| hit the guard of METHOD 12.1 this frame
+  int outlier_points = 0;    ///< normals replaced by a side median of their neighbours this frame
   int repaired_points = 0;   ///< points whose update produced non-finite state and was undone
 
   /// True when the controller may use the normals (Ok or Degraded).

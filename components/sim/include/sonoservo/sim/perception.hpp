@@ -3,6 +3,8 @@
 // not know whether contours come from the exact slicer or from rendered and segmented images, nor
 // whether normals come from the model or from an online estimator.
 #include <memory>
+#include <optional>
+#include <stdexcept>
 #include <random>
 #include <string>
 #include <vector>
@@ -30,6 +32,15 @@ class SectionSensor {
   virtual bool writeSnapshot(const Pose& /*world_T_probe*/, const std::vector<Contour>& /*current*/,
                              const std::vector<Contour>& /*desired*/, const std::string& /*png_path*/) {
     return false;
+  }
+  /// The sections of the desired image: acquired at the target pose and segmented afresh (a
+  /// segmentation started at `seed_point`, probe frame, or from the exact section), without
+  /// disturbing the frame-to-frame tracking. Throws SectionLost when nothing is found there,
+  /// ConfigError for a seed that cannot start a segmentation; std::logic_error for sensors that
+  /// form no image.
+  virtual std::vector<Contour> capture(const Pose& /*world_T_probe*/,
+                                       const std::optional<Eigen::Vector2d>& /*seed_point*/) {
+    throw std::logic_error("this sensor forms no image to capture a target from");
   }
 };
 

@@ -17,6 +17,9 @@ namespace sonoservo::sim {
 struct TargetSpec {
   Pose pose;               ///< the desired features are those seen at this pose
   int hold_iterations = 0; ///< frames to stay still after reaching it (estimators keep running)
+  /// Imaging runs: probe-frame point (m) inside the section of the target image, where the
+  /// segmentation of the desired image starts (the user's click); default: the exact section.
+  std::optional<Eigen::Vector2d> seed_point;
 };
 
 struct ControlSettings {
@@ -54,7 +57,16 @@ struct Scenario {
   ControlSettings control;
   NoiseSettings noise;
   std::string imaging = "contour";
-  YAML::Node probe_image;       ///< raw `probe_image:` map (imaging: bmode)
+  YAML::Node probe_image;       ///< raw `probe_image:` map (imaging: bmode | binary)
+  /// Raw `volume:` map: a voxel volume as the image source instead of the phantom (imaging modes
+  /// validate it). The phantom is then optional: when given it is the analytic truth.
+  YAML::Node volume;
+  std::string directory = ".";  ///< the scenario file's folder: relative volume paths start here
+  /// Where s* comes from: "image" (segmented from the image acquired at the target pose, the
+  /// default of imaging runs) or "exact" (the exact section, the default of `imaging: contour`).
+  std::string capture = "exact";
+
+  bool hasPhantom() const { return !phantom.empty(); }
 
   FeatureSet featureSet() const { return FeatureSet::fromNames(feature_names, sections); }
 };

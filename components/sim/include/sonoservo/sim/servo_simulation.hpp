@@ -42,6 +42,8 @@ struct TargetResult {
   Pose target_pose, reached_pose;
   std::string fault;  ///< why the target was abandoned, if it was
   std::vector<Contour> desired_sections, reached_sections;
+  Eigen::VectorXd desired_features;        ///< s* the loop servoed to (scenario `capture`)
+  Eigen::VectorXd exact_desired_features;  ///< s* of the exact section (empty without a phantom)
   double final_normal_error_mean_deg = std::nan("");
   double final_normal_error_max_deg = std::nan("");
 };
@@ -61,6 +63,9 @@ struct Perception {
   std::unique_ptr<NormalProvider> normals;
   /// Truth for judging estimated normals (nullptr when normals come from the model itself).
   const phantom::Phantom* truth = nullptr;
+  /// Called after each observed frame (frame index, probe pose, current sections, desired ones),
+  /// e.g. to write an animation frame; unset by default.
+  std::function<void(long, const Pose&, const std::vector<Contour>&, const std::vector<Contour>&)> on_frame;
 };
 using PerceptionFactory = std::function<Perception(const Scenario&)>;
 /// The factory for the modes built into this library (imaging: contour, normals: model). Other
