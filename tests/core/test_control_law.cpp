@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <Eigen/SVD>
 #include <random>
 
 #include "sonoservo/core/control_law.hpp"
@@ -57,6 +58,27 @@ TEST(ControlLaw, IllConditionedMatrixIsRejected) {
   EXPECT_EQ(c.status, ControlStatus::Fault);
   EXPECT_TRUE(c.velocity.isZero());
   EXPECT_GT(c.condition_number, 1e8);
+}
+
+TEST(ControlLaw, ConditioningIgnoresTheUnitsOfFeaturesAndVelocities) {
+  // A well-conditioned L in mixed units: a row in dimensionless units 1e4 times larger (phi2 on an
+  // organ-sized section) and rotation columns 1e-2 times smaller (m per rad): raw cond >> 1e8.
+  Eigen::MatrixXd L = randomMatrix(6, 8);
+  const double base = equilibratedConditionNumber(L);
+  L.row(5) *= 1e4;
+  L.rightCols(3) *= 1e-2;
+  L.row(0) *= 1e-3;
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(L);
+  EXPECT_GT(svd.singularValues()[0] / svd.singularValues()[5], 1e8);
+  EXPECT_LT(equilibratedConditionNumber(L), 10 * base);
+  const Eigen::VectorXd e = Eigen::VectorXd::LinSpaced(6, -0.01, 0.02);
+  const ControlCommand c = ControlLaw({0.7, 1e6, 1e9, 1e9}).compute(L, e);
+  ASSERT_EQ(c.status, ControlStatus::Ok) << c.reason;
+  EXPECT_LT((L * c.velocity + 0.7 * e).norm(), 1e-9);  // still the plain inverse (5.3)
+  // Dependent features stay a fault however they are scaled.
+  L.row(4) = 1e3 * L.row(1);
+  EXPECT_EQ(ControlLaw().compute(L, e).status, ControlStatus::Fault);
+  EXPECT_EQ(equilibratedConditionNumber(Eigen::MatrixXd::Zero(6, 6)), INFINITY);
 }
 
 TEST(ControlLaw, NonFiniteInputsGiveFault) {

@@ -94,6 +94,7 @@ template <> inline so::Contour_ makeSample(int seed) {
 template <> inline so::NormalField_ makeSample(int seed) {
   so::NormalField_ m; m.header(makeSample<stdm::Header_>(seed)); m.frame_sequence(77u + seed); m.section_id(1);
   for (int i = 0; i < 37; ++i) m.normals().push_back(makeSample<gm::Vector3_>(seed * 3 + i));
+  for (int i = 0; i < 37; ++i) m.points().push_back(makeSample<so::Point2_>(seed * 5 + i));
   return m;
 }
 template <> inline so::ServoTarget_ makeSample(int seed) {

@@ -50,6 +50,8 @@ ModelFreeConfig configFor(Method method, bool noisy) {
     config.resampling.tangent_source = TangentSource::FourierSmoothed;
     config.resampling.smooth_points = true;
     config.resampling.fourier_harmonics = 8;
+    // A slower random walk under noise, as the thesis retunes beta and f0 for its noisy runs (F2).
+    config.estimator.kalman_process_sigma = 0.05;
   }
   return config;
 }

@@ -149,9 +149,11 @@ TEST(StabilisedRls, CovarianceStaysBoundedDuring500StillFrames) {
 }
 
 TEST(Kalman, CovarianceStaysBoundedWithoutExcitation) {
-  // A random walk with no information would grow P like k q^2; the cap keeps lambda_max <= n f0.
+  // The random walk grows with the distance a point slides (kalman_process_sigma per length_scale):
+  // a point sliding at constant depth iz brings the same regressor every frame, so the unexcited
+  // directions grow like k (q d)^2 until the cap keeps lambda_max <= n f0.
   EstimatorParameters p = EstimatorParameters::defaultsFor(Method::Kalman);
-  p.kalman_process_sigma = 1.0;  // exaggerated so that the cap is reached within the test
+  p.kalman_process_sigma = 1.0;
   p.f0 = 50.0;
   p.beta0 = 1e-3;
   auto estimator = makeNormalEstimator(Method::Kalman, p, 1);
@@ -159,12 +161,22 @@ TEST(Kalman, CovarianceStaysBoundedWithoutExcitation) {
   for (const Eigen::Vector3d& point : points) estimator->update(singlePointFrame(point));
   double worst = 0.0;
   for (int k = 0; k < 2000; ++k) {
-    estimator->update(singlePointFrame(points.back()));
+    estimator->update(singlePointFrame(points.back() + Eigen::Vector3d(0.002 * (k % 2), 0.0, 0.0)));
     ASSERT_TRUE(estimator->stateFinite());
     worst = std::max(worst, estimator->maxCovariance());
   }
   EXPECT_LE(worst, 3.0 * p.f0 * (1 + 1e-9));  // n = 3 per block
   EXPECT_GT(worst, 0.5 * p.f0);             // the cap, not the data, is what bounds it
+}
+
+TEST(Kalman, StillProbeAddsNoCovariance) {
+  EstimatorParameters p = EstimatorParameters::defaultsFor(Method::Kalman);
+  auto estimator = makeNormalEstimator(Method::Kalman, p, 1);
+  const std::vector<Eigen::Vector3d> points = randomPoints(p.n_ls + 1, 2);
+  for (const Eigen::Vector3d& point : points) estimator->update(singlePointFrame(point));
+  const double after_start_up = estimator->maxCovariance();
+  for (int k = 0; k < 500; ++k) estimator->update(singlePointFrame(points.back()));
+  EXPECT_LE(estimator->maxCovariance(), after_start_up * (1 + 1e-9));
 }
 
 }  // namespace

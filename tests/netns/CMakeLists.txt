@@ -6,6 +6,11 @@ if(TARGET sonoservo_runtime)
   sonoservo_add_gtest(test_netns SOURCES test_netns.cpp LABELS dds netns)
   target_compile_definitions(test_netns PRIVATE SONOSERVO_NETNS_PEER="$<TARGET_FILE:dds_netns_peer>")
   add_dependencies(test_netns dds_netns_peer)
+  if(TARGET sonoservo AND TARGET sonoservo_control_components)
+    target_compile_definitions(test_netns PRIVATE SONOSERVO_EXECUTABLE="$<TARGET_FILE:sonoservo>"
+                                                  SONOSERVO_NETNS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+    add_dependencies(test_netns sonoservo)
+  endif()
   # Namespace and veth names carry the test process's pid; each namespace pair is its own network
   # stack, so tests can run in parallel.
 endif()

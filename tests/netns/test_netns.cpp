@@ -11,6 +11,9 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <cstdlib>
 #include <string>
 #include <thread>
@@ -153,5 +156,29 @@ TEST_F(TwoHosts, DefaultLoopbackParticipantSeesNothingFromTheOtherHost) {
   ASSERT_TRUE(publisher.started() && reader.started());
   EXPECT_EQ(reader.wait(std::chrono::seconds(15)), 1) << "a loopback-only participant must not receive across hosts";
 }
+
+#ifdef SONOSERVO_EXECUTABLE
+// The servo graph split over two hosts: perception (Fast DDS) on A; control (Cyclone DDS), robot
+// (Fast DDS) and the mission on B. Images never cross (they stay in the perception container); the
+// pose, normals and commands do. The target must be reached as on one host.
+TEST_F(TwoHosts, ServoGraphSplitOverTwoHostsReachesItsTarget) {
+  const std::string domain = std::to_string(testDomain(42));
+  const std::string out = ::testing::TempDir() + "sonoservo_netns_" + std::to_string(getpid());
+  NamespacedProcess perception(hostA_, {SONOSERVO_EXECUTABLE, "container", SONOSERVO_NETNS_DIR "/host_a.launch.yaml",
+                                        "--name", "perception", "--domain", domain, "--interface", addressA_,
+                                        "--peer", addressB_});
+  ASSERT_TRUE(perception.started());
+  NamespacedProcess launch(hostB_, {SONOSERVO_EXECUTABLE, "launch", SONOSERVO_NETNS_DIR "/host_b.launch.yaml", "--domain",
+                                    domain, "--interface", addressB_, "--peer", addressA_, "--out", out, "--no-plots",
+                                    "--timeout", "60"});
+  ASSERT_TRUE(launch.started());
+  EXPECT_EQ(launch.wait(std::chrono::seconds(90)), 0) << "the split graph did not reach its target; see " << out;
+  std::ifstream summary(out + "/summary.json");
+  std::stringstream text;
+  text << summary.rdbuf();
+  EXPECT_NE(text.str().find("\"converged\": true"), std::string::npos) << text.str();
+  std::filesystem::remove_all(out);
+}
+#endif
 
 }  // namespace

@@ -16,6 +16,13 @@ if(TARGET sonoservo_estimation_sim AND TARGET sonoservo_imaging_sim)
                                                       SONOSERVO_BIN="$<TARGET_FILE:sonoservo>")
 endif()
 
+# Six-feature model-free runs on asymmetric unions (issue #3): pose recovered after the open loop.
+if(TARGET sonoservo_estimation_sim)
+  sonoservo_add_gtest(test_model_free_unions SOURCES test_model_free_unions.cpp
+    LIBS sonoservo_estimation_sim LABELS servo)
+  target_compile_definitions(test_model_free_unions PRIVATE SONOSERVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
+
 # Diagnosis tool (not a test): success rates of six-feature model-free runs on random asymmetric
 # unions (issue #3). bin/model_free_union_batch --cases N --seed S --methods model,curved_line
 if(TARGET sonoservo_estimation_sim)

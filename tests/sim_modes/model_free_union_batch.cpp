@@ -11,6 +11,10 @@
 // Not a test: a tool to measure success rates. Usage:
 //   model_free_union_batch [--cases N] [--seed S] [--methods model,curved_line,straight_line]
 //                          [--write-yaml DIR] [--scenario FILE]...
+// With --cases 0 the --scenario files are diagnosed instead: --seed 0 prints, every 25 frames,
+// the estimated normals more than 5 deg off, the relative error of each row of L and the smallest
+// real part of eig(L_true L_est^-1) (METHOD 6 stability); --seed 1 the raw, row-scaled and
+// equilibrated condition numbers of the exact L along the run; --seed 2 just runs and classifies.
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -64,13 +68,13 @@ std::string randomPhantom(std::mt19937_64& rng) {
     double angle = in(0, 2 * M_PI);
     if (k == 1 && std::abs(std::remainder(angle - previous_angle, 2 * M_PI)) < 1.2) angle = previous_angle + M_PI * in(0.5, 1.2);
     previous_angle = angle;
-    const double z = in(0.002, 0.006) * (u(rng) < 0.5 ? -1 : 1);  // off the image plane
+    const double z = in(0.0005, 0.0025) * (u(rng) < 0.5 ? -1 : 1);  // off the image plane, still cut after the open loop
     const double fraction = in(0.7, 0.95);  // lobe centre inside the body, near its surface
     const double x = fraction * a * std::cos(angle), y = fraction * b * std::sin(angle);
     if (u(rng) < 0.5) {
-      o << "    - {type: sphere, radius: " << in(0.005, 0.009) << ", pose: " << vec({x, y, z, 0, 0, 0}) << "}\n";
+      o << "    - {type: sphere, radius: " << in(0.006, 0.009) << ", pose: " << vec({x, y, z, 0, 0, 0}) << "}\n";
     } else {
-      o << "    - {type: ellipsoid, semi_axes: " << vec({in(0.004, 0.008), in(0.003, 0.006), in(0.008, 0.014)})
+      o << "    - {type: ellipsoid, semi_axes: " << vec({in(0.005, 0.008), in(0.004, 0.006), in(0.010, 0.015)})
         << ", pose: " << vec({x, y, z, in(-0.5, 0.5), in(-0.5, 0.5), in(-1.5, 1.5)}) << "}\n";
     }
   }

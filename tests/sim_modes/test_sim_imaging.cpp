@@ -110,6 +110,9 @@ TEST(ImagingSources, LabelVolumeRenderedAsBModeIsTrackedFromTheSeedPoint) {
   std::string text = labelVolumeScenario("{file: ellipsoid.nrrd, kind: labels}");
   text.replace(text.find("imaging: binary"), 15, "imaging: bmode");
   text.replace(text.find("origin: [-0.02, 0.005]}"), 23, "origin: [-0.02, 0.005], seed_point: [0.0, 0.025]}");
+  // Start 4 mm off laterally: the snake's floor on these 0.2 mm pixels is about 0.25 mm, so a 1 mm
+  // start would leave too little of the centroid error to see it shrink.
+  text.replace(text.find("start_pose: [0.001,"), 20, "start_pose: [0.004,");
   const Scenario s = loadScenarioFile(dir.write("s.yaml", text).string());
   const SimulationResult r = runScenario(s);
   ASSERT_TRUE(r.error.empty()) << r.error;

@@ -12,3 +12,18 @@ foreach(optional sonoservo_estimation_sim sonoservo_imaging_sim)
   endif()
 endforeach()
 install(TARGETS sonoservo RUNTIME DESTINATION bin)
+
+# The DDS component graph: launch / container / topic, when the runtime is in the build. The
+# component libraries are SHARED, so their registrations survive linking.
+if(TARGET sonoservo_runtime AND TARGET sonoservo_launch_components)
+  target_sources(sonoservo PRIVATE graph_host.cpp cmd_launch.cpp cmd_container.cpp cmd_topic.cpp)
+  target_link_libraries(sonoservo PRIVATE sonoservo_runtime sonoservo_launch sonoservo_launch_components)
+  target_compile_definitions(sonoservo PRIVATE HAVE_SONOSERVO_GRAPH=1)
+  # Nothing references the component libraries by symbol: keep them as dependencies anyway.
+  target_link_options(sonoservo PRIVATE "LINKER:--no-as-needed")
+  foreach(components sonoservo_control_components sonoservo_perception_components sonoservo_robot_component)
+    if(TARGET ${components})
+      target_link_libraries(sonoservo PRIVATE ${components})
+    endif()
+  endforeach()
+endif()

@@ -7,6 +7,10 @@ namespace sonoservo::cli {
 void addInspectCommand(CLI::App& app);
 void addFeaturesCommand(CLI::App& app);
 void addSimCommand(CLI::App& app);
+// The DDS component graph (builds with DDS only): cmd_launch.cpp, cmd_container.cpp, cmd_topic.cpp.
+void addLaunchCommand(CLI::App& app);
+void addContainerCommand(CLI::App& app);
+void addTopicCommand(CLI::App& app);
 
 /// Exit status for errors the user can fix (bad file, bad value); 1 is kept for failed runs.
 inline constexpr int kUsageError = 2;

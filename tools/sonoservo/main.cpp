@@ -22,6 +22,11 @@ int main(int argc, char** argv) {
   sonoservo::cli::addInspectCommand(app);
   sonoservo::cli::addFeaturesCommand(app);
   sonoservo::cli::addSimCommand(app);
+#ifdef HAVE_SONOSERVO_GRAPH
+  sonoservo::cli::addLaunchCommand(app);
+  sonoservo::cli::addContainerCommand(app);
+  sonoservo::cli::addTopicCommand(app);
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

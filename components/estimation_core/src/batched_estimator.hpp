@@ -41,6 +41,7 @@ class BatchedEstimator final : public NormalEstimator {
     sls_moment_.assign(static_cast<std::size_t>(count_) * parameters_.n_ls, Params::Zero());
     normals_ = Eigen::Matrix3Xd::Zero(3, count_);
     directions_ = Eigen::Matrix3Xd::Zero(3, count_);
+    previous_points_.resize(3, 0);
     frames_ = 0;
     repaired_ = 0;
   }
@@ -61,7 +62,7 @@ class BatchedEstimator final : public NormalEstimator {
         theta_[i] = slidingLeastSquares(i, a, b);
         if (hand_over) recursive_state_[i] = initialRecursiveState();  // METHOD 9.9 step 4
       } else {
-        recursiveUpdate(i, a, b);
+        recursiveUpdate(i, a, b, pointStep(points, i));
       }
       if (!theta_[i].allFinite() || !recursive_state_[i].allFinite()) {  // never keep NaN/inf state
         theta_[i] = previous_theta;
@@ -70,6 +71,7 @@ class BatchedEstimator final : public NormalEstimator {
       }
       storeNormal(i, points, frame);
     }
+    previous_points_ = points;
     ++frames_;
   }
 
@@ -138,10 +140,18 @@ class BatchedEstimator final : public NormalEstimator {
     return slsSolve(gamma, moment, theta_[i], parameters_.epsilon0);
   }
 
-  void recursiveUpdate(Eigen::Index i, const Square& a, const Params& b) {
+  // Dimensionless distance index i's point travelled in {Ri} since the previous frame.
+  double pointStep(const Eigen::Matrix3Xd& points, Eigen::Index i) const {
+    return previous_points_.cols() == points.cols() ? (points.col(i) - previous_points_.col(i)).norm() : 0.0;
+  }
+
+  void recursiveUpdate(Eigen::Index i, const Square& a, const Params& b, double step) {
     if (recursion_ == Recursion::Kalman) {
       const double r = parameters_.kalman_measurement_sigma / parameters_.length_scale;
-      const double q = parameters_.kalman_process_sigma;
+      // The local parabola's parameters drift with the distance the point slides along the
+      // surface, not with time: a random walk of q per length_scale travelled. Fast servo motion
+      // then forgets quickly (like RLS with beta), a still probe adds no covariance (no wind-up).
+      const double q = parameters_.kalman_process_sigma * step;
       kalmanUpdate(recursive_state_[i], theta_[i], a, b, q * q, r * r, parameters_.f0);  // P <= f0 per entry
     } else {
       stabilisedRlsUpdate(recursive_state_[i], theta_[i], a, b, parameters_.beta, parameters_.effectiveBeta0());
@@ -176,6 +186,7 @@ class BatchedEstimator final : public NormalEstimator {
   Array<Params> sls_moment_;
   Eigen::Matrix3Xd normals_;
   Eigen::Matrix3Xd directions_;
+  Eigen::Matrix3Xd previous_points_;  ///< dimensionless points of the last frame (Kalman drift)
   long frames_ = 0;
   int repaired_ = 0;
 };

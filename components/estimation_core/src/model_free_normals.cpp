@@ -74,6 +74,26 @@ void ModelFreeNormals::trackExcitation(const Pose& world_T_probe, EstimationStat
     status.downgrade(Health::Degraded, "no excitation: probe still for " + std::to_string(still_frames_) + " frames");
 }
 
+std::vector<Eigen::Vector3d> normalsAtContourVertices(const ModelFreeResult& result,
+                                                      const std::vector<Eigen::Vector2d>& vertices) {
+  const std::size_t count = result.normals.size();
+  std::vector<Eigen::Vector3d> out(vertices.size(), Eigen::Vector3d::Zero());
+  if (count == 0) return out;
+  const double step = 2.0 * M_PI / static_cast<double>(count);  // resampled index i sits at angle i * step
+  for (std::size_t k = 0; k < vertices.size(); ++k) {
+    const Eigen::Vector2d d = vertices[k] - result.centroid;
+    double angle = std::atan2(d.y(), d.x());
+    if (angle < 0.0) angle += 2.0 * M_PI;
+    const double position = angle / step;
+    const std::size_t lower = static_cast<std::size_t>(std::floor(position)) % count;
+    const double fraction = position - std::floor(position);
+    const Eigen::Vector3d mixed =
+        (1.0 - fraction) * result.normals[lower] + fraction * result.normals[(lower + 1) % count];
+    out[k] = mixed.squaredNorm() > 0.0 ? Eigen::Vector3d(mixed.normalized()) : result.normals[lower];
+  }
+  return out;
+}
+
 ModelFreeResult ModelFreeNormals::update(const Contour& contour, const Pose& world_T_probe) {
   ModelFreeResult result;
   EstimationStatus& status = result.status;
@@ -93,6 +113,7 @@ ModelFreeResult ModelFreeNormals::update(const Contour& contour, const Pose& wor
     return result;
   }
   result.points = resampled.points;
+  result.centroid = resampled.centroid;
   result.tangents = resampled.tangents;
   result.input_normals = resampled.normals;
   if (!resampled.star_shaped)

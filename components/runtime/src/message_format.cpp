@@ -85,6 +85,8 @@ YAML::Node toYaml(const so::NormalField_& m) {
     normal.SetStyle(YAML::EmitterStyle::Flow);
     n["normals"].push_back(normal);
   }
+  n["points"] = YAML::Node(YAML::NodeType::Sequence);
+  for (const auto& p : m.points()) n["points"].push_back(toYaml(p));
   return n;
 }
 YAML::Node toYaml(const so::ServoTarget_& m) {

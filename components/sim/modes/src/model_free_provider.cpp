@@ -25,7 +25,12 @@ class ModelFreeProvider : public sim::NormalProvider {
       if (r.status.health == Health::Fault) throw std::runtime_error("normal estimation: " + r.status.reason);
       if (r.status.health == Health::WarmingUp) warming_up_ = true;
       if (r.status.health != Health::Ok) status_ = estimation::healthName(r.status.health) + ": " + r.status.reason;
-      out.push_back(Contour{r.points, r.normals});
+      // Features on the contour as delivered (the polygon s* comes from), normals carried back to
+      // it; with smooth_points the user asked for the low-passed resampling itself.
+      if (pipelines_[i].config().resampling.smooth_points)
+        out.push_back(Contour{r.points, r.normals});
+      else
+        out.push_back(Contour{sections[i].points, estimation::normalsAtContourVertices(r, sections[i].points)});
     }
     return out;  // while warming up the normals are provisional: the loop keeps to the open loop
   }

@@ -52,8 +52,17 @@ struct ModelFreeResult {
   std::vector<Eigen::Vector3d> normals;   ///< estimated unit s∇F (probe frame); empty on Fault
   std::vector<Eigen::Vector2d> tangents;  ///< in-image tangents s_di used
   std::vector<Eigen::Vector3d> input_normals;  ///< input contour normals resampled (if it had any)
+  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();  ///< centre of the polar resampling (METHOD 9.2)
   EstimationStatus status;
 };
+
+/// The estimated normals carried back to the vertices of the input contour, by linear
+/// interpolation in the polar angle about the resampling centre (unit vectors). The features and
+/// L can then be computed on the contour as delivered, the same polygon the desired features come
+/// from: computing them on the polar resampling instead shifts s by its O(h^2) discretisation
+/// difference, and the servo then converges to a pose some 1e-5 m away from the target.
+std::vector<Eigen::Vector3d> normalsAtContourVertices(const ModelFreeResult& result,
+                                                      const std::vector<Eigen::Vector2d>& vertices);
 
 class ModelFreeNormals {
  public:

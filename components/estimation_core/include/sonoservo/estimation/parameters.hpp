@@ -48,8 +48,10 @@ struct EstimatorParameters {
   double length_scale = 0.01;
   /// Kalman only: std-dev of the contour point noise, m (measurement noise R = (sigma/scale)^2).
   double kalman_measurement_sigma = 4e-4;
-  /// Kalman only: std-dev per frame of the random walk of each dimensionless parameter (Q = q^2 I).
-  double kalman_process_sigma = 0.005;
+  /// Kalman only: std-dev of the random walk of each dimensionless parameter per length_scale the
+  /// index's point travels in {Ri} (Q = (q step)^2 I): the local model drifts with the distance
+  /// slid along the surface, so a still probe adds no covariance. 0.5 reaches F1 in 600 frames.
+  double kalman_process_sigma = 0.5;
 
   /// beta0 if set, else the thesis rule 1/(20 f0).
   double effectiveBeta0() const { return beta0 ? *beta0 : 1.0 / (20.0 * f0); }

@@ -34,10 +34,14 @@ struct PublisherCore {
   PublishWhen when;
   std::unique_ptr<RawWriter> writer;
   std::uint64_t handle = 0;
+  bool latched = false;  ///< transient local: DDS keeps the last sample for readers that join later
   ~PublisherCore() { if (writer) bus->removeLocalWriter(handle); }
   bool allowed() const { return when == PublishWhen::Always || active->load(); }
-  /// DDS matches the container's own readers too; only write when someone else listens.
-  bool hasRemoteReaders() const { return writer->matchedReaders() > static_cast<int>(bus->readerCount(topic)); }
+  /// DDS matches the container's own readers too; only write when someone else listens, or, for a
+  /// latched topic, may listen later.
+  bool hasRemoteReaders() const {
+    return latched || writer->matchedReaders() > static_cast<int>(bus->readerCount(topic));
+  }
 };
 }  // namespace detail
 
@@ -168,6 +172,7 @@ class ComponentContext {
     core->bus = &bus_;
     core->active = &active_;
     core->when = when;
+    core->latched = qos.durability == QosProfile::Durability::TransientLocal;
     core->writer = transport_.createWriter(core->topic, messageType<T>(), qos, eventForwarder(std::move(onEvent)));
     core->handle = core->writer->handle();
     bus_.addLocalWriter(core->handle);

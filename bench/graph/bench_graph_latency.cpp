@@ -1,0 +1,597 @@
+// End-to-end latency of the servo graph: from the acquisition stamp of an image to the arrival of
+// the robot command computed from it, with the real components (imaging, segmentation,
+// estimation, servo, command_streamer, sim_robot) in separate processes, for Fast DDS, Cyclone DDS
+// and a mixed graph; the same pipeline in one process (in-process delivery, no DDS: the
+// pipeline's compute time); the raw one-way DDS latency of the payloads that cross processes
+// (image, normal field, twist; ping-pong with a child process, RTT / 2) in the same run; and the
+// inter-arrival jitter of the 500 Hz and 1 kHz command streams.
+//
+// How a command is tied to its image: the servo stamps servo/cmd_twist with the image's acquisition
+// stamp; the streamer (acceleration limits set out of reach here) holds that value, so the first
+// rt/robot/cmd_twist sample equal to it is the "resulting command". Frames whose command equals the
+// previous one are skipped (cannot be told apart). Both topics are read by an observer in this
+// process, a DDS reader like the robot driver's, on the same host clock (system_clock).
+//
+//   bench_graph_latency [--frames N] [--jitter-frames N] [--scenario FILE] [--domain D] [--json FILE]
+#include <sonoservo/runtime/component_registry.hpp>
+#include <sonoservo/runtime/container.hpp>
+#include <sonoservo/runtime/messages.hpp>
+#include <sonoservo/runtime/topic_tools.hpp>
+#include <sonoservo/runtime/transport.hpp>
+
+#include <yaml-cpp/yaml.h>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace {
+
+using namespace sonoservo::runtime;
+using TwistMsg = geometry_msgs::msg::dds_::TwistStamped_;
+using ImageMsg = sensor_msgs::msg::dds_::Image_;
+using NormalsMsg = sonoservo_msgs::msg::dds_::NormalField_;
+using TargetMsg = sonoservo_msgs::msg::dds_::ServoTarget_;
+using PoseMsg = geometry_msgs::msg::dds_::PoseStamped_;
+
+double wallSeconds() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+double stampSeconds(const builtin_interfaces::msg::dds_::Time_& t) { return t.sec() + 1e-9 * t.nanosec(); }
+
+struct Percentiles {
+  double p50 = NAN, p99 = NAN, max = NAN;
+  std::size_t n = 0;
+};
+Percentiles percentiles(std::vector<double> v) {
+  Percentiles p;
+  p.n = v.size();
+  if (v.empty()) return p;
+  std::sort(v.begin(), v.end());
+  auto at = [&](double q) { return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))]; };
+  p.p50 = at(0.5);
+  p.p99 = at(0.99);
+  p.max = v.back();
+  return p;
+}
+
+// ---- graph layout -------------------------------------------------------------------------
+
+struct ContainerPlan {
+  std::string name;
+  Vendor vendor;
+  std::vector<ComponentSpec> components;
+};
+
+struct GraphConfig {
+  std::string label;
+  Vendor probe, perception, control, robot, observer;
+  bool singleProcess = false;
+};
+
+YAML::Node params(const std::string& scenario) {
+  YAML::Node p;
+  p["scenario"] = scenario;
+  return p;
+}
+
+std::vector<ContainerPlan> plan(const GraphConfig& config, const std::string& scenario, double commandRate) {
+  ComponentSpec imaging{"imaging", "imaging", params(scenario), false};
+  ComponentSpec segmentation{"segmentation", "segmentation", params(scenario), false};
+  ComponentSpec estimation{"estimation", "estimation", params(scenario), false};
+  ComponentSpec servo{"servo", "servo", params(scenario), false};
+  YAML::Node streamerParams;
+  streamerParams["rate"] = commandRate;
+  // Out of reach, so the stream carries each servo command unchanged from its first tick on.
+  streamerParams["max_linear_acceleration"] = 1e9;
+  streamerParams["max_angular_acceleration"] = 1e9;
+  ComponentSpec streamer{"command_streamer", "command_streamer", streamerParams, true};
+  YAML::Node robotParams = params(scenario);
+  robotParams["command_rate"] = commandRate;
+  ComponentSpec robot{"sim_robot", "sim_robot", robotParams, true};
+  if (config.singleProcess)
+    return {{"all", config.robot, {robot, imaging, segmentation, estimation, servo, streamer}}};
+  return {{"robot", config.robot, {robot}},
+          {"probe", config.probe, {imaging}},
+          {"perception", config.perception, {segmentation, estimation}},
+          {"control", config.control, {servo, streamer}}};
+}
+
+volatile sig_atomic_t stopRequested = 0;
+void onStop(int) { stopRequested = 1; }
+
+/// Child process body: one container, active until SIGTERM.
+[[noreturn]] void runContainer(const ContainerPlan& plan, int domain) {
+  signal(SIGTERM, onStop);
+  int code = 0;
+  try {
+    ContainerOptions options;
+    options.name = plan.name;
+    options.transport.vendor = plan.vendor;
+    options.transport.domain = domain;
+    options.transport.participantName = plan.name;
+    Container container(options);
+    for (const auto& spec : plan.components) container.load(spec);
+    container.configureAll();
+    container.activateAll();
+    while (!stopRequested) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    container.deactivateAll();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "container %s: %s\n", plan.name.c_str(), e.what());
+    code = 1;
+  }
+  std::_Exit(code);
+}
+
+std::vector<pid_t> startContainers(const std::vector<ContainerPlan>& plans, int domain) {
+  std::vector<pid_t> children;
+  // Robot first, so the imaging component finds a probe pose at its first tick.
+  for (const auto& p : plans) {
+    std::fflush(stdout);  // or the child would print this process's buffered lines again
+    std::fflush(stderr);
+    const pid_t pid = fork();
+    if (pid == 0) runContainer(p, domain);
+    children.push_back(pid);
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  }
+  return children;
+}
+
+void stopContainers(const std::vector<pid_t>& children) {
+  for (auto it = children.rbegin(); it != children.rend(); ++it) kill(*it, SIGTERM);
+  for (pid_t pid : children) {
+    int status = 0;
+    for (int i = 0; i < 200 && waitpid(pid, &status, WNOHANG) == 0; ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(25));
+    if (waitpid(pid, &status, WNOHANG) == 0) {
+      kill(pid, SIGKILL);
+      waitpid(pid, &status, 0);
+    }
+  }
+}
+
+// ---- observation --------------------------------------------------------------------------
+
+struct Sample {
+  double arrival = 0;  ///< s, system_clock
+  double stamp = 0;    ///< s, header stamp
+  std::array<double, 6> twist{};
+};
+
+std::array<double, 6> twistValues(const TwistMsg& m) {
+  const auto& l = m.twist().linear();
+  const auto& a = m.twist().angular();
+  return {l.x(), l.y(), l.z(), a.x(), a.y(), a.z()};
+}
+
+bool sameTwist(const std::array<double, 6>& a, const std::array<double, 6>& b) {
+  for (int i = 0; i < 6; ++i)
+    if (std::abs(a[i] - b[i]) > 1e-12 + 1e-9 * std::max(std::abs(a[i]), std::abs(b[i]))) return false;
+  return true;
+}
+
+class Observer {
+ public:
+  Observer(Transport& transport, double commandRate) {
+    servo_ = transport.createReader("rt/servo/cmd_twist", messageType<TwistMsg>(), qos::stream(),
+                                    [this](void* s, const SampleMeta&) { record(servoCommands_, *static_cast<TwistMsg*>(s)); });
+    robot_ = transport.createReader("rt/robot/cmd_twist", messageType<TwistMsg>(), qos::command(commandRate),
+                                    [this](void* s, const SampleMeta&) { record(robotCommands_, *static_cast<TwistMsg*>(s)); });
+    // Stage arrivals (arrival - acquisition stamp): the image's pose (sent right after rendering)
+    // and the normal field (after segmentation and estimation).
+    pose_ = transport.createReader("rt/probe/pose", messageType<PoseMsg>(), qos::stream(), [this](void* s, const SampleMeta&) {
+      stage(imaged_, static_cast<PoseMsg*>(s)->header().stamp());
+    });
+    normals_ = transport.createReader("rt/estimation/normals", messageType<NormalsMsg>(), qos::stream(),
+                                      [this](void* s, const SampleMeta&) { stage(estimated_, static_cast<NormalsMsg*>(s)->header().stamp()); });
+  }
+  std::vector<double> imagedMs() { std::lock_guard lock(mutex_); return imaged_; }
+  std::vector<double> estimatedMs() { std::lock_guard lock(mutex_); return estimated_; }
+  std::size_t servoCount() {
+    std::lock_guard lock(mutex_);
+    return servoCommands_.size();
+  }
+  std::vector<Sample> servoCommands() { std::lock_guard lock(mutex_); return servoCommands_; }
+  std::vector<Sample> robotCommands() { std::lock_guard lock(mutex_); return robotCommands_; }
+
+ private:
+  void record(std::vector<Sample>& into, const TwistMsg& m) {
+    const double now = wallSeconds();
+    std::lock_guard lock(mutex_);
+    into.push_back({now, stampSeconds(m.header().stamp()), twistValues(m)});
+  }
+  void stage(std::vector<double>& into, const builtin_interfaces::msg::dds_::Time_& stamp) {
+    const double ms = 1e3 * (wallSeconds() - stampSeconds(stamp));
+    std::lock_guard lock(mutex_);
+    into.push_back(ms);
+  }
+  std::mutex mutex_;
+  std::vector<Sample> servoCommands_, robotCommands_;
+  std::vector<double> imaged_, estimated_;
+  std::unique_ptr<RawReader> servo_, robot_, pose_, normals_;
+};
+
+struct Matched {
+  std::vector<double> latencyMs;
+  int distinguishable = 0, unmatched = 0;
+};
+
+/// For each servo command that differs from the previous one: the first robot command with the
+/// same value arriving after the image stamp and before the next distinguishable command.
+Matched matchCommands(const std::vector<Sample>& servo, std::vector<Sample> robot, int skipFrames) {
+  std::sort(robot.begin(), robot.end(), [](const Sample& a, const Sample& b) { return a.arrival < b.arrival; });
+  Matched out;
+  for (std::size_t k = static_cast<std::size_t>(skipFrames); k < servo.size(); ++k) {
+    if (k > 0 && sameTwist(servo[k].twist, servo[k - 1].twist)) continue;
+    ++out.distinguishable;
+    const double until = k + 1 < servo.size() ? servo[k + 1].arrival + 0.04 : servo[k].arrival + 0.1;
+    auto first = std::lower_bound(robot.begin(), robot.end(), servo[k].stamp,
+                                  [](const Sample& r, double t) { return r.arrival < t; });
+    bool found = false;
+    for (auto it = first; it != robot.end() && it->arrival <= until; ++it)
+      if (sameTwist(it->twist, servo[k].twist)) {
+        out.latencyMs.push_back(1e3 * (it->arrival - servo[k].stamp));
+        found = true;
+        break;
+      }
+    if (!found) ++out.unmatched;
+  }
+  return out;
+}
+
+struct Jitter {
+  double rateHz = 0, meanPeriodMs = 0, stdMs = 0, p99DevMs = 0, maxDevMs = 0;
+};
+Jitter jitterOf(std::vector<Sample> robot, double commandRate) {
+  Jitter j;
+  std::sort(robot.begin(), robot.end(), [](const Sample& a, const Sample& b) { return a.arrival < b.arrival; });
+  if (robot.size() < 3) return j;
+  std::vector<double> periods, deviations;
+  for (std::size_t i = 1; i < robot.size(); ++i) periods.push_back(1e3 * (robot[i].arrival - robot[i - 1].arrival));
+  double sum = 0, sq = 0;
+  for (double p : periods) sum += p;
+  j.meanPeriodMs = sum / static_cast<double>(periods.size());
+  for (double p : periods) {
+    sq += (p - j.meanPeriodMs) * (p - j.meanPeriodMs);
+    deviations.push_back(std::abs(p - 1e3 / commandRate));
+  }
+  j.stdMs = std::sqrt(sq / static_cast<double>(periods.size()));
+  j.rateHz = 1e3 / j.meanPeriodMs;
+  const auto d = percentiles(deviations);
+  j.p99DevMs = d.p99;
+  j.maxDevMs = d.max;
+  return j;
+}
+
+struct RunResult {
+  std::string label;
+  double commandRate = 0;
+  Percentiles latency, imaged, estimated, servoed;
+  Matched matched;
+  Jitter jitter;
+  std::size_t frames = 0;
+};
+
+void publishTarget(RawWriter& writer, const YAML::Node& scenario) {
+  TargetMsg target;
+  target.target_id(0);
+  target.has_pose(true);
+  const auto pose = scenario["targets"][0]["pose"].as<std::vector<double>>();
+  // The servo captures s* from this pose (exact section), as the simulated loop does.
+  const double angle = std::sqrt(pose[3] * pose[3] + pose[4] * pose[4] + pose[5] * pose[5]);
+  const double s = angle > 0 ? std::sin(angle / 2) / angle : 0.5;
+  target.pose().position().x(pose[0]);
+  target.pose().position().y(pose[1]);
+  target.pose().position().z(pose[2]);
+  target.pose().orientation().x(pose[3] * s);
+  target.pose().orientation().y(pose[4] * s);
+  target.pose().orientation().z(pose[5] * s);
+  target.pose().orientation().w(std::cos(angle / 2));
+  target.tolerance(1e-15);  // never reached: the graph keeps servoing for the whole measurement
+  writer.write(&target);
+}
+
+RunResult runGraph(const GraphConfig& config, const std::string& scenarioFile, const YAML::Node& scenario, int domain,
+                   double commandRate, int frames) {
+  const auto children = startContainers(plan(config, scenarioFile, commandRate), domain);
+  TransportOptions options;
+  options.vendor = config.observer;
+  options.domain = domain;
+  options.participantName = "latency_observer";
+  RunResult result;
+  result.label = config.label;
+  result.commandRate = commandRate;
+  {
+    auto transport = makeTransport(options);
+    Observer observer(*transport, commandRate);
+    auto targets = transport->createWriter("rt/servo/target", messageType<TargetMsg>(), qos::latched());
+    publishTarget(*targets, scenario);
+    const double deadline = wallSeconds() + frames / 25.0 + 30.0;
+    while (observer.servoCount() < static_cast<std::size_t>(frames) && wallSeconds() < deadline)
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    const auto servo = observer.servoCommands();
+    const auto robot = observer.robotCommands();
+    result.frames = servo.size();
+    result.matched = matchCommands(servo, robot, 10);  // the first frames include discovery
+    result.latency = percentiles(result.matched.latencyMs);
+    result.imaged = percentiles(observer.imagedMs());
+    result.estimated = percentiles(observer.estimatedMs());
+    std::vector<double> servoed;
+    for (const auto& c : servo) servoed.push_back(1e3 * (c.arrival - c.stamp));
+    result.servoed = percentiles(servoed);
+    // Jitter over the steady part of the stream (after the first servo command).
+    std::vector<Sample> steady;
+    for (const auto& r : robot)
+      if (!servo.empty() && r.arrival > servo.front().arrival + 1.0) steady.push_back(r);
+    result.jitter = jitterOf(steady, commandRate);
+  }
+  stopContainers(children);
+  return result;
+}
+
+// ---- raw transport: ping-pong with a child process ------------------------------------------
+
+template <class T>
+T rawPayload();
+template <> TwistMsg rawPayload<TwistMsg>() { return TwistMsg(); }
+template <> ImageMsg rawPayload<ImageMsg>() {
+  ImageMsg m;
+  m.width(640);
+  m.height(480);
+  m.encoding("mono8");
+  m.step(640);
+  m.data().assign(640 * 480, 128);
+  return m;
+}
+template <> NormalsMsg rawPayload<NormalsMsg>() {
+  NormalsMsg m;
+  m.normals().resize(400);
+  m.points().resize(400);
+  return m;
+}
+
+template <class T>
+void echo(Transport& transport, const std::string& name, std::vector<std::unique_ptr<RawReader>>& readers,
+          std::vector<std::unique_ptr<RawWriter>>& writers) {
+  writers.push_back(transport.createWriter("rt/bench/pong_" + name, messageType<T>(), qos::stream()));
+  RawWriter* back = writers.back().get();
+  readers.push_back(transport.createReader("rt/bench/ping_" + name, messageType<T>(), qos::stream(),
+                                           [back](void* s, const SampleMeta&) { back->write(s); }));
+}
+
+[[noreturn]] void runPong(Vendor vendor, int domain) {
+  TransportOptions options;
+  options.vendor = vendor;
+  options.domain = domain;
+  options.participantName = "latency_pong";
+  {
+    auto transport = makeTransport(options);
+    std::vector<std::unique_ptr<RawReader>> readers;
+    std::vector<std::unique_ptr<RawWriter>> writers;
+    echo<TwistMsg>(*transport, "twist", readers, writers);
+    echo<ImageMsg>(*transport, "image", readers, writers);
+    echo<NormalsMsg>(*transport, "normals", readers, writers);
+    signal(SIGTERM, onStop);
+    while (!stopRequested) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  std::_Exit(0);
+}
+
+template <class T>
+Percentiles pingPong(Transport& transport, const std::string& name, int iterations) {
+  std::mutex mutex;
+  std::condition_variable arrived;
+  int32_t last = -1;
+  auto reader = transport.createReader("rt/bench/pong_" + name, messageType<T>(), qos::stream(), [&](void* s, const SampleMeta&) {
+    {
+      std::lock_guard lock(mutex);
+      last = static_cast<T*>(s)->header().stamp().sec();
+    }
+    arrived.notify_one();
+  });
+  auto writer = transport.createWriter("rt/bench/ping_" + name, messageType<T>(), qos::stream());
+  for (int i = 0; i < 400 && (writer->matchedReaders() < 1 || reader->matchedWriters() < 1); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  T sample = rawPayload<T>();
+  std::vector<double> oneWayMs;
+  for (int32_t seq = 1; seq <= iterations + 20; ++seq) {
+    sample.header().stamp().sec(seq);
+    const auto start = std::chrono::steady_clock::now();
+    writer->write(&sample);
+    std::unique_lock lock(mutex);
+    const bool ok = arrived.wait_for(lock, std::chrono::seconds(2), [&] { return last >= seq; });
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / 2;
+    if (ok && seq > 20) oneWayMs.push_back(ms);  // the first round trips include matching
+    lock.unlock();
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  return percentiles(oneWayMs);
+}
+
+struct RawHop {
+  std::string payload;
+  Vendor from, to;
+  Percentiles oneWay;
+};
+
+RawHop measureHop(const std::string& payload, Vendor from, Vendor to, int domain, int iterations) {
+  std::fflush(stdout);
+  const pid_t child = fork();
+  if (child == 0) runPong(to, domain);
+  RawHop hop{payload, from, to, {}};
+  {
+    TransportOptions options;
+    options.vendor = from;
+    options.domain = domain;
+    options.participantName = "latency_ping";
+    auto transport = makeTransport(options);
+    if (payload == "image") hop.oneWay = pingPong<ImageMsg>(*transport, "image", iterations);
+    else if (payload == "normals") hop.oneWay = pingPong<NormalsMsg>(*transport, "normals", iterations);
+    else hop.oneWay = pingPong<TwistMsg>(*transport, "twist", iterations);
+  }
+  kill(child, SIGTERM);
+  int status = 0;
+  waitpid(child, &status, 0);
+  return hop;
+}
+
+// ---- report ---------------------------------------------------------------------------------
+
+std::string vendorShort(Vendor v) { return v == Vendor::FastDds ? "fast" : "cyclone"; }
+
+struct Options {
+  int frames = 1000;
+  int jitterFrames = 250;
+  std::string scenario;
+  int domain = 120;
+  std::string json;
+  std::vector<int> configs = {0, 1, 2, 3};
+  bool raw = true;
+};
+
+Options parseOptions(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
+      return argv[++i];
+    };
+    if (a == "--frames") o.frames = std::stoi(next());
+    else if (a == "--jitter-frames") o.jitterFrames = std::stoi(next());
+    else if (a == "--scenario") o.scenario = next();
+    else if (a == "--domain") o.domain = std::stoi(next());
+    else if (a == "--json") o.json = next();
+    else if (a == "--configs") {
+      o.configs.clear();
+      std::stringstream list(next());
+      for (std::string item; std::getline(list, item, ',');) o.configs.push_back(std::stoi(item));
+    } else if (a == "--no-raw") o.raw = false;
+    else if (a == "--help" || a == "-h") {
+      std::cout << "usage: bench_graph_latency [--frames N (1000)] [--jitter-frames N (250)] [--scenario FILE]\n"
+                   "                           [--domain D (120..126 used)] [--json FILE]\n"
+                   "Real-time: about (3 * frames + 4 * jitter-frames) / 25 s plus start-up.\n";
+      std::exit(0);
+    } else throw std::invalid_argument("unknown option " + a);
+  }
+  if (o.scenario.empty()) o.scenario = SONOSERVO_DEFAULT_SCENARIO;
+  return o;
+}
+
+/// The scenario with a tolerance that is never reached and a horizon past the measurement, so the
+/// graph servos (and the command changes) on every frame of the run.
+std::string measurementScenario(const std::string& file, int frames, YAML::Node& node) {
+  node = YAML::LoadFile(file);
+  if (node["phantom"] && node["phantom"].IsScalar()) {
+    const std::string dir = file.substr(0, file.find_last_of('/') + 1);
+    const std::string phantom = node["phantom"].as<std::string>();
+    if (!phantom.empty() && phantom[0] != '/') node["phantom"] = dir + phantom;
+  }
+  node["control"]["tolerance"] = 1e-15;
+  node["control"]["max_iterations"] = frames * 2 + 500;
+  const std::string out = "/tmp/bench_graph_latency_" + std::to_string(getpid()) + ".yaml";
+  std::ofstream(out) << node;
+  return out;
+}
+
+void printRun(const RunResult& r) {
+  std::printf("  stages (p50/p99 ms after the acquisition stamp, as seen by the observer): image+pose out %.3f/%.3f, "
+              "normals %.3f/%.3f, servo command %.3f/%.3f\n",
+              r.imaged.p50, r.imaged.p99, r.estimated.p50, r.estimated.p99, r.servoed.p50, r.servoed.p99);
+  std::printf("%-34s %6.0f Hz  frames %5zu  matched %5zu/%-5d  p50 %7.3f  p99 %7.3f  max %7.3f ms | stream %7.1f Hz  sd %.3f  p99|dev| %.3f  max|dev| %.3f ms\n",
+              r.label.c_str(), r.commandRate, r.frames, r.latency.n, r.matched.distinguishable, r.latency.p50, r.latency.p99,
+              r.latency.max, r.jitter.rateHz, r.jitter.stdMs, r.jitter.p99DevMs, r.jitter.maxDevMs);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options options;
+  try {
+    options = parseOptions(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "bench_graph_latency: " << e.what() << "\n";
+    return 2;
+  }
+  YAML::Node scenario;
+  const std::string scenarioFile = measurementScenario(options.scenario, std::max(options.frames, options.jitterFrames), scenario);
+  const Vendor F = Vendor::FastDds, C = Vendor::CycloneDds;
+  const std::vector<GraphConfig> configs = {
+      {"one process (in-process delivery)", F, F, F, F, F, true},
+      {"Fast DDS, 4 processes", F, F, F, F, F, false},
+      {"Cyclone DDS, 4 processes", C, C, C, C, C, false},
+      {"mixed (control on Cyclone)", F, F, C, F, F, false},
+  };
+  std::vector<RunResult> runs;
+  int domain = options.domain;
+  for (int i : options.configs) {
+    runs.push_back(runGraph(configs.at(i), scenarioFile, scenario, domain++, 500.0, options.frames));
+    printRun(runs.back());
+  }
+  for (int i : options.configs) {
+    if (configs.at(i).singleProcess || options.jitterFrames <= 0) continue;
+    runs.push_back(runGraph(configs.at(i), scenarioFile, scenario, domain++, 1000.0, options.jitterFrames));
+    printRun(runs.back());
+  }
+  if (!options.raw) return 0;
+  // Raw one-way latency of each cross-process hop's payload, in the vendor pairs the graphs use.
+  std::vector<RawHop> hops;
+  for (auto [from, to] : {std::pair{F, F}, std::pair{C, C}, std::pair{F, C}, std::pair{C, F}})
+    for (const char* payload : {"image", "normals", "twist"}) {
+      hops.push_back(measureHop(payload, from, to, domain++, payload == std::string("image") ? 300 : 1000));
+      const auto& h = hops.back();
+      std::printf("raw %-8s %-7s -> %-7s one-way p50 %7.3f  p99 %7.3f  max %7.3f ms (n=%zu)\n", h.payload.c_str(),
+                  vendorShort(h.from).c_str(), vendorShort(h.to).c_str(), h.oneWay.p50, h.oneWay.p99, h.oneWay.max, h.oneWay.n);
+    }
+  auto hop = [&](const std::string& payload, Vendor from, Vendor to) {
+    for (const auto& h : hops)
+      if (h.payload == payload && h.from == from && h.to == to) return h.oneWay;
+    return Percentiles{};
+  };
+  // Target: p99(graph) <= p99(raw hops) + p99(one process) + 2 ms; plus half a command period for
+  // the streamer's tick, which the one-process figure already contains.
+  const double inProcessP99 = runs[0].latency.p99;
+  std::printf("\n%-34s %10s %10s %12s %10s %s\n", "graph (500 Hz)", "p99 ms", "raw p99", "target p99", "ratio", "verdict");
+  std::ostringstream json;
+  json << "{\"frames\": " << options.frames << ", \"runs\": [";
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const auto& r = runs[i];
+    json << (i ? ", " : "") << "{\"label\": \"" << r.label << "\", \"rate\": " << r.commandRate << ", \"frames\": " << r.frames
+         << ", \"matched\": " << r.latency.n << ", \"p50_ms\": " << r.latency.p50 << ", \"p99_ms\": " << r.latency.p99
+         << ", \"max_ms\": " << r.latency.max << ", \"stream_hz\": " << r.jitter.rateHz << ", \"jitter_sd_ms\": " << r.jitter.stdMs
+         << ", \"jitter_p99_dev_ms\": " << r.jitter.p99DevMs << ", \"jitter_max_dev_ms\": " << r.jitter.maxDevMs << "}";
+  }
+  json << "], \"verdicts\": [";
+  for (std::size_t i = 1; i < configs.size(); ++i) {
+    const auto& c = configs[i];
+    const double raw = hop("image", c.probe, c.perception).p99 + hop("normals", c.perception, c.control).p99 +
+                       hop("twist", c.control, c.observer).p99;
+    const double target = raw + inProcessP99 + 2.0;
+    const double p99 = runs[i].latency.p99;
+    std::printf("%-34s %10.3f %10.3f %12.3f %10.2f %s\n", c.label.c_str(), p99, raw, target, p99 / (raw + inProcessP99),
+                p99 <= target ? "within target" : "OVER target");
+    json << (i > 1 ? ", " : "") << "{\"label\": \"" << c.label << "\", \"p99_ms\": " << p99 << ", \"raw_p99_ms\": " << raw
+         << ", \"in_process_p99_ms\": " << inProcessP99 << ", \"target_ms\": " << target << "}";
+  }
+  json << "]}\n";
+  if (!options.json.empty()) std::ofstream(options.json) << json.str();
+  std::remove(scenarioFile.c_str());
+  return 0;
+}

@@ -1,0 +1,115 @@
+#pragma once
+// The servo's DDS-free state machine: one call per frame turns the current sections (with normals)
+// into the frame-rate command, following the target sequence with an open-loop excitation before
+// the first target (model-free start-up, METHOD 9.9), hold periods after each target (9.7) and
+// fault counting. The same rules as the simulated loop (components/sim): a bad frame holds the
+// probe still; 25 consecutive bad frames abandon the target.
+#include <Eigen/Core>
+#include <cmath>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "sonoservo/core/contour.hpp"
+#include "sonoservo/core/control_law.hpp"
+#include "sonoservo/core/feature_set.hpp"
+#include "sonoservo/core/pose.hpp"
+
+namespace sonoservo::control {
+
+/// The values match sonoservo_msgs ServoStatus_Constants::STATE_*.
+enum class ServoState : std::uint8_t { Idle = 0, Servoing = 1, Converged = 2, Holding = 3, Fault = 4, Finished = 5 };
+std::string_view toString(ServoState state);
+
+/// What a frame was used for (the `phase` column of trace.csv).
+enum class ServoPhase { None, Excitation, Servo, Hold };
+std::string_view toString(ServoPhase phase);
+
+/// A target the servo gave up: the status reason starts with this (a transient bad frame is a
+/// Fault without it, and the servo resumes on the next good frame).
+inline constexpr std::string_view kAbandonedPrefix = "abandoned: ";
+
+struct ServoSettings {
+  FeatureSet features = FeatureSet::fromNames({"xg", "yg", "alpha"});
+  ControlLawParameters law;
+  double tolerance = 1e-6;     ///< default |s - s*| threshold (a target may bring its own)
+  int max_iterations = 1000;   ///< servo frames per target
+  bool run_to_horizon = false; ///< keep servoing to max_iterations (noise studies)
+  int excitation_frames = 0;   ///< open loop before the first target
+  Twist excitation_velocity = Twist::Zero();
+  std::vector<int> hold_frames;  ///< per target id; missing ids hold 0 frames
+  int target_count = 1;          ///< FINISHED after the last one
+  int max_consecutive_faults = 25;
+};
+
+struct ServoTargetSpec {
+  int id = 0;
+  Eigen::VectorXd s_star;
+  std::optional<double> tolerance;
+};
+
+/// One frame's sections, each with one normal per point (probe frame), largest first.
+struct ServoFrame {
+  std::uint64_t sequence = 0;
+  std::vector<Contour> sections;
+};
+
+struct ServoStep {
+  Twist command = Twist::Zero();
+  ServoState state = ServoState::Idle;
+  ServoPhase phase = ServoPhase::None;
+  int target_id = -1;
+  int iteration = 0;            ///< servo frames of this target (at convergence while holding)
+  double error_norm = std::nan("");
+  std::string reason;           ///< fault reason (empty unless state is Fault)
+  bool has_features = false;    ///< s, s_star, error, interaction valid
+  Eigen::VectorXd s, s_star, error;
+  Eigen::MatrixXd interaction;
+};
+
+class ServoStateMachine {
+ public:
+  explicit ServoStateMachine(ServoSettings settings);
+
+  /// A new target (also a repeated one): servoing restarts from this frame on. Throws
+  /// std::invalid_argument when s* has the wrong size or is not finite.
+  void setTarget(const ServoTargetSpec& target);
+  /// Never throws: a bad frame gives a zero command and a Fault with the reason.
+  ServoStep onFrame(const ServoFrame& frame);
+  /// A frame the caller already rejected (stale, malformed): counted like any bad frame.
+  ServoStep onBadFrame(const std::string& reason);
+
+  ServoState state() const { return state_; }
+  const ServoSettings& settings() const { return settings_; }
+
+ private:
+  struct Measurement {
+    Eigen::VectorXd s, error;
+    Eigen::MatrixXd L;
+  };
+  Measurement measure(const ServoFrame& frame) const;  // throws on a bad frame
+  ServoStep base() const;
+  ServoStep excitationStep(const ServoFrame& frame);
+  ServoStep servoStep(const ServoFrame& frame);
+  ServoStep holdStep(const ServoFrame& frame);
+  ServoStep faultStep(ServoStep step, const std::string& reason);
+  void finishTarget(ServoStep& step);
+  double tolerance() const;
+  bool lastTarget() const { return target_ && target_->id + 1 >= settings_.target_count; }
+
+  ServoSettings settings_;
+  ControlLaw law_;
+  std::optional<ServoTargetSpec> target_;
+  ServoState state_ = ServoState::Idle;
+  std::string reason_;
+  int excitation_left_;
+  int iteration_ = 0;       // servo frames on the current target
+  int hold_left_ = 0;
+  int faults_ = 0;          // consecutive
+  bool within_ = false;     // run_to_horizon: below tolerance on the last frame
+  int first_within_ = -1;
+};
+
+}  // namespace sonoservo::control

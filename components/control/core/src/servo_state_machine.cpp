@@ -1,0 +1,276 @@
+#include "sonoservo/control/servo_state_machine.hpp"
+
+#include <stdexcept>
+
+namespace sonoservo::control {
+
+std::string_view toString(ServoState state) {
+  switch (state) {
+    case ServoState::Idle: return "idle";
+    case ServoState::Servoing: return "servoing";
+    case ServoState::Converged: return "converged";
+    case ServoState::Holding: return "holding";
+    case ServoState::Fault: return "fault";
+    case ServoState::Finished: return "finished";
+  }
+  return "unknown";
+}
+
+std::string_view toString(ServoPhase phase) {
+  switch (phase) {
+    case ServoPhase::None: return "none";
+    case ServoPhase::Excitation: return "excitation";
+    case ServoPhase::Servo: return "servo";
+    case ServoPhase::Hold: return "hold";
+  }
+  return "none";
+}
+
+ServoStateMachine::ServoStateMachine(ServoSettings settings)
+    : settings_(std::move(settings)), law_(settings_.law), excitation_left_(settings_.excitation_frames) {
+  if (settings_.tolerance <= 0 || !std::isfinite(settings_.tolerance))
+    throw std::invalid_argument("servo: tolerance must be a finite number > 0");
+  if (settings_.max_iterations < 1) throw std::invalid_argument("servo: max_iterations must be >= 1");
+  if (settings_.target_count < 1) throw std::invalid_argument("servo: target_count must be >= 1");
+  if (settings_.max_consecutive_faults < 1) throw std::invalid_argument("servo: max_consecutive_faults must be >= 1");
+  if (!settings_.excitation_velocity.allFinite()) throw std::invalid_argument("servo: excitation velocity is not finite");
+}
+
+void ServoStateMachine::setTarget(const ServoTargetSpec& target) {
+  if (target.s_star.size() != settings_.features.rows())
+    throw std::invalid_argument("servo target " + std::to_string(target.id) + ": s* has " +
+                                std::to_string(target.s_star.size()) + " values, the feature set has " +
+                                std::to_string(settings_.features.rows()));
+  if (!target.s_star.allFinite())
+    throw std::invalid_argument("servo target " + std::to_string(target.id) + ": s* is not finite");
+  if (target.tolerance && !(*target.tolerance > 0 && std::isfinite(*target.tolerance)))
+    throw std::invalid_argument("servo target " + std::to_string(target.id) + ": tolerance must be > 0");
+  if (target.id < 0) throw std::invalid_argument("servo target id must be >= 0");
+  target_ = target;
+  state_ = ServoState::Servoing;
+  reason_.clear();
+  iteration_ = 0;
+  hold_left_ = 0;
+  faults_ = 0;
+  within_ = false;
+  first_within_ = -1;
+}
+
+double ServoStateMachine::tolerance() const {
+  return target_ && target_->tolerance ? *target_->tolerance : settings_.tolerance;
+}
+
+ServoStep ServoStateMachine::base() const {
+  ServoStep step;
+  step.state = state_;
+  step.target_id = target_ ? target_->id : -1;
+  step.iteration = iteration_;
+  step.reason = state_ == ServoState::Fault ? reason_ : std::string();
+  return step;
+}
+
+ServoStateMachine::Measurement ServoStateMachine::measure(const ServoFrame& frame) const {
+  const FeatureSet& set = settings_.features;
+  if (static_cast<int>(frame.sections.size()) < set.sections())
+    throw std::runtime_error("only " + std::to_string(frame.sections.size()) + " section(s) visible, " +
+                             std::to_string(set.sections()) + " needed");
+  std::vector<SectionFeatures> features;
+  for (int k = 0; k < set.sections(); ++k) {
+    const Contour& c = frame.sections[k];
+    if (!c.hasNormals()) throw std::runtime_error("section " + std::to_string(k) + " has no normals");
+    features.push_back(computeSectionFeatures(c));  // validates: empty, NaN, self-intersecting
+  }
+  Measurement m;
+  m.s = set.value(features);
+  m.L = set.interaction(features);
+  if (target_) m.error = set.error(m.s, target_->s_star);
+  return m;
+}
+
+ServoStep ServoStateMachine::onFrame(const ServoFrame& frame) {
+  if (!target_) {
+    ServoStep step = base();
+    try {
+      const Measurement m = measure(frame);
+      step.has_features = true;
+      step.s = m.s;
+      step.interaction = m.L;
+    } catch (const std::exception&) {
+      // No target: nothing to servo, a bad frame is not a fault yet.
+    }
+    return step;
+  }
+  if (excitation_left_ > 0) return excitationStep(frame);
+  switch (state_) {
+    case ServoState::Servoing: return servoStep(frame);
+    case ServoState::Fault: return reason_.starts_with(kAbandonedPrefix) ? base() : servoStep(frame);
+    case ServoState::Holding: return holdStep(frame);
+    default: {
+      ServoStep step = base();  // Converged / Finished: the probe stays still
+      try {
+        const Measurement m = measure(frame);
+        step.has_features = true;
+        step.s = m.s;
+        step.s_star = target_->s_star;
+        step.error = m.error;
+        step.interaction = m.L;
+        step.error_norm = m.error.norm();
+      } catch (const std::exception&) {
+      }
+      return step;
+    }
+  }
+}
+
+ServoStep ServoStateMachine::onBadFrame(const std::string& reason) {
+  ServoStep step = base();
+  if (!target_) return step;
+  if (excitation_left_ > 0) {
+    --excitation_left_;  // a bad frame stops the open loop for this frame
+    step.phase = ServoPhase::Excitation;
+    return step;
+  }
+  if (state_ == ServoState::Holding) {
+    step.phase = ServoPhase::Hold;
+    if (--hold_left_ <= 0) finishTarget(step);
+    return step;
+  }
+  if (state_ == ServoState::Servoing || (state_ == ServoState::Fault && !reason_.starts_with(kAbandonedPrefix))) {
+    step.phase = ServoPhase::Servo;
+    return faultStep(step, reason);
+  }
+  return step;
+}
+
+ServoStep ServoStateMachine::excitationStep(const ServoFrame& frame) {
+  ServoStep step = base();
+  step.phase = ServoPhase::Excitation;
+  --excitation_left_;
+  try {
+    const Measurement m = measure(frame);
+    step.has_features = true;
+    step.s = m.s;
+    step.s_star = target_->s_star;
+    step.error = m.error;
+    step.interaction = m.L;
+    step.error_norm = m.error.norm();
+    step.command = settings_.excitation_velocity;
+  } catch (const std::exception& e) {
+    step.reason = e.what();  // the probe stops for this frame; open-loop faults are not counted
+  }
+  return step;
+}
+
+ServoStep ServoStateMachine::servoStep(const ServoFrame& frame) {
+  ServoStep step = base();
+  step.phase = ServoPhase::Servo;
+  Measurement m;
+  try {
+    m = measure(frame);
+  } catch (const std::exception& e) {
+    return faultStep(step, e.what());
+  }
+  step.has_features = true;
+  step.s = m.s;
+  step.s_star = target_->s_star;
+  step.error = m.error;
+  step.interaction = m.L;
+  step.error_norm = m.error.norm();
+  const bool within = step.error_norm < tolerance();
+  within_ = within;
+  if (within && first_within_ < 0) first_within_ = iteration_;
+  if (within && !settings_.run_to_horizon) {
+    finishTarget(step);
+    return step;
+  }
+  const ControlCommand command = law_.compute(m.L, m.error);
+  if (command.status == ControlStatus::Fault) return faultStep(step, command.reason);
+  faults_ = 0;
+  state_ = ServoState::Servoing;
+  reason_.clear();
+  step.state = state_;
+  step.reason.clear();
+  ++iteration_;
+  if (iteration_ >= settings_.max_iterations) {
+    if (settings_.run_to_horizon && within_) {
+      iteration_ = first_within_;
+      finishTarget(step);
+      return step;
+    }
+    state_ = ServoState::Fault;
+    reason_ = std::string(kAbandonedPrefix) + "not reached within max_iterations (" +
+              std::to_string(settings_.max_iterations) + "), |s - s*| = " + std::to_string(step.error_norm);
+    ServoStep out = base();
+    out.phase = ServoPhase::Servo;
+    out.has_features = true;
+    out.s = step.s;
+    out.s_star = step.s_star;
+    out.error = step.error;
+    out.interaction = step.interaction;
+    out.error_norm = step.error_norm;
+    return out;  // zero command: the last frame's command is not applied, as in the simulated loop
+  }
+  step.command = command.velocity;
+  step.iteration = iteration_ - 1;  // the frame index this command belongs to
+  return step;
+}
+
+ServoStep ServoStateMachine::holdStep(const ServoFrame& frame) {
+  ServoStep step = base();
+  step.phase = ServoPhase::Hold;
+  try {
+    const Measurement m = measure(frame);
+    step.has_features = true;
+    step.s = m.s;
+    step.s_star = target_->s_star;
+    step.error = m.error;
+    step.interaction = m.L;
+    step.error_norm = m.error.norm();
+  } catch (const std::exception&) {
+    // Holding still anyway; the estimators (upstream) keep receiving frames.
+  }
+  if (--hold_left_ <= 0) finishTarget(step);
+  return step;
+}
+
+ServoStep ServoStateMachine::faultStep(ServoStep step, const std::string& reason) {
+  step.command = Twist::Zero();
+  ++faults_;
+  state_ = ServoState::Fault;
+  reason_ = reason;
+  if (faults_ >= settings_.max_consecutive_faults)
+    reason_ = std::string(kAbandonedPrefix) + std::to_string(faults_) + " consecutive bad frames, last: " + reason;
+  step.state = state_;
+  step.reason = reason_;
+  ++iteration_;  // a held-still frame still counts toward max_iterations
+  if (iteration_ >= settings_.max_iterations && !reason_.starts_with(kAbandonedPrefix)) {
+    reason_ = std::string(kAbandonedPrefix) + "max_iterations reached with a bad frame: " + reason;
+    step.reason = reason_;
+  }
+  return step;
+}
+
+// Converged: hold still for the target's hold frames, then report it done (FINISHED after the last).
+void ServoStateMachine::finishTarget(ServoStep& step) {
+  if (state_ != ServoState::Holding) {
+    const int id = target_->id;
+    hold_left_ = id < static_cast<int>(settings_.hold_frames.size()) ? settings_.hold_frames[id] : 0;
+    faults_ = 0;
+    reason_.clear();
+    if (hold_left_ > 0) {
+      state_ = ServoState::Holding;
+      step.state = state_;
+      step.command = Twist::Zero();
+      step.iteration = iteration_;
+      step.reason.clear();
+      return;
+    }
+  }
+  state_ = lastTarget() ? ServoState::Finished : ServoState::Converged;
+  step.state = state_;
+  step.command = Twist::Zero();
+  step.iteration = iteration_;
+  step.reason.clear();
+}
+
+}  // namespace sonoservo::control

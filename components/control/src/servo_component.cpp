@@ -1,0 +1,169 @@
+// The `servo` component: on each frame's normal field, features, interaction matrix and control law
+// (ServoStateMachine, DDS-free) and the frame-rate command on servo/cmd_twist for the streamer.
+//
+// Parameters: scenario (path, required): features, sections, gain, tolerance, excitation and holds;
+// max_frame_age (s, default 0.5): an older frame is stale (zero command, fault).
+// Topics: in estimation/normals (NormalField, points + normals), servo/target (latched);
+// out servo/cmd_twist (TwistStamped, stamp = the frame's acquisition stamp), servo/features,
+// servo/status (latched, on change).
+#include <sonoservo/runtime/component_registry.hpp>
+
+#include <iostream>
+#include <map>
+
+#include "message_conversion.hpp"
+#include "sonoservo/control/servo_settings.hpp"
+#include "sonoservo/control/servo_state_machine.hpp"
+#include "sonoservo/control/target_capture.hpp"
+#include "sonoservo/sim/scenario.hpp"
+
+namespace sonoservo::control {
+namespace {
+
+using runtime::ComponentOptions;
+using NormalField = msgs::NormalField_;
+
+sim::Scenario loadScenarioParameter(runtime::Parameters& parameters) {
+  const std::string path = parameters.declare<std::string>("scenario", "", runtime::check::notEmpty());
+  try {
+    return sim::loadScenarioFile(path);
+  } catch (const std::exception& e) {
+    throw runtime::ParameterError("component '" + parameters.componentName() + "': parameter 'scenario': " + e.what());
+  }
+}
+
+class Servo : public runtime::Component {
+ public:
+  explicit Servo(const ComponentOptions& options)
+      : Component(options),
+        scenario_(loadScenarioParameter(options.parameters)),
+        max_frame_age_(options.parameters.declare<double>("max_frame_age", 0.5, runtime::check::positive<double>())),
+        machine_(servoSettingsFromScenario(scenario_)),
+        labels_(machine_.settings().features.labels()),
+        command_(context().createPublisher<geometry::TwistStamped_>("servo/cmd_twist", runtime::qos::stream())),
+        features_(context().createPublisher<msgs::ServoFeatures_>("servo/features", runtime::qos::stream())),
+        status_(context().createPublisher<msgs::ServoStatus_>("servo/status", runtime::qos::latched())),
+        target_(context().createSubscription<msgs::ServoTarget_>(
+            "servo/target", runtime::qos::latched(),
+            [this](const std::shared_ptr<const msgs::ServoTarget_>& t) { onTarget(*t); })),
+        normals_(context().createSubscription<NormalField>(
+            "estimation/normals", runtime::qos::stream(),
+            [this](const std::shared_ptr<const NormalField>& f) { onNormals(*f); })) {
+    // The first status (IDLE) once active: publishers open only after onActivate().
+    announce_ = context().createTimer(std::chrono::milliseconds(200), [this] {
+      if (!published_) publishStatus(ServoStep{});
+    });
+  }
+
+ protected:
+  void onActivate() override { published_ = false; }
+  void onDeactivate() override {
+    // The streamer ramps to zero on its own when commands stop; say it explicitly anyway.
+    geometry::TwistStamped_ zero;
+    zero.header().stamp(nowStamp());
+    command_.publish(zero);  // gated: dropped once inactive, harmless
+  }
+
+ private:
+  void onTarget(const msgs::ServoTarget_& t) {
+    ServoTargetSpec spec;
+    spec.id = static_cast<int>(t.target_id());
+    if (t.tolerance() > 0) spec.tolerance = t.tolerance();
+    try {
+      if (!t.s_star().empty()) {
+        spec.s_star = Eigen::Map<const Eigen::VectorXd>(t.s_star().data(), static_cast<Eigen::Index>(t.s_star().size()));
+      } else if (t.has_pose()) {
+        // s* from a pose: the exact section of the scenario's phantom there (as the simulated loop).
+        spec.s_star = captureTarget(scenario_.phantom, fromPoseMessage(t.pose()), machine_.settings().features,
+                                    scenario_.contour_points).s_star;
+      } else {
+        throw std::invalid_argument("target " + std::to_string(spec.id) + " has neither s_star nor a pose");
+      }
+      machine_.setTarget(spec);
+    } catch (const std::exception& e) {
+      std::cerr << "servo '" << name() << "': rejected target: " << e.what() << "\n";
+      ServoStep rejected;
+      rejected.state = ServoState::Fault;
+      rejected.target_id = spec.id;
+      rejected.reason = std::string("rejected target: ") + e.what();
+      publishStatus(rejected);
+      return;
+    }
+    ServoStep step;
+    step.state = machine_.state();
+    step.target_id = spec.id;
+    publishStatus(step);
+  }
+
+  void onNormals(const NormalField& field) {
+    const auto age = std::chrono::duration<double>(std::chrono::system_clock::now() - fromStamp(field.header().stamp())).count();
+    if (age > max_frame_age_) {
+      publish(machine_.onBadFrame("stale frame " + std::to_string(field.frame_sequence()) + " (" +
+                                  std::to_string(age) + " s old)"),
+              field.frame_sequence(), field.header().stamp());
+      return;
+    }
+    if (static_cast<int>(field.section_id()) >= machine_.settings().features.sections()) return;  // not servoed on
+    if (pending_.empty() || field.frame_sequence() != pending_sequence_) {
+      if (!pending_.empty())
+        publish(machine_.onBadFrame("frame " + std::to_string(pending_sequence_) + " incomplete: " +
+                                    std::to_string(pending_.size()) + " of " +
+                                    std::to_string(machine_.settings().features.sections()) + " sections"),
+                pending_sequence_, pending_stamp_);
+      pending_.clear();
+      pending_sequence_ = field.frame_sequence();
+      pending_stamp_ = field.header().stamp();
+    }
+    try {
+      pending_[static_cast<int>(field.section_id())] = contourOf(field);
+    } catch (const std::exception& e) {
+      pending_.clear();
+      publish(machine_.onBadFrame(e.what()), field.frame_sequence(), field.header().stamp());
+      return;
+    }
+    if (static_cast<int>(pending_.size()) < machine_.settings().features.sections()) return;
+    ServoFrame frame;
+    frame.sequence = pending_sequence_;
+    for (auto& [id, contour] : pending_) frame.sections.push_back(std::move(contour));
+    pending_.clear();
+    publish(machine_.onFrame(frame), frame.sequence, pending_stamp_);
+  }
+
+  void publish(const ServoStep& step, std::uint32_t sequence, const builtin_interfaces::msg::dds_::Time_& stamp) {
+    geometry::TwistStamped_ command;
+    command.header().stamp(stamp);  // ties the command to its image (latency, trace)
+    command.header().frame_id("probe");
+    command.twist(toTwistMessage(step.command));
+    command_.publish(command);
+    if (step.has_features) features_.publish(toFeaturesMessage(step, labels_, sequence, stamp));
+    publishStatus(step);
+  }
+
+  void publishStatus(const ServoStep& step) {
+    if (published_ && step.state == last_.state && step.target_id == last_.target_id && step.reason == last_.reason) return;
+    status_.publish(toStatusMessage(step));
+    last_ = step;
+    published_ = true;
+  }
+
+  sim::Scenario scenario_;
+  double max_frame_age_;
+  ServoStateMachine machine_;
+  std::vector<std::string> labels_;
+  std::map<int, Contour> pending_;  // sections of the frame being assembled, by section id
+  std::uint32_t pending_sequence_ = 0;
+  builtin_interfaces::msg::dds_::Time_ pending_stamp_;
+  runtime::TimerHandle announce_;
+  ServoStep last_;
+  bool published_ = false;
+  runtime::Publisher<geometry::TwistStamped_> command_;
+  runtime::Publisher<msgs::ServoFeatures_> features_;
+  runtime::Publisher<msgs::ServoStatus_> status_;
+  runtime::Subscription<msgs::ServoTarget_> target_;
+  runtime::Subscription<NormalField> normals_;
+};
+
+}  // namespace
+}  // namespace sonoservo::control
+
+SONOSERVO_REGISTER_COMPONENT(sonoservo::control::Servo, "servo")

@@ -1,0 +1,31 @@
+#pragma once
+// The `mission` component the launcher runs in its own container: publishes the targets on
+// servo/target in sequence and records servo/features, servo/status, servo/cmd_twist and
+// robot/probe_pose into a MissionRecorder. Thread-safe accessors for the launcher's main thread.
+#include <sonoservo/runtime/component.hpp>
+
+#include <memory>
+#include <mutex>
+
+#include "sonoservo/launch/mission_recorder.hpp"
+
+namespace sonoservo::launch {
+
+class MissionComponent : public runtime::Component {
+ public:
+  explicit MissionComponent(const runtime::ComponentOptions& options);
+  ~MissionComponent() override;
+
+  MissionAction outcome() const;  ///< None while running
+  bool servoSeen() const;         ///< a servo status arrived (the graph is up)
+  void abort(const std::string& reason);
+  sim::SimulationResult result() const;
+  bool robotAtRest(double window) const;
+  std::string lastStatus() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace sonoservo::launch

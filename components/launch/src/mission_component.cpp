@@ -1,0 +1,209 @@
+#include "sonoservo/launch/mission_component.hpp"
+
+#include <sonoservo/runtime/component_registry.hpp>
+#include <sonoservo/runtime/messages.hpp>
+
+#include <iostream>
+
+#ifdef SONOSERVO_HAVE_GRAPH_CAPTURE
+#include <sonoservo/perception/graph_probe.hpp>
+#include <sonoservo/perception/image_segmenter.hpp>
+#endif
+
+namespace sonoservo::launch {
+namespace {
+
+namespace msgs = sonoservo_msgs::msg::dds_;
+namespace geometry = geometry_msgs::msg::dds_;
+
+double seconds(const builtin_interfaces::msg::dds_::Time_& t) { return t.sec() + t.nanosec() * 1e-9; }
+
+Eigen::VectorXd vector(const std::vector<double>& v) {
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+
+Pose poseOf(const geometry::Pose_& m) {
+  Pose p;
+  p.translation = Eigen::Vector3d(m.position().x(), m.position().y(), m.position().z());
+  Eigen::Quaterniond q(m.orientation().w(), m.orientation().x(), m.orientation().y(), m.orientation().z());
+  p.rotation = q.norm() > 1e-9 ? q.normalized().toRotationMatrix() : Eigen::Matrix3d::Identity();
+  return p;
+}
+
+geometry::Pose_ poseMessage(const Pose& p) {
+  geometry::Pose_ m;
+  m.position().x(p.translation.x());
+  m.position().y(p.translation.y());
+  m.position().z(p.translation.z());
+  const Eigen::Quaterniond q(p.rotation);
+  m.orientation().x(q.x());
+  m.orientation().y(q.y());
+  m.orientation().z(q.z());
+  m.orientation().w(q.w());
+  return m;
+}
+
+sim::Scenario scenarioParameter(runtime::Parameters& parameters) {
+  const std::string path = parameters.declare<std::string>("scenario", "", runtime::check::notEmpty());
+  try {
+    return sim::loadScenarioFile(path);
+  } catch (const std::exception& e) {
+    throw runtime::ParameterError("component '" + parameters.componentName() + "': parameter 'scenario': " + e.what());
+  }
+}
+
+/// `capture: graph`: s* from the image the graph's own probe acquires at the target pose, segmented by
+/// the graph's own segmentation (the thesis's desired image; with identical images at the target
+/// pose, |s - s*| can reach zero). `capture: scenario`: the scenario's rule, as `sonoservo sim`.
+SectionCapture captureFor(const std::string& mode) {
+  if (mode == "scenario") return {};
+#ifdef SONOSERVO_HAVE_GRAPH_CAPTURE
+  return [](const sim::Scenario& scenario, const Pose& pose, int index) {
+    auto probe = perception::makeGraphProbe(scenario);
+    perception::ImageSegmenter segmenter(probe->geometry(), perception::segmenterSettingsFor(scenario), &scenario.phantom);
+    const cv::Mat image = probe->acquire(pose, 1000000u + static_cast<std::uint64_t>(index));
+    std::vector<Contour> sections;
+    for (auto& s : segmenter.segment(image, pose)) sections.push_back(std::move(s.contour));
+    if (sections.empty()) throw std::runtime_error("no section segmented at the target pose: " + segmenter.lastProblem());
+    return sections;
+  };
+#else
+  throw runtime::ParameterError("mission: parameter 'capture': 'graph' needs the perception components in the build");
+#endif
+}
+
+std::string defaultCapture() {
+#ifdef SONOSERVO_HAVE_GRAPH_CAPTURE
+  return "graph";
+#else
+  return "scenario";
+#endif
+}
+
+}  // namespace
+
+struct MissionComponent::Impl {
+  mutable std::mutex mutex;
+  MissionRecorder recorder;
+  MissionAction outcome = MissionAction::None;
+  bool servo_seen = false;
+  int sent = -1;
+  std::string last_status = "no servo status yet";
+  runtime::Publisher<msgs::ServoTarget_> target;
+  runtime::Subscription<msgs::ServoStatus_> status;
+  runtime::Subscription<msgs::ServoFeatures_> features;
+  runtime::Subscription<geometry::TwistStamped_> commands;
+  runtime::Subscription<geometry::PoseStamped_> poses;
+  runtime::TimerHandle timer;
+
+  Impl(sim::Scenario scenario, const std::string& capture) : recorder(std::move(scenario), captureFor(capture)) {}
+
+  void sendCurrentTarget() {  // with the mutex held
+    const int index = recorder.currentTarget();
+    if (index < 0 || index == sent) return;
+    msgs::ServoTarget_ t;
+    t.header().stamp().sec(static_cast<std::int32_t>(std::time(nullptr)));
+    t.header().frame_id("world");
+    t.target_id(static_cast<std::uint32_t>(index));
+    std::string names;
+    for (const auto& n : recorder.scenario().feature_names) names += (names.empty() ? "" : ",") + n;
+    t.feature_set(names);
+    const auto& s_star = recorder.target(index).s_star;
+    t.s_star(std::vector<double>(s_star.data(), s_star.data() + s_star.size()));
+    t.has_pose(true);  // informational: the servo uses s_star when it is given
+    t.pose(poseMessage(recorder.scenario().targets[index].pose));
+    t.tolerance(recorder.scenario().control.tolerance);
+    if (target.publish(t)) sent = index;
+  }
+};
+
+MissionComponent::MissionComponent(const runtime::ComponentOptions& options)
+    : Component(options) {
+  sim::Scenario scenario = scenarioParameter(options.parameters);
+  const std::string capture = options.parameters.declare<std::string>("capture", defaultCapture(),
+                                                                      runtime::check::oneOf({"graph", "scenario"}));
+  try {
+    impl_ = std::make_unique<Impl>(std::move(scenario), capture);
+  } catch (const runtime::ParameterError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw runtime::ParameterError("component '" + name() + "': cannot capture the targets: " + e.what());
+  }
+  auto& ctx = context();
+  Impl* impl = impl_.get();
+  impl->target = ctx.createPublisher<msgs::ServoTarget_>("servo/target", runtime::qos::latched());
+  impl->status = ctx.createSubscription<msgs::ServoStatus_>(
+      "servo/status", runtime::qos::latched(), [impl](const std::shared_ptr<const msgs::ServoStatus_>& m) {
+        std::lock_guard lock(impl->mutex);
+        impl->servo_seen = true;
+        StatusSample s;
+        s.state = static_cast<control::ServoState>(m->state());
+        s.target_id = static_cast<int>(m->target_id());
+        s.iteration = static_cast<int>(m->iteration());
+        s.error_norm = m->error_norm();
+        s.reason = m->fault_reason();
+        impl->last_status = std::string(control::toString(s.state)) + " target " + std::to_string(s.target_id) +
+                            (s.reason.empty() ? "" : " (" + s.reason + ")");
+        const MissionAction action = impl->recorder.onStatus(s);
+        if (action == MissionAction::SendTarget) impl->sendCurrentTarget();
+        if (action == MissionAction::Done || action == MissionAction::Failed) impl->outcome = action;
+      });
+  impl->features = ctx.createSubscription<msgs::ServoFeatures_>(
+      "servo/features", runtime::qos::stream(), [impl](const std::shared_ptr<const msgs::ServoFeatures_>& m) {
+        std::lock_guard lock(impl->mutex);
+        impl->recorder.onFeatures(
+            FeatureSample{seconds(m->header().stamp()), static_cast<int>(m->target_id()), vector(m->s()), vector(m->s_star()),
+                          vector(m->error())});
+      });
+  impl->commands = ctx.createSubscription<geometry::TwistStamped_>(
+      "servo/cmd_twist", runtime::qos::stream(), [impl](const std::shared_ptr<const geometry::TwistStamped_>& m) {
+        const auto& t = m->twist();
+        Twist v;
+        v << t.linear().x(), t.linear().y(), t.linear().z(), t.angular().x(), t.angular().y(), t.angular().z();
+        std::lock_guard lock(impl->mutex);
+        impl->recorder.onCommand(CommandSample{seconds(m->header().stamp()), v});
+      });
+  impl->poses = ctx.createSubscription<geometry::PoseStamped_>(
+      "robot/probe_pose", runtime::qos::robotState(), [impl](const std::shared_ptr<const geometry::PoseStamped_>& m) {
+        std::lock_guard lock(impl->mutex);
+        impl->recorder.onPose(PoseSample{seconds(m->header().stamp()), poseOf(m->pose())});
+      });
+  // The first target once active (publishers open after onActivate); latched, so a servo that
+  // starts later still gets it.
+  impl->timer = ctx.createTimer(std::chrono::milliseconds(50), [impl] {
+    std::lock_guard lock(impl->mutex);
+    if (impl->sent < 0) impl->sendCurrentTarget();
+  });
+}
+
+MissionComponent::~MissionComponent() = default;
+
+MissionAction MissionComponent::outcome() const {
+  std::lock_guard lock(impl_->mutex);
+  return impl_->outcome;
+}
+bool MissionComponent::servoSeen() const {
+  std::lock_guard lock(impl_->mutex);
+  return impl_->servo_seen;
+}
+void MissionComponent::abort(const std::string& reason) {
+  std::lock_guard lock(impl_->mutex);
+  impl_->recorder.abort(reason);
+  if (impl_->outcome == MissionAction::None) impl_->outcome = MissionAction::Failed;
+}
+sim::SimulationResult MissionComponent::result() const {
+  std::lock_guard lock(impl_->mutex);
+  return impl_->recorder.result();
+}
+bool MissionComponent::robotAtRest(double window) const {
+  std::lock_guard lock(impl_->mutex);
+  return impl_->recorder.atRest(window, 1e-6, 1e-5);
+}
+std::string MissionComponent::lastStatus() const {
+  std::lock_guard lock(impl_->mutex);
+  return impl_->last_status;
+}
+
+}  // namespace sonoservo::launch
+
+SONOSERVO_REGISTER_COMPONENT(sonoservo::launch::MissionComponent, "mission")

@@ -1,0 +1,190 @@
+#include "sonoservo/launch/mission_recorder.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "sonoservo/phantom/slicer.hpp"
+
+namespace sonoservo::launch {
+namespace {
+
+using control::ServoState;
+
+std::string statusText(const StatusSample& s) {
+  if (s.state == ServoState::Fault) return "fault: " + s.reason;
+  return std::string(control::toString(s.state));
+}
+
+std::vector<Contour> exactSections(const sim::Scenario& scenario, const Pose& pose) {
+  if (!scenario.hasPhantom()) return {};
+  try {
+    phantom::SliceOptions options;
+    options.points = scenario.contour_points;
+    return phantom::slice(scenario.phantom, pose, options);
+  } catch (const std::exception&) {
+    return {};
+  }
+}
+
+}  // namespace
+
+MissionRecorder::MissionRecorder(sim::Scenario scenario, SectionCapture capture)
+    : scenario_(std::move(scenario)), set_(scenario_.featureSet()) {
+  if (scenario_.targets.empty()) throw std::runtime_error("the scenario has no targets");
+  std::unique_ptr<sim::SectionSensor> sensor;
+  if (!capture && scenario_.capture == "image") sensor = sim::makeDefaultPerception(scenario_).sensor;
+  for (std::size_t i = 0; i < scenario_.targets.size(); ++i) {
+    const Pose& pose = scenario_.targets[i].pose;
+    Eigen::VectorXd exact;
+    if (scenario_.hasPhantom()) {
+      try {
+        exact = control::captureTarget(scenario_.phantom, pose, set_, scenario_.contour_points).s_star;
+      } catch (const std::exception&) {
+      }
+    }
+    exact_.push_back(exact);
+    try {
+      if (capture) {
+        auto sections = capture(scenario_, pose, static_cast<int>(i));
+        if (static_cast<int>(sections.size()) < set_.sections())
+          throw std::runtime_error("the target image shows " + std::to_string(sections.size()) + " section(s), " +
+                                   std::to_string(set_.sections()) + " needed");
+        sections.resize(set_.sections());
+        std::vector<SectionFeatures> values;
+        for (const auto& c : sections) values.push_back(computeSectionFeatures(Contour{c.points, {}}));
+        targets_.push_back(control::CapturedTarget{set_.value(values), sections});
+        continue;
+      }
+      targets_.push_back(control::captureScenarioTarget(scenario_, static_cast<int>(i), sensor.get()));
+    } catch (const std::exception& e) {
+      throw std::runtime_error("target " + std::to_string(i) + " cannot be captured: " + e.what());
+    }
+  }
+  rows_per_target_.assign(targets_.size(), 0);
+}
+
+void MissionRecorder::onFeatures(const FeatureSample& sample) {
+  if (sample.target_id < 0 || sample.target_id >= targetCount()) return;
+  const bool holding = status_ && status_->target_id == sample.target_id &&
+                       (status_->state == ServoState::Holding || status_->state == ServoState::Converged ||
+                        status_->state == ServoState::Finished);
+  const int index = rows_per_target_[sample.target_id]++;
+  sim::Phase phase = holding ? sim::Phase::Hold : sim::Phase::Servo;
+  if (sample.target_id == 0 && index < scenario_.excitation.iterations) phase = sim::Phase::Excitation;
+  if (rows_.empty() || phase != last_phase_ || rows_.back().sample.target_id != sample.target_id) phase_iteration_ = 0;
+  last_phase_ = phase;
+  rows_.push_back(Row{sample, phase, phase_iteration_++, status_ ? statusText(*status_) : "idle"});
+  if (phase == sim::Phase::Servo && sample.target_id == current_) last_servo_row_ = rows_.size() - 1;
+}
+
+void MissionRecorder::onCommand(const CommandSample& sample) { commands_.push_back(sample); }
+void MissionRecorder::onPose(const PoseSample& sample) { poses_.push_back(sample); }
+
+MissionAction MissionRecorder::onStatus(const StatusSample& status) {
+  status_ = status;
+  if (finished() || status.target_id != current_) return MissionAction::None;
+  switch (status.state) {
+    case ServoState::Converged:
+    case ServoState::Finished:
+      closeTarget(true, status.iteration, "");
+      if (current_ + 1 < targetCount()) {
+        ++current_;
+        last_servo_row_.reset();
+        return MissionAction::SendTarget;
+      }
+      current_ = -1;
+      return MissionAction::Done;
+    case ServoState::Fault:
+      if (!status.reason.starts_with(control::kAbandonedPrefix)) return MissionAction::None;
+      closeTarget(false, status.iteration, status.reason.substr(control::kAbandonedPrefix.size()));
+      current_ = -1;
+      return MissionAction::Failed;
+    default: return MissionAction::None;
+  }
+}
+
+void MissionRecorder::abort(const std::string& reason) {
+  if (finished()) return;
+  closeTarget(false, status_ && status_->target_id == current_ ? status_->iteration : 0, reason);
+  current_ = -1;
+}
+
+void MissionRecorder::closeTarget(bool converged, int iterations, const std::string& fault) {
+  sim::TargetResult r;
+  r.converged = converged;
+  r.iterations = iterations;
+  r.time = iterations * scenario_.control.period;
+  r.fault = fault;
+  r.target_pose = scenario_.targets[current_].pose;
+  r.desired_sections = targets_[current_].sections;
+  r.desired_features = targets_[current_].s_star;
+  r.exact_desired_features = exact_[current_];
+  if (last_servo_row_) {
+    r.feature_error = rows_[*last_servo_row_].sample.error;
+    r.feature_error_norm = r.feature_error.norm();
+  } else {
+    r.feature_error = Eigen::VectorXd::Constant(set_.rows(), std::nan(""));
+    r.feature_error_norm = std::nan("");
+  }
+  r.reached_pose = latestPose().value_or(scenario_.start_pose);
+  r.position_error = positionDistance(r.reached_pose, r.target_pose);
+  r.rotation_error = rotationDistance(r.reached_pose, r.target_pose);
+  r.reached_sections = exactSections(scenario_, r.reached_pose);
+  if (static_cast<int>(r.reached_sections.size()) > set_.sections()) r.reached_sections.resize(set_.sections());
+  results_.push_back(std::move(r));
+}
+
+std::optional<Pose> MissionRecorder::latestPose() const {
+  if (poses_.empty()) return std::nullopt;
+  return poses_.back().pose;
+}
+
+bool MissionRecorder::atRest(double window, double max_translation, double max_rotation) const {
+  if (poses_.size() < 2 || poses_.back().stamp - poses_.front().stamp < window) return false;
+  const auto& last = poses_.back();
+  for (auto it = poses_.rbegin(); it != poses_.rend() && last.stamp - it->stamp <= window; ++it)
+    if (positionDistance(it->pose, last.pose) > max_translation || rotationDistance(it->pose, last.pose) > max_rotation)
+      return false;
+  return true;
+}
+
+Pose MissionRecorder::poseAt(double stamp) const {
+  if (poses_.empty()) return scenario_.start_pose;
+  // Poses arrive in stamp order from one robot; take the last one not after the frame.
+  auto it = std::upper_bound(poses_.begin(), poses_.end(), stamp, [](double t, const PoseSample& p) { return t < p.stamp; });
+  if (it == poses_.begin()) return it->pose;
+  return std::prev(it)->pose;
+}
+
+sim::SimulationResult MissionRecorder::result() const {
+  sim::SimulationResult out;
+  out.labels = set_.labels();
+  out.targets = results_;
+  out.initial_sections = exactSections(scenario_, scenario_.start_pose);
+  if (static_cast<int>(out.initial_sections.size()) > set_.sections()) out.initial_sections.resize(set_.sections());
+  const double t0 = rows_.empty() ? 0.0 : rows_.front().sample.stamp;
+  for (const auto& row : rows_) {
+    sim::TraceRow r;
+    r.time = row.sample.stamp - t0;
+    r.target = row.sample.target_id;
+    r.iteration = row.iteration;
+    r.phase = row.phase;
+    r.s = row.sample.s;
+    r.s_star = row.sample.s_star;
+    r.error = row.sample.error;
+    r.status = row.status;
+    r.pose = poseAt(row.sample.stamp).toVector();
+    for (auto it = commands_.rbegin(); it != commands_.rend(); ++it)
+      if (std::abs(it->stamp - row.sample.stamp) < 1e-6) {
+        r.velocity = it->twist;
+        break;
+      }
+    out.trace.push_back(std::move(r));
+  }
+  out.ok = !results_.empty() && static_cast<int>(results_.size()) == targetCount() &&
+           std::all_of(results_.begin(), results_.end(), [](const sim::TargetResult& t) { return t.converged; });
+  out.error = error_;
+  return out;
+}
+
+}  // namespace sonoservo::launch

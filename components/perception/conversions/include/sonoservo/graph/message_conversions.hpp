@@ -1,0 +1,54 @@
+#pragma once
+// Conversions between the core's types (Pose, Twist, Contour) and the ROS 2 / sonoservo_msgs
+// message classes, plus the header conventions of the graph: stamps are wall-clock time
+// (std::chrono::system_clock since the Unix epoch, as ROS 2), and an image's frame sequence
+// number travels in its header.frame_id as "probe#<seq>" (sensor_msgs/Image has no seq field).
+#include <sonoservo/runtime/messages.hpp>
+
+#include <chrono>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "sonoservo/core/contour.hpp"
+#include "sonoservo/core/pose.hpp"
+
+namespace sonoservo::graph {
+
+namespace bi = builtin_interfaces::msg::dds_;
+namespace gm = geometry_msgs::msg::dds_;
+namespace so = sonoservo_msgs::msg::dds_;
+
+using WallClock = std::chrono::system_clock;
+
+bi::Time_ toTimeMsg(WallClock::time_point time);
+WallClock::time_point fromTimeMsg(const bi::Time_& time);
+bi::Time_ nowMsg();
+/// b - a in seconds.
+double secondsBetween(const bi::Time_& a, const bi::Time_& b);
+/// Age of a stamp against the wall clock now, in seconds (negative for a stamp in the future).
+double ageOf(const bi::Time_& stamp);
+bool sameStamp(const bi::Time_& a, const bi::Time_& b);
+
+/// Pose_ (position + unit quaternion) <-> Pose. fromPoseMsg throws std::invalid_argument for a
+/// non-finite pose or a quaternion whose norm is far from 1 (a malformed message).
+gm::Pose_ toPoseMsg(const Pose& pose);
+Pose fromPoseMsg(const gm::Pose_& pose);
+
+/// Twist_ (linear, angular) <-> body-frame Twist (vx, vy, vz, wx, wy, wz). No checks: callers
+/// test allFinite() on the result.
+gm::Twist_ toTwistMsg(const Twist& twist);
+Twist fromTwistMsg(const gm::Twist_& twist);
+
+/// Contour_ points <-> core points (m, probe frame).
+std::vector<Eigen::Vector2d> fromPointMsgs(const std::vector<so::Point2_>& points);
+std::vector<so::Point2_> toPointMsgs(const std::vector<Eigen::Vector2d>& points);
+std::vector<Eigen::Vector3d> fromVectorMsgs(const std::vector<gm::Vector3_>& vectors);
+std::vector<gm::Vector3_> toVectorMsgs(const std::vector<Eigen::Vector3d>& vectors);
+
+/// "probe#<seq>": the image's frame id with its frame sequence number.
+std::string frameIdWithSequence(std::uint32_t sequence);
+/// The sequence number of a frame id written by frameIdWithSequence, or nothing.
+std::optional<std::uint32_t> parseFrameSequence(const std::string& frame_id);
+
+}  // namespace sonoservo::graph

@@ -1,0 +1,69 @@
+#pragma once
+// Component `estimation`: contour + probe pose (matched by the acquisition stamp) -> normals.
+// normals: model       the phantom's exact surface normals at the contour points (METHOD 7);
+//          straight_line | curved_line | quadric | kalman: the model-free estimators of
+//          estimation_core (METHOD 9) with the scenario's `estimator:` settings; they resample the
+//          contour to `contour_points` points with correspondence, so the normals belong to the
+//          resampled points.
+//
+// Subscribes segmentation/contour (Contour, qos::stream()), probe/pose (PoseStamped, qos::stream()).
+// Publishes  estimation/normals (NormalField, qos::stream()): points + normals (probe frame), the
+//            contour's stamp, frame_sequence and section_id. Published only when the normals are
+//            usable (model; estimator Ok or Degraded): nothing while a model-free estimator warms up
+//            (its start-up, METHOD 9.9) or on a fault, both counted.
+#include <sonoservo/runtime/component.hpp>
+#include <sonoservo/runtime/messages.hpp>
+
+#include <atomic>
+#include <deque>
+#include <map>
+#include <memory>
+
+#include "sonoservo/core/pose.hpp"
+
+namespace sonoservo::sim { struct Scenario; }
+namespace sonoservo::estimation { class ModelFreeNormals; }
+
+namespace sonoservo::perception {
+
+class EstimationComponent : public runtime::Component {
+ public:
+  explicit EstimationComponent(const runtime::ComponentOptions& options);
+  ~EstimationComponent() override;
+
+  std::uint64_t normalsPublished() const { return published_.load(); }
+  std::uint64_t warmingUpFrames() const { return warming_up_.load(); }
+  std::uint64_t faultFrames() const { return faults_.load(); }         ///< estimator faults
+  std::uint64_t rejectedContours() const { return rejected_.load(); }  ///< invalid contour, quality 0
+  std::uint64_t unmatchedContours() const { return unmatched_.load(); }///< no pose with their stamp
+  const std::string& method() const { return method_; }
+
+ protected:
+  void onConfigure() override;
+
+ private:
+  using ContourPtr = std::shared_ptr<const sonoservo_msgs::msg::dds_::Contour_>;
+  struct StampedPose {
+    builtin_interfaces::msg::dds_::Time_ stamp;
+    Pose world_T_probe;
+  };
+  void onContour(const ContourPtr& contour);
+  void onPose(const geometry_msgs::msg::dds_::PoseStamped_& pose);
+  bool tryProcess(const ContourPtr& contour);
+  void process(const sonoservo_msgs::msg::dds_::Contour_& contour, const Pose& world_T_probe);
+  estimation::ModelFreeNormals& pipelineFor(std::uint32_t section_id);
+
+  std::string scenario_path_;
+  std::string method_;
+  int pose_history_;
+  std::shared_ptr<const sim::Scenario> scenario_;
+  std::deque<StampedPose> poses_;       ///< newest last
+  std::deque<ContourPtr> pending_;      ///< contours whose pose has not arrived yet
+  std::map<std::uint32_t, std::unique_ptr<estimation::ModelFreeNormals>> pipelines_;  ///< per section
+  std::atomic<std::uint64_t> published_{0}, warming_up_{0}, faults_{0}, rejected_{0}, unmatched_{0};
+  runtime::Publisher<sonoservo_msgs::msg::dds_::NormalField_> normals_;
+  runtime::Subscription<geometry_msgs::msg::dds_::PoseStamped_> pose_sub_;
+  runtime::Subscription<sonoservo_msgs::msg::dds_::Contour_> contour_sub_;
+};
+
+}  // namespace sonoservo::perception

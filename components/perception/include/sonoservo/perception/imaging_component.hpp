@@ -1,0 +1,61 @@
+#pragma once
+// Component `imaging`: runs a probe driver (hardware/probe) at `rate` and publishes each image with
+// the probe pose it was taken at. The pose is the latest robot/probe_pose sample; when none is
+// newer than `pose_timeout` no image is taken (the frame is counted as stale).
+//
+// Publishes  probe/image (sensor_msgs Image mono8, qos::image(); header.stamp = acquisition time,
+//            header.frame_id = "probe#<frame sequence>"), probe/pose (PoseStamped, world frame,
+//            qos::stream(), the image's exact stamp), probe/geometry (ImageGeometry, qos::latched()).
+// Subscribes robot/probe_pose (PoseStamped, qos::robotState()).
+#include <sonoservo/runtime/component.hpp>
+#include <sonoservo/runtime/messages.hpp>
+
+#include <atomic>
+#include <memory>
+#include <optional>
+
+#include "sonoservo/core/pose.hpp"
+
+namespace sonoservo::hardware { class ProbeDriver; }
+namespace sonoservo::sim { struct Scenario; }
+
+namespace sonoservo::perception {
+
+class ImagingComponent : public runtime::Component {
+ public:
+  explicit ImagingComponent(const runtime::ComponentOptions& options);
+  ~ImagingComponent() override;
+
+  std::uint64_t framesPublished() const { return frames_published_.load(); }
+  std::uint64_t staleFrames() const { return stale_frames_.load(); }     ///< ticks skipped: no fresh pose
+  std::uint64_t failedFrames() const { return failed_frames_.load(); }   ///< probe errors
+  std::string probeName() const;  ///< "binary", "bmode", "volume" once configured
+
+ protected:
+  void onConfigure() override;
+  void onActivate() override;
+  void onDeactivate() override;
+
+ private:
+  void onProbePose(const geometry_msgs::msg::dds_::PoseStamped_& pose);
+  void tick();
+  void publishGeometry();
+
+  std::string scenario_path_;
+  double rate_;
+  double pose_timeout_;
+  std::shared_ptr<const sim::Scenario> scenario_;
+  std::unique_ptr<hardware::ProbeDriver> probe_;
+  std::optional<geometry_msgs::msg::dds_::PoseStamped_> latest_pose_;
+  std::uint32_t next_sequence_ = 0;
+  bool reporting_stale_ = false;
+  bool frame_queued_ = false;  ///< a frame task is waiting on the executor
+  std::atomic<std::uint64_t> frames_published_{0}, stale_frames_{0}, failed_frames_{0};
+  runtime::TimerHandle timer_;
+  runtime::Publisher<sensor_msgs::msg::dds_::Image_> image_;
+  runtime::Publisher<geometry_msgs::msg::dds_::PoseStamped_> pose_;
+  runtime::Publisher<sonoservo_msgs::msg::dds_::ImageGeometry_> geometry_;
+  runtime::Subscription<geometry_msgs::msg::dds_::PoseStamped_> probe_pose_;
+};
+
+}  // namespace sonoservo::perception

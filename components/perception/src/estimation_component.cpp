@@ -1,0 +1,136 @@
+#include "sonoservo/perception/estimation_component.hpp"
+
+#include <sonoservo/runtime/component_registry.hpp>
+
+#include "component_log.hpp"
+#include "scenario_source.hpp"
+#include "sonoservo/estimation/model_free_normals.hpp"
+#include "sonoservo/estimation_sim/register.hpp"
+#include "sonoservo/graph/message_conversions.hpp"
+#include "sonoservo/phantom/slicer.hpp"
+
+namespace sonoservo::perception {
+
+namespace gm = geometry_msgs::msg::dds_;
+namespace so = sonoservo_msgs::msg::dds_;
+
+namespace {
+constexpr std::size_t kMaxPendingContours = 16;
+}
+
+EstimationComponent::EstimationComponent(const runtime::ComponentOptions& options)
+    : Component(options),
+      scenario_path_(options.parameters.declare<std::string>("scenario", "", runtime::check::notEmpty())),
+      method_(options.parameters.declare<std::string>(
+          "normals", "", [](const std::string& v) -> std::optional<std::string> {
+            if (v.empty() || v == "model" || v == "straight_line" || v == "curved_line" || v == "quadric" ||
+                v == "kalman")
+              return std::nullopt;
+            return "must be one of model, straight_line, curved_line, quadric, kalman (empty: the scenario's)";
+          })),
+      pose_history_(options.parameters.declare<int>("pose_history", 50, runtime::check::inRange(1, 10000))),
+      normals_(context().createPublisher<so::NormalField_>("estimation/normals", runtime::qos::stream())),
+      pose_sub_(context().createSubscription<gm::PoseStamped_>(
+          "probe/pose", runtime::qos::stream(),
+          [this](const std::shared_ptr<const gm::PoseStamped_>& pose) { onPose(*pose); })),
+      contour_sub_(context().createSubscription<so::Contour_>(
+          "segmentation/contour", runtime::qos::stream(), [this](const ContourPtr& c) { onContour(c); })) {}
+
+EstimationComponent::~EstimationComponent() = default;
+
+void EstimationComponent::onConfigure() {
+  scenario_ = loadScenarioParameter(name(), scenario_path_);
+  if (method_.empty()) method_ = scenario_->normals;
+  if (method_ == "model" && !scenario_->hasPhantom())
+    throw runtime::ParameterError("component '" + name() + "': normals 'model' needs the scenario's phantom");
+  if (method_ != "model") {
+    try {  // validate the estimator settings now, not at the first contour
+      estimation_sim::configFromYaml(method_, scenario_->estimator, scenario_->contour_points);
+    } catch (const std::exception& e) {
+      throw runtime::ParameterError("component '" + name() + "': parameter 'scenario': " + e.what());
+    }
+  }
+  pipelines_.clear();
+  logLine(name(), "normals: " + method_);
+}
+
+estimation::ModelFreeNormals& EstimationComponent::pipelineFor(std::uint32_t section_id) {
+  auto& slot = pipelines_[section_id];
+  if (!slot)
+    slot = std::make_unique<estimation::ModelFreeNormals>(
+        estimation_sim::configFromYaml(method_, scenario_->estimator, scenario_->contour_points));
+  return *slot;
+}
+
+void EstimationComponent::onPose(const gm::PoseStamped_& msg) {
+  try {
+    poses_.push_back({msg.header().stamp(), graph::fromPoseMsg(msg.pose())});
+  } catch (const std::invalid_argument& e) {
+    logLine(name(), std::string("ignoring a bad probe/pose: ") + e.what());
+    return;
+  }
+  while (static_cast<int>(poses_.size()) > pose_history_) poses_.pop_front();
+  for (auto it = pending_.begin(); it != pending_.end();) it = tryProcess(*it) ? pending_.erase(it) : std::next(it);
+}
+
+void EstimationComponent::onContour(const ContourPtr& contour) {
+  if (tryProcess(contour)) return;
+  pending_.push_back(contour);
+  if (pending_.size() > kMaxPendingContours) {
+    pending_.pop_front();
+    logCounted(name(), ++unmatched_, "contour dropped: no probe/pose with its stamp arrived");
+  }
+}
+
+// The pose with exactly the contour's stamp (the imaging component stamps both alike).
+bool EstimationComponent::tryProcess(const ContourPtr& contour) {
+  for (auto it = poses_.rbegin(); it != poses_.rend(); ++it)
+    if (graph::sameStamp(it->stamp, contour->header().stamp())) {
+      process(*contour, it->world_T_probe);
+      return true;
+    }
+  return false;
+}
+
+void EstimationComponent::process(const so::Contour_& msg, const Pose& world_T_probe) {
+  Contour contour;
+  contour.points = graph::fromPointMsgs(msg.points());
+  try {
+    if (!(msg.quality() > 0)) throw InvalidContour("quality 0 (segmentation error)");
+    validateContour(contour);
+    contour = counterClockwise(std::move(contour));
+  } catch (const InvalidContour& e) {
+    logCounted(name(), ++rejected_, std::string("contour rejected, no normals: ") + e.what());
+    return;
+  }
+  Contour out;
+  if (method_ == "model") {
+    out.points = contour.points;
+    out.normals = phantom::normalsAt(scenario_->phantom, world_T_probe, contour.points);
+  } else {
+    const estimation::ModelFreeResult r = pipelineFor(msg.section_id()).update(contour, world_T_probe);
+    if (r.status.health == estimation::Health::WarmingUp) {
+      ++warming_up_;
+      return;
+    }
+    if (!r.status.usable()) {
+      logCounted(name(), ++faults_, "normal estimation fault, no normals: " + r.status.reason);
+      return;
+    }
+    out.points = r.points;
+    out.normals = r.normals;
+  }
+  so::NormalField_ field;
+  field.header().stamp(msg.header().stamp());
+  field.header().frame_id("probe");
+  field.frame_sequence(msg.frame_sequence());
+  field.section_id(msg.section_id());
+  field.points(graph::toPointMsgs(out.points));
+  field.normals(graph::toVectorMsgs(out.normals));
+  normals_.publish(field);
+  ++published_;
+}
+
+}  // namespace sonoservo::perception
+
+SONOSERVO_REGISTER_COMPONENT(sonoservo::perception::EstimationComponent, "estimation")

@@ -1,0 +1,78 @@
+// `sim_robot`: the robot component over the simulated robot, configured from parameters (and the
+// scenario's probe.start_pose).
+#include <sonoservo/runtime/component_registry.hpp>
+
+#include <cmath>
+#include <filesystem>
+
+#include "sonoservo/hardware/simulated_robot.hpp"
+#include "sonoservo/robot/robot_driver_component.hpp"
+#include "sonoservo/sim/scenario.hpp"
+
+namespace sonoservo::robot {
+
+namespace {
+
+struct SimRobotParameters {
+  RobotComponentSettings settings;
+  hardware::SimulatedRobotOptions robot;
+};
+
+Pose startPoseFromScenario(const std::string& component, const std::string& path) {
+  const std::string where = "component '" + component + "': parameter 'scenario': ";
+  if (!std::filesystem::exists(path)) throw runtime::ParameterError(where + "no such file '" + path + "'");
+  try {
+    return sim::loadScenarioFile(path).start_pose;
+  } catch (const std::exception& e) {
+    throw runtime::ParameterError(where + "'" + path + "': " + e.what());
+  }
+}
+
+SimRobotParameters declareParameters(const runtime::ComponentOptions& options) {
+  auto& p = options.parameters;
+  const auto positive = runtime::check::positive<double>();
+  SimRobotParameters out;
+  const std::string scenario = p.declare<std::string>("scenario", "");
+  const std::vector<double> start = p.declare<std::vector<double>>(
+      "start_pose", {}, [](const std::vector<double>& v) -> std::optional<std::string> {
+        if (v.empty() || v.size() == 6) return std::nullopt;
+        return "expected [x, y, z, tux, tuy, tuz] (m, rad)";
+      });
+  if (start.size() == 6) {
+    for (double v : start)
+      if (!std::isfinite(v)) throw runtime::ParameterError("component '" + options.name + "': parameter 'start_pose': must be finite");
+    out.robot.start_pose = Pose::fromVector(Vector6d(Eigen::Map<const Vector6d>(start.data())));
+  } else if (!scenario.empty()) {
+    out.robot.start_pose = startPoseFromScenario(options.name, scenario);
+  }
+  out.settings.command_rate = p.declare<double>("command_rate", 500.0, runtime::check::inRange(1.0, 10000.0));
+  out.settings.state_rate = p.declare<double>("state_rate", 500.0, runtime::check::inRange(1.0, 10000.0));
+  out.settings.command_timeout = p.declare<double>("command_timeout", out.robot.command_timeout, positive);
+  out.robot.command_timeout = out.settings.command_timeout;
+  out.robot.max_linear_velocity = p.declare<double>("max_linear_velocity", out.robot.max_linear_velocity, positive);
+  out.robot.max_angular_velocity = p.declare<double>("max_angular_velocity", out.robot.max_angular_velocity, positive);
+  out.robot.max_linear_acceleration =
+      p.declare<double>("max_linear_acceleration", out.robot.max_linear_acceleration, positive);
+  out.robot.max_angular_acceleration =
+      p.declare<double>("max_angular_acceleration", out.robot.max_angular_acceleration, positive);
+  try {
+    out.robot.validate();
+  } catch (const std::invalid_argument& e) {
+    throw runtime::ParameterError("component '" + options.name + "': " + e.what());
+  }
+  return out;
+}
+
+RobotDriverSetup simulatedRobotSetup(const runtime::ComponentOptions& options) {
+  const SimRobotParameters p = declareParameters(options);
+  return {p.settings, std::make_unique<hardware::SimulatedRobot>(p.robot)};
+}
+
+}  // namespace
+
+SimRobotComponent::SimRobotComponent(const runtime::ComponentOptions& options)
+    : RobotDriverComponent(options, simulatedRobotSetup(options)) {}
+
+}  // namespace sonoservo::robot
+
+SONOSERVO_REGISTER_COMPONENT(sonoservo::robot::SimRobotComponent, "sim_robot")

@@ -1,0 +1,30 @@
+# The component graph (issue #4): the DDS-free control core and launch files, the servo and
+# streamer components in containers (both vendors), and end-to-end runs of the launch files.
+# DDS tests use domains 200-215 (+ SONOSERVO_TEST_DOMAIN_BASE - 150 when set; see graph_test_support.hpp).
+find_package(nlohmann_json REQUIRED)
+set(graph_defs SONOSERVO_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/bringup/scenarios"
+               SONOSERVO_BRINGUP_DIR="${PROJECT_SOURCE_DIR}/bringup"
+               SONOSERVO_TEST_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
+
+if(TARGET sonoservo_control_core)
+  sonoservo_add_gtest(test_control_core SOURCES test_control_core.cpp LIBS sonoservo_control_core LABELS graph)
+  target_compile_definitions(test_control_core PRIVATE ${graph_defs})
+endif()
+if(TARGET sonoservo_launch)
+  sonoservo_add_gtest(test_launch_file SOURCES test_launch_file.cpp LIBS sonoservo_launch LABELS graph)
+  target_compile_definitions(test_launch_file PRIVATE ${graph_defs})
+endif()
+if(TARGET sonoservo_control_components)
+  sonoservo_add_gtest(test_control_components SOURCES test_control_components.cpp
+                      LIBS sonoservo_control_components LABELS "graph;dds")
+  target_compile_definitions(test_control_components PRIVATE ${graph_defs})
+  target_link_options(test_control_components PRIVATE "LINKER:--no-as-needed")
+endif()
+# End to end through the `sonoservo` executable (separate processes, as a user runs it).
+if(TARGET sonoservo AND TARGET sonoservo_launch_components AND TARGET sonoservo_perception_components
+   AND TARGET sonoservo_robot_component)
+  sonoservo_add_gtest(test_graph_e2e SOURCES test_graph_e2e.cpp LIBS sonoservo_runtime sonoservo_core nlohmann_json::nlohmann_json
+                      LABELS "graph;dds;e2e")
+  target_compile_definitions(test_graph_e2e PRIVATE ${graph_defs} SONOSERVO_EXECUTABLE="$<TARGET_FILE:sonoservo>")
+  add_dependencies(test_graph_e2e sonoservo)
+endif()

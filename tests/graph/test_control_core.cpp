@@ -1,0 +1,231 @@
+// The servo's DDS-free state machine and the command shaper: same iterations as the simulated loop,
+// targets, excitation, holds, bad frames and fault counting; acceleration limits and ramp to zero.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sonoservo/control/command_shaper.hpp"
+#include "sonoservo/control/servo_settings.hpp"
+#include "sonoservo/control/servo_state_machine.hpp"
+#include "sonoservo/control/target_capture.hpp"
+#include "sonoservo/phantom/slicer.hpp"
+#include "sonoservo/sim/servo_simulation.hpp"
+
+#ifndef SONOSERVO_SCENARIO_DIR
+#error "SONOSERVO_SCENARIO_DIR must point to bringup/scenarios"
+#endif
+
+namespace sonoservo::control {
+namespace {
+
+sim::Scenario defaultScenario() { return sim::loadScenarioFile(std::string(SONOSERVO_SCENARIO_DIR) + "/ellipsoid_model_l1.yaml"); }
+
+ServoFrame frameAt(const sim::Scenario& s, const Pose& pose, std::uint64_t sequence = 0) {
+  phantom::SliceOptions options;
+  options.points = s.contour_points;
+  auto sections = phantom::slice(s.phantom, pose, options);  // exact normals attached
+  return ServoFrame{sequence, sections};
+}
+
+TEST(ServoStateMachine, ReproducesTheSimulatedLoopFrameForFrame) {
+  const sim::Scenario s = defaultScenario();
+  const sim::SimulationResult reference = sim::runScenario(s);
+  ASSERT_TRUE(reference.ok);
+
+  ServoStateMachine machine(servoSettingsFromScenario(s));
+  const auto target = captureScenarioTarget(s, 0, nullptr);
+  machine.setTarget({0, target.s_star, std::nullopt});
+  Pose pose = s.start_pose;
+  ServoStep step;
+  int frames = 0;
+  for (; frames < 2000; ++frames) {
+    step = machine.onFrame(frameAt(s, pose, frames));
+    if (step.state != ServoState::Servoing) break;
+    pose = applyBodyTwist(pose, step.command, s.control.period);
+  }
+  ASSERT_EQ(step.state, ServoState::Finished) << step.reason;
+  EXPECT_EQ(step.iteration, reference.targets[0].iterations);
+  EXPECT_LT(positionDistance(pose, reference.targets[0].reached_pose), 1e-12);
+  EXPECT_LT(rotationDistance(pose, reference.targets[0].reached_pose), 1e-10);
+  // The first frame's command equals the simulated loop's first command.
+  ASSERT_FALSE(reference.trace.empty());
+  ServoStateMachine again(servoSettingsFromScenario(s));
+  again.setTarget({0, target.s_star, std::nullopt});
+  const ServoStep first = again.onFrame(frameAt(s, s.start_pose));
+  EXPECT_LT((first.command - reference.trace.front().velocity).norm(), 1e-15);
+  EXPECT_EQ(first.phase, ServoPhase::Servo);
+}
+
+TEST(ServoStateMachine, IdleWithoutTargetCommandsNothing) {
+  const sim::Scenario s = defaultScenario();
+  ServoStateMachine machine(servoSettingsFromScenario(s));
+  const ServoStep step = machine.onFrame(frameAt(s, s.start_pose));
+  EXPECT_EQ(step.state, ServoState::Idle);
+  EXPECT_TRUE(step.command.isZero(0));
+  EXPECT_TRUE(step.has_features);  // s is still reported
+}
+
+TEST(ServoStateMachine, BadFramesGiveZeroCommandAndAFaultThenResume) {
+  const sim::Scenario s = defaultScenario();
+  ServoStateMachine machine(servoSettingsFromScenario(s));
+  machine.setTarget({0, captureScenarioTarget(s, 0, nullptr).s_star, std::nullopt});
+  ServoFrame nan = frameAt(s, s.start_pose);
+  nan.sections[0].points[10].x() = std::nan("");
+  ServoStep step = machine.onFrame(nan);
+  EXPECT_EQ(step.state, ServoState::Fault);
+  EXPECT_TRUE(step.command.isZero(0));
+  EXPECT_FALSE(step.reason.empty());
+
+  ServoFrame crossed = frameAt(s, s.start_pose);
+  std::swap(crossed.sections[0].points[5], crossed.sections[0].points[200]);
+  step = machine.onFrame(crossed);
+  EXPECT_EQ(step.state, ServoState::Fault);
+  EXPECT_NE(step.reason.find("intersect"), std::string::npos) << step.reason;
+
+  step = machine.onFrame(ServoFrame{3, {}});
+  EXPECT_EQ(step.state, ServoState::Fault);
+  EXPECT_NE(step.reason.find("section"), std::string::npos) << step.reason;
+
+  step = machine.onFrame(frameAt(s, s.start_pose));
+  EXPECT_EQ(step.state, ServoState::Servoing);
+  EXPECT_GT(step.command.norm(), 0.0);
+  EXPECT_TRUE(step.reason.empty());
+}
+
+TEST(ServoStateMachine, ConsecutiveFaultsAbandonTheTarget) {
+  const sim::Scenario s = defaultScenario();
+  ServoSettings settings = servoSettingsFromScenario(s);
+  ServoStateMachine machine(settings);
+  machine.setTarget({0, captureScenarioTarget(s, 0, nullptr).s_star, std::nullopt});
+  ServoStep step;
+  for (int k = 0; k < settings.max_consecutive_faults; ++k) {
+    EXPECT_FALSE(step.reason.starts_with(kAbandonedPrefix)) << k;
+    step = machine.onBadFrame("stale frame");
+  }
+  EXPECT_EQ(step.state, ServoState::Fault);
+  EXPECT_TRUE(step.reason.starts_with(kAbandonedPrefix)) << step.reason;
+  // Abandoned is sticky: a good frame does not restart servoing, a new target does.
+  step = machine.onFrame(frameAt(s, s.start_pose));
+  EXPECT_EQ(step.state, ServoState::Fault);
+  EXPECT_TRUE(step.command.isZero(0));
+  machine.setTarget({0, captureScenarioTarget(s, 0, nullptr).s_star, std::nullopt});
+  EXPECT_EQ(machine.onFrame(frameAt(s, s.start_pose)).state, ServoState::Servoing);
+}
+
+TEST(ServoStateMachine, ExcitationThenServoThenHoldThenNextTarget) {
+  const sim::Scenario s = defaultScenario();
+  ServoSettings settings = servoSettingsFromScenario(s);
+  settings.excitation_frames = 3;
+  settings.excitation_velocity << 0.001, 0, 0, 0, 0, 0.01;
+  settings.hold_frames = {2};
+  settings.target_count = 2;
+  settings.tolerance = 1e-3;
+  ServoStateMachine machine(settings);
+  machine.setTarget({0, captureScenarioTarget(s, 0, nullptr).s_star, std::nullopt});
+  Pose pose = s.start_pose;
+  for (int k = 0; k < 3; ++k) {
+    const ServoStep step = machine.onFrame(frameAt(s, pose));
+    EXPECT_EQ(step.phase, ServoPhase::Excitation);
+    EXPECT_EQ(step.command, settings.excitation_velocity);
+    pose = applyBodyTwist(pose, step.command, s.control.period);
+  }
+  ServoStep step;
+  for (int k = 0; k < 1000; ++k) {
+    step = machine.onFrame(frameAt(s, pose));
+    if (step.state != ServoState::Servoing) break;
+    EXPECT_EQ(step.phase, ServoPhase::Servo);
+    pose = applyBodyTwist(pose, step.command, s.control.period);
+  }
+  ASSERT_EQ(step.state, ServoState::Holding);
+  EXPECT_LT(step.error_norm, 1e-3);
+  const int iterations = step.iteration;
+  EXPECT_GT(iterations, 10);
+  step = machine.onFrame(frameAt(s, pose));
+  EXPECT_EQ(step.state, ServoState::Holding);
+  EXPECT_EQ(step.phase, ServoPhase::Hold);
+  step = machine.onFrame(frameAt(s, pose));
+  EXPECT_EQ(step.state, ServoState::Converged);  // target 0 of 2: not finished
+  EXPECT_EQ(step.iteration, iterations);
+  EXPECT_TRUE(step.command.isZero(0));
+  EXPECT_EQ(machine.onFrame(frameAt(s, pose)).state, ServoState::Converged);
+}
+
+TEST(ServoStateMachine, MaxIterationsAbandonsWithoutApplyingTheLastCommand) {
+  const sim::Scenario s = defaultScenario();
+  ServoSettings settings = servoSettingsFromScenario(s);
+  settings.max_iterations = 5;
+  ServoStateMachine machine(settings);
+  machine.setTarget({0, captureScenarioTarget(s, 0, nullptr).s_star, std::nullopt});
+  ServoStep step;
+  for (int k = 0; k < 5; ++k) step = machine.onFrame(frameAt(s, s.start_pose));
+  EXPECT_EQ(step.state, ServoState::Fault);
+  EXPECT_TRUE(step.reason.starts_with(kAbandonedPrefix)) << step.reason;
+  EXPECT_TRUE(step.command.isZero(0));
+}
+
+TEST(ServoStateMachine, RejectsMalformedTargets) {
+  const sim::Scenario s = defaultScenario();
+  ServoStateMachine machine(servoSettingsFromScenario(s));
+  EXPECT_THROW(machine.setTarget({0, Eigen::VectorXd::Zero(3), std::nullopt}), std::invalid_argument);
+  Eigen::VectorXd bad = Eigen::VectorXd::Zero(5);
+  bad[2] = std::nan("");
+  EXPECT_THROW(machine.setTarget({0, bad, std::nullopt}), std::invalid_argument);
+  EXPECT_THROW(machine.setTarget({0, Eigen::VectorXd::Zero(5), -1.0}), std::invalid_argument);
+  EXPECT_EQ(machine.state(), ServoState::Idle);
+}
+
+TEST(TargetCapture, AMissedPlaneIsAnError) {
+  const sim::Scenario s = defaultScenario();
+  EXPECT_THROW(captureTarget(s.phantom, Pose::fromVector(Vector6d{0, 0, 0.5, 0, 0, 0}), s.featureSet(), 100),
+               std::exception);
+}
+
+TEST(CommandShaper, LimitsAccelerationAndReachesTheCommand) {
+  CommandShaper shaper({.max_linear_acceleration = 1.0, .max_angular_acceleration = 10.0, .timeout = 0.1});
+  Twist command;
+  command << 0.01, 0, 0, 0, 0, 0.5;
+  shaper.step(0.0);
+  shaper.setCommand(command, 0.0);
+  const Twist first = shaper.step(0.002);
+  // Angular: 0.5 rad/s at 10 rad/s^2 needs 50 ms; linear would need 10 ms: the angular part limits,
+  // one scale keeps the direction of the change.
+  EXPECT_NEAR(first[5], 10.0 * 0.002, 1e-12);
+  EXPECT_NEAR(first[0] / first[5], command[0] / command[5], 1e-12);
+  Twist out = first;
+  for (int k = 2; k <= 30; ++k) out = shaper.step(0.002 * k);
+  EXPECT_LT((out - command).norm(), 1e-12);  // 60 ms > 50 ms
+}
+
+TEST(CommandShaper, RampsToZeroWhenCommandsStop) {
+  CommandShaper shaper({.max_linear_acceleration = 1.0, .max_angular_acceleration = 10.0, .timeout = 0.1});
+  Twist command;
+  command << 0.02, 0, 0, 0, 0, 0;
+  shaper.step(0.0);
+  shaper.setCommand(command, 0.0);
+  double t = 0;
+  for (; t < 0.1; t += 0.002) shaper.step(t);
+  EXPECT_NEAR(shaper.output()[0], 0.02, 1e-12);  // held while fresh
+  EXPECT_FALSE(shaper.stale(0.099));
+  EXPECT_TRUE(shaper.stale(0.1011));
+  const Twist after = shaper.step(0.102);
+  EXPECT_LT(after[0], 0.02);
+  EXPECT_GE(after[0], 0.02 - 1.0 * 0.004 - 1e-9);  // 4 ms since the last step
+  for (t = 0.104; t < 0.14; t += 0.002) shaper.step(t);
+  EXPECT_TRUE(shaper.output().isZero(1e-15));  // 0.02 m/s at 1 m/s^2: 20 ms of ramp
+}
+
+TEST(CommandShaper, NonFiniteCommandsBecomeZero) {
+  CommandShaper shaper({});
+  Twist bad = Twist::Zero();
+  bad[1] = std::nan("");
+  shaper.setCommand(bad, 0.0);
+  shaper.step(0.0);
+  const Twist out = shaper.step(0.01);
+  EXPECT_TRUE(out.allFinite());
+  EXPECT_TRUE(out.isZero(0));
+  EXPECT_EQ(shaper.rejectedCommands(), 1);
+  EXPECT_THROW(CommandShaper({.max_linear_acceleration = 0.0}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace sonoservo::control

@@ -1,0 +1,50 @@
+// Six-feature model-free servoing on asymmetric unions (issue #3, thesis 5.4 / C.3): after the
+// thesis's open loop the probe must recover the target pose, not only the image, within 1e-5 m
+// and 2e-3 rad. The runs go through runScenario with the shipped scenario files, as `sonoservo sim`.
+#include <gtest/gtest.h>
+
+#include "sonoservo/estimation_sim/register.hpp"
+#include "sonoservo/sim/servo_simulation.hpp"
+
+namespace sonoservo::sim {
+namespace {
+
+Scenario load(const std::string& name) {
+  estimation_sim::registerNormalSources();
+  return loadScenarioFile(std::string(SONOSERVO_SOURCE_DIR) + "/bringup/scenarios/" + name + ".yaml");
+}
+
+void expectPoseRecovered(const std::string& name) {
+  const Scenario scenario = load(name);
+  const SimulationResult r = runScenario(scenario);
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  ASSERT_EQ(r.targets.size(), scenario.targets.size());
+  for (std::size_t k = 0; k < r.targets.size(); ++k) {
+    const TargetResult& t = r.targets[k];
+    EXPECT_TRUE(t.converged) << name << " target " << k << ": |e| " << t.feature_error_norm << " " << t.fault;
+    EXPECT_LT(t.position_error, 1e-5) << name << " target " << k;
+    EXPECT_LT(t.rotation_error, 2e-3) << name << " target " << k;
+  }
+  // The open loop ran with the estimator (the thesis's 100 frames) and never faulted.
+  int excitation_frames = 0;
+  for (const auto& row : r.trace) {
+    excitation_frames += row.phase == Phase::Excitation;
+    EXPECT_EQ(row.status.rfind("fault", 0), std::string::npos) << name << " frame " << row.time << ": " << row.status;
+  }
+  EXPECT_GE(excitation_frames, scenario.excitation.iterations);
+}
+
+TEST(ModelFreeUnions, StraightLineRecoversThePoseOnTheTiltedUnion) {
+  expectPoseRecovered("union_tilted_lobe_straight_line");
+}
+
+TEST(ModelFreeUnions, CurvedLineRecoversThePoseOnTheTiltedUnion) {
+  expectPoseRecovered("union_tilted_lobe_curved_line");
+}
+
+TEST(ModelFreeUnions, CurvedLineRecoversThePoseOnATwoLobedUnion) {
+  expectPoseRecovered("union_two_lobes_curved_line");
+}
+
+}  // namespace
+}  // namespace sonoservo::sim
