@@ -22,6 +22,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <signal.h>
+#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -33,6 +34,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -41,6 +43,8 @@
 #include <string>
 #include <thread>
 #include <vector>
+
+extern char** environ;
 
 namespace {
 
@@ -140,15 +144,28 @@ void onStop(int) { stopRequested = 1; }
   std::_Exit(code);
 }
 
-std::vector<pid_t> startContainers(const std::vector<ContainerPlan>& plans, int domain) {
+std::string selfPath;
+
+/// Starts this executable again (not fork(): a child forked after the parent used Fast DDS inherits
+/// its half-initialised singletons and never discovers anyone).
+pid_t spawnSelf(const std::vector<std::string>& args) {
+  std::vector<std::string> all{selfPath};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = -1;
+  if (posix_spawn(&pid, selfPath.c_str(), nullptr, nullptr, argv.data(), environ) != 0)
+    throw std::runtime_error("cannot start " + selfPath);
+  return pid;
+}
+
+std::vector<pid_t> startContainers(int config, std::size_t count, const std::string& scenario, int domain, double rate) {
   std::vector<pid_t> children;
   // Robot first, so the imaging component finds a probe pose at its first tick.
-  for (const auto& p : plans) {
-    std::fflush(stdout);  // or the child would print this process's buffered lines again
-    std::fflush(stderr);
-    const pid_t pid = fork();
-    if (pid == 0) runContainer(p, domain);
-    children.push_back(pid);
+  for (std::size_t k = 0; k < count; ++k) {
+    children.push_back(spawnSelf({"--child-container", std::to_string(config), std::to_string(k), std::to_string(domain),
+                                  std::to_string(rate), scenario}));
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
   }
   return children;
@@ -308,9 +325,10 @@ void publishTarget(RawWriter& writer, const YAML::Node& scenario) {
   writer.write(&target);
 }
 
-RunResult runGraph(const GraphConfig& config, const std::string& scenarioFile, const YAML::Node& scenario, int domain,
-                   double commandRate, int frames) {
-  const auto children = startContainers(plan(config, scenarioFile, commandRate), domain);
+RunResult runGraph(int configIndex, const GraphConfig& config, const std::string& scenarioFile, const YAML::Node& scenario,
+                   int domain, double commandRate, int frames) {
+  const auto children =
+      startContainers(configIndex, plan(config, scenarioFile, commandRate).size(), scenarioFile, domain, commandRate);
   TransportOptions options;
   options.vendor = config.observer;
   options.domain = domain;
@@ -394,6 +412,8 @@ void echo(Transport& transport, const std::string& name, std::vector<std::unique
   std::_Exit(0);
 }
 
+int rawGapMs = 2;  ///< pause between ping-pong rounds (--raw-gap-ms; the graph sends every 40 ms)
+
 template <class T>
 Percentiles pingPong(Transport& transport, const std::string& name, int iterations) {
   std::mutex mutex;
@@ -420,7 +440,7 @@ Percentiles pingPong(Transport& transport, const std::string& name, int iteratio
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / 2;
     if (ok && seq > 20) oneWayMs.push_back(ms);  // the first round trips include matching
     lock.unlock();
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    std::this_thread::sleep_for(std::chrono::milliseconds(rawGapMs));
   }
   return percentiles(oneWayMs);
 }
@@ -432,9 +452,7 @@ struct RawHop {
 };
 
 RawHop measureHop(const std::string& payload, Vendor from, Vendor to, int domain, int iterations) {
-  std::fflush(stdout);
-  const pid_t child = fork();
-  if (child == 0) runPong(to, domain);
+  const pid_t child = spawnSelf({"--child-pong", std::string(vendorName(to)), std::to_string(domain)});
   RawHop hop{payload, from, to, {}};
   {
     TransportOptions options;
@@ -456,14 +474,26 @@ RawHop measureHop(const std::string& payload, Vendor from, Vendor to, int domain
 
 std::string vendorShort(Vendor v) { return v == Vendor::FastDds ? "fast" : "cyclone"; }
 
+std::vector<GraphConfig> graphConfigs() {
+  const Vendor F = Vendor::FastDds, C = Vendor::CycloneDds;
+  return {
+      {"one process (in-process delivery)", F, F, F, F, F, true},
+      {"Fast DDS, 4 processes", F, F, F, F, F, false},
+      {"Cyclone DDS, 4 processes", C, C, C, C, C, false},
+      {"mixed (control on Cyclone)", F, F, C, F, F, false},
+      {"mixed (perception on Cyclone)", C, C, F, C, C, false},
+  };
+}
+
 struct Options {
   int frames = 1000;
   int jitterFrames = 250;
   std::string scenario;
   int domain = 120;
   std::string json;
-  std::vector<int> configs = {0, 1, 2, 3};
-  bool raw = true;
+  std::vector<int> configs = {0, 1, 2, 3, 4};
+  bool raw = true, rawOnly = false;
+  int rawIterations = 0;  ///< 0: 300 for images, 1000 for the small payloads
 };
 
 Options parseOptions(int argc, char** argv) {
@@ -484,6 +514,9 @@ Options parseOptions(int argc, char** argv) {
       std::stringstream list(next());
       for (std::string item; std::getline(list, item, ',');) o.configs.push_back(std::stoi(item));
     } else if (a == "--no-raw") o.raw = false;
+    else if (a == "--raw-gap-ms") rawGapMs = std::stoi(next());
+    else if (a == "--raw-only") o.rawOnly = true;
+    else if (a == "--raw-iterations") o.rawIterations = std::stoi(next());
     else if (a == "--help" || a == "-h") {
       std::cout << "usage: bench_graph_latency [--frames N (1000)] [--jitter-frames N (250)] [--scenario FILE]\n"
                    "                           [--domain D (120..126 used)] [--json FILE]\n"
@@ -523,6 +556,15 @@ void printRun(const RunResult& r) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  {
+    std::error_code error;
+    selfPath = std::filesystem::read_symlink("/proc/self/exe", error).string();
+  }
+  if (argc == 7 && std::strcmp(argv[1], "--child-container") == 0) {
+    const auto plans = plan(graphConfigs().at(std::stoi(argv[2])), argv[6], std::stod(argv[5]));
+    runContainer(plans.at(std::stoul(argv[3])), std::stoi(argv[4]));
+  }
+  if (argc == 4 && std::strcmp(argv[1], "--child-pong") == 0) runPong(parseVendor(argv[2]), std::stoi(argv[3]));
   Options options;
   try {
     options = parseOptions(argc, argv);
@@ -532,22 +574,18 @@ int main(int argc, char** argv) {
   }
   YAML::Node scenario;
   const std::string scenarioFile = measurementScenario(options.scenario, std::max(options.frames, options.jitterFrames), scenario);
+  const std::vector<GraphConfig> configs = graphConfigs();
   const Vendor F = Vendor::FastDds, C = Vendor::CycloneDds;
-  const std::vector<GraphConfig> configs = {
-      {"one process (in-process delivery)", F, F, F, F, F, true},
-      {"Fast DDS, 4 processes", F, F, F, F, F, false},
-      {"Cyclone DDS, 4 processes", C, C, C, C, C, false},
-      {"mixed (control on Cyclone)", F, F, C, F, F, false},
-  };
   std::vector<RunResult> runs;
   int domain = options.domain;
   for (int i : options.configs) {
-    runs.push_back(runGraph(configs.at(i), scenarioFile, scenario, domain++, 500.0, options.frames));
+    if (options.rawOnly) break;
+    runs.push_back(runGraph(i, configs.at(i), scenarioFile, scenario, domain++, 500.0, options.frames));
     printRun(runs.back());
   }
   for (int i : options.configs) {
-    if (configs.at(i).singleProcess || options.jitterFrames <= 0) continue;
-    runs.push_back(runGraph(configs.at(i), scenarioFile, scenario, domain++, 1000.0, options.jitterFrames));
+    if (configs.at(i).singleProcess || options.jitterFrames <= 0 || options.rawOnly) continue;
+    runs.push_back(runGraph(i, configs.at(i), scenarioFile, scenario, domain++, 1000.0, options.jitterFrames));
     printRun(runs.back());
   }
   if (!options.raw) return 0;
@@ -555,7 +593,8 @@ int main(int argc, char** argv) {
   std::vector<RawHop> hops;
   for (auto [from, to] : {std::pair{F, F}, std::pair{C, C}, std::pair{F, C}, std::pair{C, F}})
     for (const char* payload : {"image", "normals", "twist"}) {
-      hops.push_back(measureHop(payload, from, to, domain++, payload == std::string("image") ? 300 : 1000));
+      const int n = options.rawIterations > 0 ? options.rawIterations : payload == std::string("image") ? 300 : 1000;
+      hops.push_back(measureHop(payload, from, to, domain++, n));
       const auto& h = hops.back();
       std::printf("raw %-8s %-7s -> %-7s one-way p50 %7.3f  p99 %7.3f  max %7.3f ms (n=%zu)\n", h.payload.c_str(),
                   vendorShort(h.from).c_str(), vendorShort(h.to).c_str(), h.oneWay.p50, h.oneWay.p99, h.oneWay.max, h.oneWay.n);
@@ -567,7 +606,6 @@ int main(int argc, char** argv) {
   };
   // Target: p99(graph) <= p99(raw hops) + p99(one process) + 2 ms; plus half a command period for
   // the streamer's tick, which the one-process figure already contains.
-  const double inProcessP99 = runs[0].latency.p99;
   std::printf("\n%-34s %10s %10s %12s %10s %s\n", "graph (500 Hz)", "p99 ms", "raw p99", "target p99", "ratio", "verdict");
   std::ostringstream json;
   json << "{\"frames\": " << options.frames << ", \"runs\": [";
@@ -579,16 +617,21 @@ int main(int argc, char** argv) {
          << ", \"jitter_p99_dev_ms\": " << r.jitter.p99DevMs << ", \"jitter_max_dev_ms\": " << r.jitter.maxDevMs << "}";
   }
   json << "], \"verdicts\": [";
-  for (std::size_t i = 1; i < configs.size(); ++i) {
-    const auto& c = configs[i];
+  const RunResult* inProcess = nullptr;
+  for (const auto& r : runs)
+    if (r.label == configs[0].label && r.commandRate == 500.0) inProcess = &r;
+  bool first = true;
+  for (const auto& r : runs) {
+    if (r.commandRate != 500.0 || !inProcess || &r == inProcess) continue;
+    const auto c = *std::find_if(configs.begin(), configs.end(), [&](const GraphConfig& g) { return g.label == r.label; });
     const double raw = hop("image", c.probe, c.perception).p99 + hop("normals", c.perception, c.control).p99 +
                        hop("twist", c.control, c.observer).p99;
-    const double target = raw + inProcessP99 + 2.0;
-    const double p99 = runs[i].latency.p99;
-    std::printf("%-34s %10.3f %10.3f %12.3f %10.2f %s\n", c.label.c_str(), p99, raw, target, p99 / (raw + inProcessP99),
-                p99 <= target ? "within target" : "OVER target");
-    json << (i > 1 ? ", " : "") << "{\"label\": \"" << c.label << "\", \"p99_ms\": " << p99 << ", \"raw_p99_ms\": " << raw
-         << ", \"in_process_p99_ms\": " << inProcessP99 << ", \"target_ms\": " << target << "}";
+    const double target = raw + inProcess->latency.p99 + 2.0;
+    std::printf("%-34s %10.3f %10.3f %12.3f %10.2f %s\n", c.label.c_str(), r.latency.p99, raw, target,
+                r.latency.p99 / (raw + inProcess->latency.p99), r.latency.p99 <= target ? "within target" : "OVER target");
+    json << (first ? "" : ", ") << "{\"label\": \"" << c.label << "\", \"p99_ms\": " << r.latency.p99 << ", \"raw_p99_ms\": " << raw
+         << ", \"in_process_p99_ms\": " << inProcess->latency.p99 << ", \"target_ms\": " << target << "}";
+    first = false;
   }
   json << "]}\n";
   if (!options.json.empty()) std::ofstream(options.json) << json.str();

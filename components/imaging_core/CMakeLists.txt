@@ -17,6 +17,7 @@ add_library(sonoservo_imaging
   src/volume_generators.cpp
   src/fourier_contour.cpp
   src/polar_resampling.cpp
+  src/arc_length_resampling.cpp
   src/binary_segmentation.cpp
   src/polar_snake.cpp
   src/contour_overlay.cpp

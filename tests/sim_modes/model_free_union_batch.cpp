@@ -15,6 +15,9 @@
 // the estimated normals more than 5 deg off, the relative error of each row of L and the smallest
 // real part of eig(L_true L_est^-1) (METHOD 6 stability); --seed 1 the raw, row-scaled and
 // equilibrated condition numbers of the exact L along the run; --seed 2 just runs and classifies.
+// Six-feature runs also print, per target, the sign of det L (exact normals) at the servo start,
+// at the target and at the reached pose: which sheet of the folded map pose -> s each lies on.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -129,10 +132,43 @@ CaseOutcome classify(const sim::SimulationResult& r) {
   return out;
 }
 
+// Sign of det L (exact normals) at a pose: the sheet of the map pose -> s it lies on. The loop
+// cannot leave its sheet without crossing a fold (det L = 0, where the command blows up), so a
+// target on the other sheet than the servo start is reached at another pose or not at all.
+char determinantSign(const sim::Scenario& s, const Pose& pose) {
+  try {
+    phantom::SliceOptions options;
+    options.points = s.contour_points;
+    const auto sections = phantom::slice(s.phantom, pose, options);
+    const double det = s.featureSet().interaction({computeSectionFeatures(sections.front())}).determinant();
+    return det > 0 ? '+' : det < 0 ? '-' : '0';
+  } catch (const std::exception&) {
+    return '?';
+  }
+}
+
+// "det start/target/reached" per target, e.g. "-/+/-" when the loop began on the other sheet.
+std::string sheets(const sim::Scenario& s, const sim::SimulationResult& r) {
+  std::string out = "det start/target/reached";
+  for (std::size_t k = 0; k < r.targets.size(); ++k) {
+    const auto start = std::find_if(r.trace.begin(), r.trace.end(), [&](const sim::TraceRow& row) {
+      return row.target == static_cast<int>(k) && row.phase == sim::Phase::Servo;
+    });
+    if (start == r.trace.end()) continue;
+    out += std::string(" ") + determinantSign(s, Pose::fromVector(start->pose)) + "/" +
+           determinantSign(s, r.targets[k].target_pose) + "/" + determinantSign(s, r.targets[k].reached_pose);
+  }
+  return out;
+}
+
 CaseOutcome runYaml(const std::string& text, const std::string& name) {
   try {
     const sim::Scenario s = sim::scenarioFromYaml(YAML::Load(text), name);
-    return classify(sim::runScenario(s));
+    if (s.featureSet().rows() != 6) return classify(sim::runScenario(s));
+    const sim::SimulationResult r = sim::runScenario(s);
+    CaseOutcome out = classify(r);
+    if (r.error.empty()) out.detail = sheets(s, r) + (out.detail.empty() ? "" : "; " + out.detail);
+    return out;
   } catch (const std::exception& e) {
     return {"setup", 0, 0, 0, 0, e.what()};
   }

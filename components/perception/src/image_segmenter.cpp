@@ -1,87 +1,15 @@
 #include "sonoservo/perception/image_segmenter.hpp"
 
 #include <algorithm>
-#include <limits>
 #include <stdexcept>
 
 #include "imaging_settings.hpp"  // components/sim/modes: probe_image settings of a scenario
+#include "sonoservo/imaging/arc_length_resampling.hpp"
 #include "sonoservo/imaging/image_checks.hpp"
 #include "sonoservo/phantom/slicer.hpp"
 #include "sonoservo/sim/scenario.hpp"
 
 namespace sonoservo::perception {
-
-namespace {
-
-// The next two are the simulator's binary sensor's (components/sim/modes/src/binary_sensor.cpp,
-// internal there), kept identical so that the graph and `sonoservo sim` see the same contours.
-bool insidePolygon(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& p) {
-  bool inside = false;
-  for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
-    const auto &a = polygon[i], &b = polygon[j];
-    if ((a.y() > p.y()) != (b.y() > p.y()) && p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x())
-      inside = !inside;
-  }
-  return inside;
-}
-
-// L points at uniform arc length along the closed polygon, P_0 where the +X ray from the centroid
-// leaves the section (outermost crossing), counter-clockwise: the slicer's sampling (METHOD 9.2).
-// Uniform polar angles would not do: sections of the asymmetric object are not star-shaped about
-// their centroid, and the farthest crossing of a ray then jumps between lobes from frame to frame.
-std::vector<Eigen::Vector2d> resampleArcLength(const std::vector<Eigen::Vector2d>& polygon, int count) {
-  const std::size_t n = polygon.size();
-  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
-  double area2 = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto &a = polygon[i], &b = polygon[(i + 1) % n];
-    const double cross = a.x() * b.y() - b.x() * a.y();
-    area2 += cross;
-    centroid += cross * (a + b);
-  }
-  centroid /= 3.0 * area2;
-  // Start: the edge crossed by the +X ray farthest from the centroid.
-  std::size_t start_edge = 0;
-  double start_t = 0, best_x = -std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto &a = polygon[i], &b = polygon[(i + 1) % n];
-    if ((a.y() > centroid.y()) == (b.y() > centroid.y())) continue;
-    const double t = (centroid.y() - a.y()) / (b.y() - a.y());
-    const double x = a.x() + t * (b.x() - a.x());
-    if (x > centroid.x() && x > best_x) best_x = x, start_edge = i, start_t = t;
-  }
-  // The polygon from the start point around to it again, then equal steps along it.
-  std::vector<Eigen::Vector2d> ring;
-  ring.push_back(polygon[start_edge] + start_t * (polygon[(start_edge + 1) % n] - polygon[start_edge]));
-  for (std::size_t k = 1; k <= n; ++k) ring.push_back(polygon[(start_edge + k) % n]);
-  ring.push_back(ring.front());
-  std::vector<double> length(ring.size(), 0.0);
-  for (std::size_t i = 1; i < ring.size(); ++i) length[i] = length[i - 1] + (ring[i] - ring[i - 1]).norm();
-  std::vector<Eigen::Vector2d> out;
-  out.reserve(count);
-  std::size_t seg = 1;
-  for (int k = 0; k < count; ++k) {
-    const double s = length.back() * k / count;
-    while (seg + 1 < ring.size() && length[seg] < s) ++seg;
-    const double span = length[seg] - length[seg - 1];
-    const double t = span > 0 ? (s - length[seg - 1]) / span : 0.0;
-    out.push_back(ring[seg - 1] + t * (ring[seg] - ring[seg - 1]));
-  }
-  return out;
-}
-
-
-/// A section cut by the image border has the border in its contour, so its moments are not the
-/// section's: such a frame gives no contour (the servo then holds still), as in the simulator.
-bool touchesBorder(const std::vector<Eigen::Vector2d>& points, const ImageGeometry& g) {
-  for (const auto& p : points) {
-    const Eigen::Vector2d px = g.probeToPixel(p);
-    if (px.x() < 1.0 || px.y() < 1.0 || px.x() > g.width_px - 2.0 || px.y() > g.height_px - 2.0) return true;
-  }
-  return false;
-}
-
-}  // namespace
 
 SegmenterSettings segmenterSettingsFor(const sim::Scenario& s) {
   SegmenterSettings out;
@@ -142,18 +70,18 @@ std::vector<SegmentedContour> ImageSegmenter::segmentBinary(const cv::Mat& image
   raw.resample_points = 0;
   std::vector<SegmentedContour> all;
   for (auto& s : imaging::segmentBinaryImage(image, geometry_, raw)) {
-    if (touchesBorder(s.contour.points, geometry_)) {
+    if (imaging::touchesImageBorder(s.contour.points, geometry_)) {
       problem_ = "the section touches the image border (the object leaves the image)";
       return {};
     }
     if (settings_.binary.resample_points >= 3)
-      s.contour.points = resampleArcLength(s.contour.points, settings_.binary.resample_points);
+      s.contour.points = imaging::resampleArcLength(s.contour.points, settings_.binary.resample_points);
     all.push_back({std::move(s.contour), s.quality});
   }
   if (all.empty()) problem_ = "no object in the image";
   if (settings_.seed_point) {
     const auto seeded = std::find_if(all.begin(), all.end(),
-                                     [&](const SegmentedContour& c) { return insidePolygon(c.contour.points, *settings_.seed_point); });
+                                     [&](const SegmentedContour& c) { return imaging::insidePolygon(c.contour.points, *settings_.seed_point); });
     if (seeded != all.end()) std::rotate(all.begin(), seeded, seeded + 1);
   }
   if (static_cast<int>(all.size()) > settings_.sections) all.resize(settings_.sections);
