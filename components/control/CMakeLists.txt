@@ -16,5 +16,6 @@ if(TARGET sonoservo_runtime)
     src/servo_component.cpp
     src/command_streamer_component.cpp)
   target_include_directories(sonoservo_control_components PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-  target_link_libraries(sonoservo_control_components PUBLIC sonoservo_runtime sonoservo_control_core)
+  target_link_libraries(sonoservo_control_components PUBLIC sonoservo_runtime sonoservo_control_core
+                                                     PRIVATE sonoservo_message_conversions)
 endif()

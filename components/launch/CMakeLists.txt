@@ -10,7 +10,7 @@ target_link_libraries(sonoservo_launch PUBLIC yaml-cpp sonoservo_sim sonoservo_c
 
 if(TARGET sonoservo_runtime)
   add_library(sonoservo_launch_components SHARED src/mission_component.cpp)
-  target_link_libraries(sonoservo_launch_components PUBLIC sonoservo_launch sonoservo_runtime)
+  target_link_libraries(sonoservo_launch_components PUBLIC sonoservo_launch sonoservo_runtime PRIVATE sonoservo_message_conversions)
   # s* through the graph's own probe and segmentation (mission parameter capture: graph).
   if(TARGET sonoservo_perception_components)
     target_link_libraries(sonoservo_launch_components PRIVATE sonoservo_perception_components)

@@ -1,25 +1,19 @@
 #include "message_conversion.hpp"
 
+#include <sonoservo/graph/message_conversions.hpp>
+
 #include <Eigen/Geometry>
 #include <cmath>
 #include <stdexcept>
 
 namespace sonoservo::control {
 
-builtin_interfaces::msg::dds_::Time_ toStamp(std::chrono::system_clock::time_point t) {
-  const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(t.time_since_epoch()).count();
-  builtin_interfaces::msg::dds_::Time_ stamp;
-  stamp.sec(static_cast<std::int32_t>(ns / 1000000000));
-  stamp.nanosec(static_cast<std::uint32_t>(ns % 1000000000));
-  return stamp;
-}
-
+// Stamps, poses and twists: the graph's shared conversions (sonoservo_message_conversions).
+builtin_interfaces::msg::dds_::Time_ toStamp(std::chrono::system_clock::time_point t) { return graph::toTimeMsg(t); }
 std::chrono::system_clock::time_point fromStamp(const builtin_interfaces::msg::dds_::Time_& stamp) {
-  return std::chrono::system_clock::time_point(std::chrono::duration_cast<std::chrono::system_clock::duration>(
-      std::chrono::seconds(stamp.sec()) + std::chrono::nanoseconds(stamp.nanosec())));
+  return graph::fromTimeMsg(stamp);
 }
-
-builtin_interfaces::msg::dds_::Time_ nowStamp() { return toStamp(std::chrono::system_clock::now()); }
+builtin_interfaces::msg::dds_::Time_ nowStamp() { return graph::nowMsg(); }
 
 Contour contourOf(const msgs::NormalField_& field) {
   Contour c;
@@ -36,44 +30,10 @@ Contour contourOf(const msgs::NormalField_& field) {
   return c;  // finiteness, orientation and self-intersection are checked by computeSectionFeatures
 }
 
-geometry::Twist_ toTwistMessage(const Twist& v) {
-  geometry::Twist_ t;
-  t.linear().x(v[0]);
-  t.linear().y(v[1]);
-  t.linear().z(v[2]);
-  t.angular().x(v[3]);
-  t.angular().y(v[4]);
-  t.angular().z(v[5]);
-  return t;
-}
-
-Twist fromTwistMessage(const geometry::Twist_& t) {
-  Twist v;
-  v << t.linear().x(), t.linear().y(), t.linear().z(), t.angular().x(), t.angular().y(), t.angular().z();
-  return v;
-}
-
-Pose fromPoseMessage(const geometry::Pose_& m) {
-  Pose p;
-  p.translation = Eigen::Vector3d(m.position().x(), m.position().y(), m.position().z());
-  Eigen::Quaterniond q(m.orientation().w(), m.orientation().x(), m.orientation().y(), m.orientation().z());
-  if (!(q.norm() > 1e-9) || !std::isfinite(q.norm())) throw std::invalid_argument("pose has an invalid quaternion");
-  p.rotation = q.normalized().toRotationMatrix();
-  return p;
-}
-
-geometry::Pose_ toPoseMessage(const Pose& p) {
-  geometry::Pose_ m;
-  m.position().x(p.translation.x());
-  m.position().y(p.translation.y());
-  m.position().z(p.translation.z());
-  const Eigen::Quaterniond q(p.rotation);
-  m.orientation().x(q.x());
-  m.orientation().y(q.y());
-  m.orientation().z(q.z());
-  m.orientation().w(q.w());
-  return m;
-}
+geometry::Twist_ toTwistMessage(const Twist& v) { return graph::toTwistMsg(v); }
+Twist fromTwistMessage(const geometry::Twist_& t) { return graph::fromTwistMsg(t); }
+Pose fromPoseMessage(const geometry::Pose_& m) { return graph::fromPoseMsg(m); }
+geometry::Pose_ toPoseMessage(const Pose& p) { return graph::toPoseMsg(p); }
 
 namespace {
 std::vector<double> values(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }

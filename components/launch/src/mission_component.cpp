@@ -2,6 +2,7 @@
 
 #include <sonoservo/runtime/component_registry.hpp>
 #include <sonoservo/runtime/messages.hpp>
+#include <sonoservo/graph/message_conversions.hpp>
 
 #include <iostream>
 
@@ -22,26 +23,6 @@ Eigen::VectorXd vector(const std::vector<double>& v) {
   return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
 }
 
-Pose poseOf(const geometry::Pose_& m) {
-  Pose p;
-  p.translation = Eigen::Vector3d(m.position().x(), m.position().y(), m.position().z());
-  Eigen::Quaterniond q(m.orientation().w(), m.orientation().x(), m.orientation().y(), m.orientation().z());
-  p.rotation = q.norm() > 1e-9 ? q.normalized().toRotationMatrix() : Eigen::Matrix3d::Identity();
-  return p;
-}
-
-geometry::Pose_ poseMessage(const Pose& p) {
-  geometry::Pose_ m;
-  m.position().x(p.translation.x());
-  m.position().y(p.translation.y());
-  m.position().z(p.translation.z());
-  const Eigen::Quaterniond q(p.rotation);
-  m.orientation().x(q.x());
-  m.orientation().y(q.y());
-  m.orientation().z(q.z());
-  m.orientation().w(q.w());
-  return m;
-}
 
 sim::Scenario scenarioParameter(runtime::Parameters& parameters) {
   const std::string path = parameters.declare<std::string>("scenario", "", runtime::check::notEmpty());
@@ -111,7 +92,7 @@ struct MissionComponent::Impl {
     const auto& s_star = recorder.target(index).s_star;
     t.s_star(std::vector<double>(s_star.data(), s_star.data() + s_star.size()));
     t.has_pose(true);  // informational: the servo uses s_star when it is given
-    t.pose(poseMessage(recorder.scenario().targets[index].pose));
+    t.pose(graph::toPoseMsg(recorder.scenario().targets[index].pose));
     t.tolerance(recorder.scenario().control.tolerance);
     if (target.publish(t)) sent = index;
   }
@@ -166,7 +147,7 @@ MissionComponent::MissionComponent(const runtime::ComponentOptions& options)
   impl->poses = ctx.createSubscription<geometry::PoseStamped_>(
       "robot/probe_pose", runtime::qos::robotState(), [impl](const std::shared_ptr<const geometry::PoseStamped_>& m) {
         std::lock_guard lock(impl->mutex);
-        impl->recorder.onPose(PoseSample{seconds(m->header().stamp()), poseOf(m->pose())});
+        impl->recorder.onPose(PoseSample{seconds(m->header().stamp()), graph::fromPoseMsg(m->pose())});
       });
   // The first target once active (publishers open after onActivate); latched, so a servo that
   // starts later still gets it.

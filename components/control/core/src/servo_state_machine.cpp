@@ -107,16 +107,7 @@ ServoStep ServoStateMachine::onFrame(const ServoFrame& frame) {
     case ServoState::Holding: return holdStep(frame);
     default: {
       ServoStep step = base();  // Converged / Finished: the probe stays still
-      try {
-        const Measurement m = measure(frame);
-        step.has_features = true;
-        step.s = m.s;
-        step.s_star = target_->s_star;
-        step.error = m.error;
-        step.interaction = m.L;
-        step.error_norm = m.error.norm();
-      } catch (const std::exception&) {
-      }
+      reportFeatures(frame, step);
       return step;
     }
   }
@@ -215,9 +206,9 @@ ServoStep ServoStateMachine::servoStep(const ServoFrame& frame) {
   return step;
 }
 
-ServoStep ServoStateMachine::holdStep(const ServoFrame& frame) {
-  ServoStep step = base();
-  step.phase = ServoPhase::Hold;
+// While the probe stays still the features are still reported (trace, status), but a frame they
+// cannot be computed on is no fault: nothing is commanded from it.
+void ServoStateMachine::reportFeatures(const ServoFrame& frame, ServoStep& step) const {
   try {
     const Measurement m = measure(frame);
     step.has_features = true;
@@ -227,8 +218,13 @@ ServoStep ServoStateMachine::holdStep(const ServoFrame& frame) {
     step.interaction = m.L;
     step.error_norm = m.error.norm();
   } catch (const std::exception&) {
-    // Holding still anyway; the estimators (upstream) keep receiving frames.
   }
+}
+
+ServoStep ServoStateMachine::holdStep(const ServoFrame& frame) {
+  ServoStep step = base();
+  step.phase = ServoPhase::Hold;
+  reportFeatures(frame, step);  // holding still anyway; the estimators (upstream) keep receiving frames
   if (--hold_left_ <= 0) finishTarget(step);
   return step;
 }

@@ -94,6 +94,7 @@ class ServoStateMachine {
   ServoStep excitationStep(const ServoFrame& frame);
   ServoStep servoStep(const ServoFrame& frame);
   ServoStep holdStep(const ServoFrame& frame);
+  void reportFeatures(const ServoFrame& frame, ServoStep& step) const;
   ServoStep faultStep(ServoStep step, const std::string& reason);
   void finishTarget(ServoStep& step);
   double tolerance() const;
