@@ -51,9 +51,8 @@ void expectBothEggTargetsReached(const std::string& name) {
 TEST(ImagingReproduction, EggCurvedLineReachesBothTargets_U1) { expectBothEggTargetsReached("egg_curved_line_two_targets"); }
 TEST(ImagingReproduction, EggStraightLineReachesBothTargets_U2) { expectBothEggTargetsReached("egg_straight_line_two_targets"); }
 
-// V1 on binary images: what is asserted is the imaging part (s* captured from the target image
-// agrees with the exact section; the excitation sees every frame). The six-feature loop itself does
-// not converge yet on this object, as on exact contours (README): not asserted here.
+// V1 on binary images: s* captured from the target image agrees with the exact section, and the
+// excitation sees every frame.
 TEST(ImagingReproduction, BinaryAsymmetricObjectCapturesSixFeaturesFromImages_V1) {
   Scenario s = load("binary_curved_line_6features");
   s.control.max_iterations = 50;
@@ -69,6 +68,19 @@ TEST(ImagingReproduction, BinaryAsymmetricObjectCapturesSixFeaturesFromImages_V1
   EXPECT_LT(std::abs(d[5]), 0.05 * std::abs(t.exact_desired_features[5]));  // phi2, the fragile one
   for (const auto& row : r.trace)
     if (row.phase == Phase::Excitation) EXPECT_EQ(row.status, "excitation");
+}
+
+// V1 on binary images, first target in full (3500 frames): the pose is recovered. Measured
+// 6.0e-5 m / 1.25e-4 rad (the binary pixel grid's floor; thesis 1.5e-5 m / 6.8e-3 rad).
+TEST(ImagingReproduction, BinaryAsymmetricObjectRecoversThePose_V1) {
+  Scenario s = load("binary_curved_line_6features");
+  s.targets.resize(1);
+  const SimulationResult r = runScenario(s);
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  const auto& t = r.targets.at(0);
+  EXPECT_TRUE(t.fault.empty()) << t.fault;
+  EXPECT_LT(t.position_error, 1e-4);
+  EXPECT_LT(t.rotation_error, 1e-3);
 }
 
 }  // namespace
