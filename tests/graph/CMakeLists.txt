@@ -28,3 +28,16 @@ if(TARGET sonoservo AND TARGET sonoservo_launch_components AND TARGET sonoservo_
   target_compile_definitions(test_graph_e2e PRIVATE ${graph_defs} SONOSERVO_EXECUTABLE="$<TARGET_FILE:sonoservo>")
   add_dependencies(test_graph_e2e sonoservo)
 endif()
+
+# Plain vendor programs (tools/interop, no project code) against a running graph.
+if(TARGET sonoservo AND TARGET interop_cyclone_graph AND TARGET interop_fastdds_graph)
+  sonoservo_add_gtest(test_graph_interop SOURCES test_graph_interop.cpp LABELS "graph;dds;e2e")
+  target_compile_definitions(test_graph_interop PRIVATE
+    SONOSERVO_EXECUTABLE="$<TARGET_FILE:sonoservo>"
+    SONOSERVO_INTEROP_CYCLONE_GRAPH="$<TARGET_FILE:interop_cyclone_graph>"
+    SONOSERVO_INTEROP_FASTDDS_GRAPH="$<TARGET_FILE:interop_fastdds_graph>"
+    SONOSERVO_BRINGUP_DIR="${PROJECT_SOURCE_DIR}/bringup"
+    SONOSERVO_BRINGUP_DDS_DIR="${PROJECT_SOURCE_DIR}/bringup/dds"
+    SONOSERVO_TEST_SCENARIO="${CMAKE_CURRENT_SOURCE_DIR}/scenarios/ellipsoid_fast.yaml")
+  add_dependencies(test_graph_interop sonoservo interop_cyclone_graph interop_fastdds_graph)
+endif()

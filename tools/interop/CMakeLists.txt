@@ -8,7 +8,7 @@ set(idl_dir ${CMAKE_SOURCE_DIR}/idl)
 if(DEFINED SONOSERVO_IDL_DIR)
   set(idl_dir ${SONOSERVO_IDL_DIR})
 endif()
-set(interop_idls builtin_interfaces std_msgs geometry_msgs)
+set(interop_idls builtin_interfaces std_msgs geometry_msgs sensor_msgs sonoservo_msgs)
 
 # Cyclone: idlc through CycloneDDS's own CMake function.
 set(cyclone_idl_files "")
@@ -18,6 +18,8 @@ endforeach()
 idlc_generate(TARGET interop_cyclone_types FILES ${cyclone_idl_files} INCLUDES ${idl_dir})
 add_executable(interop_cyclone_echo interop_cyclone_echo.c)
 target_link_libraries(interop_cyclone_echo PRIVATE interop_cyclone_types CycloneDDS::ddsc)
+add_executable(interop_cyclone_graph interop_cyclone_graph.c)
+target_link_libraries(interop_cyclone_graph PRIVATE interop_cyclone_types CycloneDDS::ddsc)
 
 # Fast DDS: fastddsgen into a private directory.
 set(fast_gen ${CMAKE_CURRENT_BINARY_DIR}/fastdds_gen)
@@ -34,7 +36,11 @@ add_custom_command(
   DEPENDS ${fast_idl_files}
   COMMENT "fastddsgen: types for the plain Fast DDS interop program"
   VERBATIM)
-add_executable(interop_fastdds_echo interop_fastdds_echo.cpp ${fast_outputs})
-target_include_directories(interop_fastdds_echo PRIVATE ${fast_gen})
-target_link_libraries(interop_fastdds_echo PRIVATE fastrtps fastcdr)
+add_library(interop_fastdds_types STATIC ${fast_outputs})
+target_include_directories(interop_fastdds_types PUBLIC ${fast_gen})
+target_link_libraries(interop_fastdds_types PUBLIC fastrtps fastcdr)
+add_executable(interop_fastdds_echo interop_fastdds_echo.cpp)
+target_link_libraries(interop_fastdds_echo PRIVATE interop_fastdds_types)
+add_executable(interop_fastdds_graph interop_fastdds_graph.cpp)
+target_link_libraries(interop_fastdds_graph PRIVATE interop_fastdds_types)
 set_source_files_properties(${fast_outputs} PROPERTIES COMPILE_OPTIONS -w)
