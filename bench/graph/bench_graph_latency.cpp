@@ -54,6 +54,7 @@ using ImageMsg = sensor_msgs::msg::dds_::Image_;
 using NormalsMsg = sonoservo_msgs::msg::dds_::NormalField_;
 using TargetMsg = sonoservo_msgs::msg::dds_::ServoTarget_;
 using PoseMsg = geometry_msgs::msg::dds_::PoseStamped_;
+using ContourMsg = sonoservo_msgs::msg::dds_::Contour_;
 
 double wallSeconds() {
   return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
@@ -216,11 +217,14 @@ class Observer {
     pose_ = transport.createReader("rt/probe/pose", messageType<PoseMsg>(), qos::stream(), [this](void* s, const SampleMeta&) {
       stage(imaged_, static_cast<PoseMsg*>(s)->header().stamp());
     });
+    contours_ = transport.createReader("rt/segmentation/contour", messageType<ContourMsg>(), qos::stream(),
+                                       [this](void* s, const SampleMeta&) { stage(segmented_, static_cast<ContourMsg*>(s)->header().stamp()); });
     normals_ = transport.createReader("rt/estimation/normals", messageType<NormalsMsg>(), qos::stream(),
                                       [this](void* s, const SampleMeta&) { stage(estimated_, static_cast<NormalsMsg*>(s)->header().stamp()); });
   }
   std::vector<double> imagedMs() { std::lock_guard lock(mutex_); return imaged_; }
   std::vector<double> estimatedMs() { std::lock_guard lock(mutex_); return estimated_; }
+  std::vector<double> segmentedMs() { std::lock_guard lock(mutex_); return segmented_; }
   std::size_t servoCount() {
     std::lock_guard lock(mutex_);
     return servoCommands_.size();
@@ -241,8 +245,8 @@ class Observer {
   }
   std::mutex mutex_;
   std::vector<Sample> servoCommands_, robotCommands_;
-  std::vector<double> imaged_, estimated_;
-  std::unique_ptr<RawReader> servo_, robot_, pose_, normals_;
+  std::vector<double> imaged_, segmented_, estimated_;
+  std::unique_ptr<RawReader> servo_, robot_, pose_, contours_, normals_;
 };
 
 struct Matched {
@@ -300,7 +304,7 @@ Jitter jitterOf(std::vector<Sample> robot, double commandRate) {
 struct RunResult {
   std::string label;
   double commandRate = 0;
-  Percentiles latency, imaged, estimated, servoed;
+  Percentiles latency, imaged, segmented, estimated, servoed;
   Matched matched;
   Jitter jitter;
   std::size_t frames = 0;
@@ -351,6 +355,7 @@ RunResult runGraph(int configIndex, const GraphConfig& config, const std::string
     result.latency = percentiles(result.matched.latencyMs);
     result.imaged = percentiles(observer.imagedMs());
     result.estimated = percentiles(observer.estimatedMs());
+    result.segmented = percentiles(observer.segmentedMs());
     std::vector<double> servoed;
     for (const auto& c : servo) servoed.push_back(1e3 * (c.arrival - c.stamp));
     result.servoed = percentiles(servoed);
@@ -546,8 +551,8 @@ std::string measurementScenario(const std::string& file, int frames, YAML::Node&
 
 void printRun(const RunResult& r) {
   std::printf("  stages (p50/p99 ms after the acquisition stamp, as seen by the observer): image+pose out %.3f/%.3f, "
-              "normals %.3f/%.3f, servo command %.3f/%.3f\n",
-              r.imaged.p50, r.imaged.p99, r.estimated.p50, r.estimated.p99, r.servoed.p50, r.servoed.p99);
+              "contour %.3f/%.3f, normals %.3f/%.3f, servo command %.3f/%.3f\n",
+              r.imaged.p50, r.imaged.p99, r.segmented.p50, r.segmented.p99, r.estimated.p50, r.estimated.p99, r.servoed.p50, r.servoed.p99);
   std::printf("%-34s %6.0f Hz  frames %5zu  matched %5zu/%-5d  p50 %7.3f  p99 %7.3f  max %7.3f ms | stream %7.1f Hz  sd %.3f  p99|dev| %.3f  max|dev| %.3f ms\n",
               r.label.c_str(), r.commandRate, r.frames, r.latency.n, r.matched.distinguishable, r.latency.p50, r.latency.p99,
               r.latency.max, r.jitter.rateHz, r.jitter.stdMs, r.jitter.p99DevMs, r.jitter.maxDevMs);
