@@ -217,7 +217,8 @@ class Observer {
     pose_ = transport.createReader("rt/probe/pose", messageType<PoseMsg>(), qos::stream(), [this](void* s, const SampleMeta&) {
       stage(imaged_, static_cast<PoseMsg*>(s)->header().stamp());
     });
-    contours_ = transport.createReader("rt/segmentation/contour", messageType<ContourMsg>(), qos::stream(),
+    if (!std::getenv("BENCH_NO_CONTOUR_STAGE"))
+      contours_ = transport.createReader("rt/segmentation/contour", messageType<ContourMsg>(), qos::stream(),
                                        [this](void* s, const SampleMeta&) { stage(segmented_, static_cast<ContourMsg*>(s)->header().stamp()); });
     normals_ = transport.createReader("rt/estimation/normals", messageType<NormalsMsg>(), qos::stream(),
                                       [this](void* s, const SampleMeta&) { stage(estimated_, static_cast<NormalsMsg*>(s)->header().stamp()); });
