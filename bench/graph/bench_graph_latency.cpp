@@ -13,6 +13,7 @@
 // process, a DDS reader like the robot driver's, on the same host clock (system_clock).
 //
 //   bench_graph_latency [--frames N] [--jitter-frames N] [--scenario FILE] [--domain D] [--json FILE]
+#include <sonoservo/launch/child_process.hpp>
 #include <sonoservo/runtime/component_registry.hpp>
 #include <sonoservo/runtime/container.hpp>
 #include <sonoservo/runtime/messages.hpp>
@@ -22,7 +23,6 @@
 #include <yaml-cpp/yaml.h>
 
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -43,8 +43,6 @@
 #include <string>
 #include <thread>
 #include <vector>
-
-extern char** environ;
 
 namespace {
 
@@ -125,6 +123,7 @@ void onStop(int) { stopRequested = 1; }
 /// Child process body: one container, active until SIGTERM.
 [[noreturn]] void runContainer(const ContainerPlan& plan, int domain) {
   signal(SIGTERM, onStop);
+  signal(SIGINT, onStop);
   int code = 0;
   try {
     ContainerOptions options;
@@ -147,22 +146,16 @@ void onStop(int) { stopRequested = 1; }
 
 std::string selfPath;
 
-/// Starts this executable again (not fork(): a child forked after the parent used Fast DDS inherits
+/// Starts this executable afresh (fork + exec; a bare fork after the parent used Fast DDS inherits
 /// its half-initialised singletons and never discovers anyone).
-pid_t spawnSelf(const std::vector<std::string>& args) {
-  std::vector<std::string> all{selfPath};
-  all.insert(all.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& a : all) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = -1;
-  if (posix_spawn(&pid, selfPath.c_str(), nullptr, nullptr, argv.data(), environ) != 0)
-    throw std::runtime_error("cannot start " + selfPath);
-  return pid;
+sonoservo::launch::ChildProcess spawnSelf(std::vector<std::string> args) {
+  args.insert(args.begin(), selfPath);
+  return sonoservo::launch::ChildProcess::spawn(args);
 }
 
-std::vector<pid_t> startContainers(int config, std::size_t count, const std::string& scenario, int domain, double rate) {
-  std::vector<pid_t> children;
+std::vector<sonoservo::launch::ChildProcess> startContainers(int config, std::size_t count, const std::string& scenario,
+                                                             int domain, double rate) {
+  std::vector<sonoservo::launch::ChildProcess> children;
   // Robot first, so the imaging component finds a probe pose at its first tick.
   for (std::size_t k = 0; k < count; ++k) {
     children.push_back(spawnSelf({"--child-container", std::to_string(config), std::to_string(k), std::to_string(domain),
@@ -172,17 +165,9 @@ std::vector<pid_t> startContainers(int config, std::size_t count, const std::str
   return children;
 }
 
-void stopContainers(const std::vector<pid_t>& children) {
-  for (auto it = children.rbegin(); it != children.rend(); ++it) kill(*it, SIGTERM);
-  for (pid_t pid : children) {
-    int status = 0;
-    for (int i = 0; i < 200 && waitpid(pid, &status, WNOHANG) == 0; ++i)
-      std::this_thread::sleep_for(std::chrono::milliseconds(25));
-    if (waitpid(pid, &status, WNOHANG) == 0) {
-      kill(pid, SIGKILL);
-      waitpid(pid, &status, 0);
-    }
-  }
+/// Control before the robot: reverse start order, each with SIGINT and a grace period.
+void stopContainers(std::vector<sonoservo::launch::ChildProcess>& children) {
+  for (auto it = children.rbegin(); it != children.rend(); ++it) it->stop(std::chrono::seconds(5));
 }
 
 // ---- observation --------------------------------------------------------------------------
@@ -332,7 +317,7 @@ void publishTarget(RawWriter& writer, const YAML::Node& scenario) {
 
 RunResult runGraph(int configIndex, const GraphConfig& config, const std::string& scenarioFile, const YAML::Node& scenario,
                    int domain, double commandRate, int frames) {
-  const auto children =
+  auto children =
       startContainers(configIndex, plan(config, scenarioFile, commandRate).size(), scenarioFile, domain, commandRate);
   TransportOptions options;
   options.vendor = config.observer;
@@ -413,6 +398,7 @@ void echo(Transport& transport, const std::string& name, std::vector<std::unique
     echo<ImageMsg>(*transport, "image", readers, writers);
     echo<NormalsMsg>(*transport, "normals", readers, writers);
     signal(SIGTERM, onStop);
+    signal(SIGINT, onStop);
     while (!stopRequested) std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   std::_Exit(0);
@@ -458,7 +444,7 @@ struct RawHop {
 };
 
 RawHop measureHop(const std::string& payload, Vendor from, Vendor to, int domain, int iterations) {
-  const pid_t child = spawnSelf({"--child-pong", std::string(vendorName(to)), std::to_string(domain)});
+  auto child = spawnSelf({"--child-pong", std::string(vendorName(to)), std::to_string(domain)});
   RawHop hop{payload, from, to, {}};
   {
     TransportOptions options;
@@ -470,9 +456,7 @@ RawHop measureHop(const std::string& payload, Vendor from, Vendor to, int domain
     else if (payload == "normals") hop.oneWay = pingPong<NormalsMsg>(*transport, "normals", iterations);
     else hop.oneWay = pingPong<TwistMsg>(*transport, "twist", iterations);
   }
-  kill(child, SIGTERM);
-  int status = 0;
-  waitpid(child, &status, 0);
+  child.stop(std::chrono::seconds(5));
   return hop;
 }
 

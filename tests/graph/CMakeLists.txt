@@ -31,7 +31,7 @@ endif()
 
 # Plain vendor programs (tools/interop, no project code) against a running graph.
 if(TARGET sonoservo AND TARGET interop_cyclone_graph AND TARGET interop_fastdds_graph)
-  sonoservo_add_gtest(test_graph_interop SOURCES test_graph_interop.cpp LABELS "graph;dds;e2e")
+  sonoservo_add_gtest(test_graph_interop SOURCES test_graph_interop.cpp LIBS sonoservo_launch LABELS "graph;dds;e2e")
   target_compile_definitions(test_graph_interop PRIVATE
     SONOSERVO_EXECUTABLE="$<TARGET_FILE:sonoservo>"
     SONOSERVO_INTEROP_CYCLONE_GRAPH="$<TARGET_FILE:interop_cyclone_graph>"

@@ -5,68 +5,26 @@
 // and publish a target pose on rt/servo/target; the servo must obey it: the plain program exits 0
 // only when rt/servo/status reports that target reached.
 #include <gtest/gtest.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
+#include <optional>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "graph_test_support.hpp"
-
-extern char** environ;
+#include "sonoservo/launch/child_process.hpp"
 
 namespace {
 
 using sonoservo::graph_test::graphDomain;
+using sonoservo::launch::ChildProcess;
 
-/// A child process with the loopback profiles of bringup/dds for the plain programs.
-class Child {
- public:
-  explicit Child(std::vector<std::string> args) {
-    std::vector<std::string> env;
-    for (char** e = environ; *e; ++e) env.emplace_back(*e);
-    env.push_back("CYCLONEDDS_URI=file://" SONOSERVO_BRINGUP_DDS_DIR "/cyclonedds_loopback.xml");
-    env.push_back("FASTRTPS_DEFAULT_PROFILES_FILE=" SONOSERVO_BRINGUP_DDS_DIR "/fastdds_loopback.xml");
-    std::vector<char*> argv, envp;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    for (auto& e : env) envp.push_back(e.data());
-    envp.push_back(nullptr);
-    if (posix_spawn(&pid_, args[0].c_str(), nullptr, nullptr, argv.data(), envp.data()) != 0) pid_ = -1;
-  }
-  ~Child() { stop(SIGKILL); }
-  bool started() const { return pid_ > 0; }
-  /// Exit status, -1 on timeout or signal.
-  int wait(std::chrono::seconds timeout) {
-    const auto end = std::chrono::steady_clock::now() + timeout;
-    while (pid_ > 0 && std::chrono::steady_clock::now() < end) {
-      int status = 0;
-      if (waitpid(pid_, &status, WNOHANG) == pid_) {
-        pid_ = -1;
-        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-    return -1;
-  }
-  void stop(int signal) {
-    if (pid_ <= 0) return;
-    kill(pid_, signal);
-    if (wait(std::chrono::seconds(10)) == -1 && pid_ > 0) {
-      kill(pid_, SIGKILL);
-      int status;
-      waitpid(pid_, &status, 0);
-      pid_ = -1;
-    }
-  }
-
- private:
-  pid_t pid_ = -1;
-};
+/// The plain programs find the loopback profiles of bringup/dds through the environment they inherit.
+void useLoopbackProfiles() {
+  setenv("CYCLONEDDS_URI", "file://" SONOSERVO_BRINGUP_DDS_DIR "/cyclonedds_loopback.xml", 1);
+  setenv("FASTRTPS_DEFAULT_PROFILES_FILE", SONOSERVO_BRINGUP_DDS_DIR "/fastdds_loopback.xml", 1);
+}
 
 /// The quaternion (x, y, z, w) of a rotation vector.
 std::vector<std::string> quaternionOf(double tx, double ty, double tz) {
@@ -86,19 +44,18 @@ class PlainProgramAgainstTheGraph : public ::testing::TestWithParam<PlainProgram
 TEST_P(PlainProgramAgainstTheGraph, ReadsImagesAndCommandsAndTheServoObeysItsTarget) {
   const PlainProgram program = GetParam();
   const std::string domain = std::to_string(graphDomain(program.domainIndex));
-  Child graph({SONOSERVO_EXECUTABLE, "container", SONOSERVO_BRINGUP_DIR "/sim.launch.yaml", "--name", "sim",
-               "--scenario", SONOSERVO_TEST_SCENARIO, "--domain", domain});
-  ASSERT_TRUE(graph.started());
+  useLoopbackProfiles();
+  auto graph = ChildProcess::spawn({SONOSERVO_EXECUTABLE, "container", SONOSERVO_BRINGUP_DIR "/sim.launch.yaml", "--name",
+                                    "sim", "--scenario", SONOSERVO_TEST_SCENARIO, "--domain", domain});
   // The target of tests/graph/scenarios/ellipsoid_fast.yaml, sent by the plain program with id 7.
   std::vector<std::string> args{program.path, domain, "7", "-0.002", "0.003", "0.004"};
   for (const auto& q : quaternionOf(-0.15, 0.2, -0.2)) args.push_back(q);
   args.push_back("1.0e-3");
   args.push_back("60");
-  Child plain(args);
-  ASSERT_TRUE(plain.started());
-  EXPECT_EQ(plain.wait(std::chrono::seconds(75)), 0)
+  auto plain = ChildProcess::spawn(args);
+  EXPECT_EQ(plain.waitFor(std::chrono::seconds(75)), std::optional<int>(0))
       << program.name << ": did not see 25 images, 100 commands and its target reached within 60 s";
-  graph.stop(SIGINT);
+  graph.stop(std::chrono::seconds(10));
 }
 
 INSTANTIATE_TEST_SUITE_P(Vendors, PlainProgramAgainstTheGraph,

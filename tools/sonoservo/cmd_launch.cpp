@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "commands.hpp"
+#include "run_report.hpp"
 #include "graph_host.hpp"
 #include "sonoservo/launch/child_process.hpp"
 #include "sonoservo/launch/mission_component.hpp"
@@ -116,19 +117,6 @@ class Graph {
   std::vector<Local> containers_;
 };
 
-void report(const sim::SimulationResult& r, const std::filesystem::path& out) {
-  if (!r.error.empty()) std::cerr << "sonoservo launch: " << r.error << "\n";
-  for (std::size_t i = 0; i < r.targets.size(); ++i) {
-    const auto& t = r.targets[i];
-    std::cout << "target " << i + 1 << ": " << (t.converged ? "reached" : "NOT reached") << " after " << t.iterations
-              << " iterations (" << t.time << " s), |s - s*| = " << std::setprecision(3) << t.feature_error_norm
-              << ", pose error " << t.position_error << " m / " << t.rotation_error << " rad";
-    if (!t.fault.empty()) std::cout << ", fault: " << t.fault;
-    std::cout << "\n";
-  }
-  std::cout << "results: " << (out / "summary.json").string() << ", " << (out / "trace.csv").string() << "\n";
-}
-
 int runLaunch(const LaunchOptions& o) {
   installStopSignals();
   launch::LaunchOverrides overrides;
@@ -193,7 +181,7 @@ int runLaunch(const LaunchOptions& o) {
     for (const auto& f : sim::writePlots(result, out)) std::cout << " " << f.string();
     std::cout << "\n";
   }
-  report(result, out);
+  printRunReport(result, out, "sonoservo launch");
   return result.ok ? 0 : 1;
 }
 

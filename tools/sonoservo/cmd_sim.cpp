@@ -5,25 +5,13 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "run_report.hpp"
 #include "sonoservo/sim/plots.hpp"
 #include "sonoservo/sim/result_files.hpp"
 #include "sonoservo/sim/servo_simulation.hpp"
 
 namespace sonoservo::cli {
 namespace {
-
-void printReport(const sim::SimulationResult& r, const std::filesystem::path& out) {
-  if (!r.error.empty()) std::cerr << "sonoservo sim: " << r.error << "\n";
-  for (std::size_t i = 0; i < r.targets.size(); ++i) {
-    const auto& t = r.targets[i];
-    std::cout << "target " << i + 1 << ": " << (t.converged ? "reached" : "NOT reached") << " after " << t.iterations
-              << " iterations (" << t.time << " s), |s - s*| = " << std::setprecision(3) << t.feature_error_norm
-              << ", pose error " << t.position_error << " m / " << t.rotation_error << " rad";
-    if (!t.fault.empty()) std::cout << ", fault: " << t.fault;
-    std::cout << "\n";
-  }
-  std::cout << "results: " << (out / "summary.json").string() << ", " << (out / "trace.csv").string() << "\n";
-}
 
 // One picture per observed frame, numbered by frame (an image sensor is needed: exact contours
 // form no image).
@@ -78,7 +66,7 @@ void addSimCommand(CLI::App& app) {
       for (const auto& f : sim::writeSnapshots(s, r, *perception.sensor, *out)) std::cout << " " << f;
       std::cout << "\n";
     }
-    printReport(r, *out);
+    printRunReport(r, *out, "sonoservo sim");
     if (!r.ok) throw CLI::RuntimeError(1);
   });
 }
