@@ -21,6 +21,7 @@ add_library(sonoservo_runtime
   src/component.cpp
   src/component_registry.cpp
   src/container.cpp
+  src/steady_allocator.cpp
   src/topic_rate.cpp
   src/topic_discovery.cpp
   src/message_format.cpp

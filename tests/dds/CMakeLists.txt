@@ -9,6 +9,12 @@ sonoservo_add_gtest(test_dds_runtime
   LIBS sonoservo_runtime
   LABELS dds)
 
+# Each case re-executes the binary (malloc settings are process-wide).
+sonoservo_add_gtest(test_steady_allocator
+  SOURCES test_steady_allocator.cpp
+  LIBS sonoservo_runtime
+  LABELS dds)
+
 # Interop with the plain vendor programs of tools/interop (separate processes, no shared code).
 if(TARGET interop_cyclone_echo AND TARGET interop_fastdds_echo)
   sonoservo_add_gtest(test_dds_interop

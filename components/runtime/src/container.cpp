@@ -1,12 +1,16 @@
 #include <sonoservo/runtime/container.hpp>
 #include <sonoservo/runtime/component_registry.hpp>
+#include <sonoservo/runtime/steady_allocator.hpp>
 
 #include <algorithm>
+#include <cstdio>
 #include <stdexcept>
 
 namespace sonoservo::runtime {
 
 Container::Container(ContainerOptions options) : options_(std::move(options)) {
+  // A container is a component process: its frame-rate buffers must not page-fault every frame.
+  if (!useSteadyAllocator()) std::fprintf(stderr, "[container %s] warning: glibc refused the malloc thresholds\n", options_.name.c_str());
   transport_ = makeTransport(options_.transport);
 }
 
