@@ -12,6 +12,7 @@ add_library(sonoservo_imaging
   src/reslice.cpp
   src/object_field.cpp
   src/section_mask.cpp
+  src/anti_aliased_section.cpp
   src/scatterer_field.cpp
   src/bmode_model.cpp
   src/volume_generators.cpp

@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <map>
 #include <regex>
 
 #include <sonoservo/runtime/topic_tools.hpp>
@@ -73,14 +74,14 @@ fs::path singleVendorLaunch(const fs::path& dir, const std::string& vendor) {
   return file;
 }
 
-const nlohmann::json& simReference() {
-  static const nlohmann::json reference = [] {
-    const fs::path dir = tempDir("sim_reference");
-    EXPECT_EQ(run({"sim", "--scenario", kScenario, "--out", dir.string(), "--no-plots"}, dir / "log.txt"), 0)
-        << slurp(dir / "log.txt");
-    return summary(dir);
-  }();
-  return reference;
+/// `sonoservo sim` on the same scenario, run once per scenario.
+const nlohmann::json& simReference(const std::string& scenario = kScenario) {
+  static std::map<std::string, nlohmann::json> references;
+  if (auto found = references.find(scenario); found != references.end()) return found->second;
+  const fs::path dir = tempDir("sim_reference_" + std::to_string(references.size()));
+  EXPECT_EQ(run({"sim", "--scenario", scenario, "--out", dir.string(), "--no-plots"}, dir / "log.txt"), 0)
+      << slurp(dir / "log.txt");
+  return references[scenario] = summary(dir);
 }
 
 void expectReachedAndAgreesWithSim(const fs::path& dir, int status) {
@@ -136,6 +137,28 @@ TEST(GraphEndToEnd, CycloneDdsOnly) {
                                           kScenario, "--domain", std::to_string(graphDomain(11)), "--out", dir.string(),
                                           "--no-plots"},
                                          dir / "log.txt"));
+}
+
+// Model-free (curved-line normals, METHOD 8) through the mixed graph, to the scenario's own
+// tolerance of 1e-6: needs the ramped edges of the graph's binary probe (hard one-pixel edges
+// floor at |s - s*| ~ 1.4e-5). Three features leave the pose under-determined, so the reached
+// poses of graph and sim are not compared, only the error and the number of frames.
+TEST(GraphEndToEnd, ModelFreeReachesTheScenarioToleranceThroughTheMixedGraph) {
+  const fs::path dir = tempDir("model_free");
+  const std::string scenario = kBringup + "/scenarios/ellipsoid_curved_line.yaml";
+  ASSERT_EQ(run({"launch", kBringup + "/sim_mixed.launch.yaml", "--scenario", scenario, "--domain",
+                 std::to_string(graphDomain(16)), "--out", dir.string(), "--no-plots"},
+                dir / "log.txt"),
+            0)
+      << slurp(dir / "log.txt");
+  const auto s = summary(dir);
+  ASSERT_TRUE(s["ok"].get<bool>()) << s.dump(2);
+  const auto& graph = s["targets"][0];
+  const auto& sim = simReference(scenario)["targets"][0];
+  EXPECT_TRUE(graph["converged"].get<bool>());
+  EXPECT_LE(graph["feature_error_norm"].get<double>(), 1e-6);
+  const int gi = graph["iterations"].get<int>(), si = sim["iterations"].get<int>();
+  EXPECT_LE(std::abs(gi - si), kIterationFloor + kIterationSlack * si) << "graph " << gi << " vs sim " << si;
 }
 
 TEST(GraphEndToEnd, BadLaunchFileIsAUsageError) {

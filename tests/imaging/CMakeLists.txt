@@ -5,6 +5,7 @@ sonoservo_add_gtest(test_imaging
     test_reslice.cpp
     test_fourier_contour.cpp
     test_binary_segmentation.cpp
+    test_anti_aliased_section.cpp
     test_bmode_probe.cpp
     test_polar_snake.cpp
     test_segmentation_accuracy.cpp

@@ -176,6 +176,9 @@ TEST(ImagingSources, BadProbeImageGeometryAndSeedsFailWithExitStatusTwo) {
       {"probe_image: {width: -0.04, depth: 0.04, pixels: [200, 200]}\n", "probe_image.width"},
       {"probe_image: {width: 0.04, depth: 0.04, pixels: [200]}\n", "probe_image.pixels"},
       {"probe_image: {width: 0.04, depth: 0.04, pixels: [200, 200], origin: [-0.02, 0.005], zoom: 2}\n", "probe_image.zoom"},
+      {"probe_image: {width: 0.04, depth: 0.04, pixels: [200, 200], edge_px: -1}\n", "probe_image.edge_px"},
+      // Edge ramps are drawn from the phantom's field; a label volume has none.
+      {"probe_image: {width: 0.04, depth: 0.04, pixels: [200, 200], origin: [-0.02, 0.005], edge_px: 3}\n", "probe_image.edge_px"},
       // Seed outside the object: at the image corner, far from the section.
       {"probe_image: {width: 0.04, depth: 0.04, pixels: [200, 200], origin: [-0.02, 0.005], seed_point: [-0.019, 0.006]}\n",
        "seed outside the object"},
@@ -188,6 +191,29 @@ TEST(ImagingSources, BadProbeImageGeometryAndSeedsFailWithExitStatusTwo) {
     EXPECT_EQ(r.status, 2) << c.yaml << r.out;
     EXPECT_NE(r.out.find(c.expected), std::string::npos) << c.yaml << r.out;
   }
+}
+
+// F1 (model-free, curved line) on binary images of 0.16 mm pixels towards s* of the exact section
+// (capture: exact, as the graph's servo does for a target pose): from hard one-pixel edges the
+// loop floors above the scenario's 1e-6 tolerance; from ramped edges (probe_image.edge_px) it
+// reaches it, as from exact contours.
+TEST(ImagingSources, RampedEdgesLetModelFreeServoingReachExactContourTolerances) {
+  registerModes();
+  auto run = [](double edge_px) {
+    YAML::Node root = YAML::LoadFile(source("bringup/scenarios/ellipsoid_curved_line.yaml"));
+    root["imaging"] = "binary";
+    root["probe_image"] = YAML::Load("{width: 0.1024, depth: 0.0768, pixels: [640, 480]}");
+    root["probe_image"]["edge_px"] = edge_px;
+    root["capture"] = "exact";
+    root["control"]["max_iterations"] = 650;
+    return runScenario(scenarioFromYaml(root));
+  };
+  const SimulationResult hard = run(0.0), ramped = run(3.0);
+  ASSERT_TRUE(hard.error.empty() && ramped.error.empty()) << hard.error << ramped.error;
+  EXPECT_TRUE(ramped.targets[0].converged) << ramped.targets[0].feature_error_norm;
+  EXPECT_LE(ramped.targets[0].feature_error_norm, 1e-6);
+  EXPECT_FALSE(hard.targets[0].converged);
+  EXPECT_GT(hard.targets[0].feature_error_norm, 3e-6);
 }
 
 TEST(ImagingSources, BModeSeedOutsideTheObjectIsAConfigError) {

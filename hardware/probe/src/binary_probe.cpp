@@ -1,6 +1,9 @@
 #include "sonoservo/hardware/binary_probe.hpp"
 
+#include <cmath>
 #include <stdexcept>
+
+#include "sonoservo/imaging/anti_aliased_section.hpp"
 
 namespace sonoservo::hardware {
 
@@ -12,12 +15,18 @@ BinaryProbe::BinaryProbe(std::shared_ptr<const imaging::ObjectField> object, con
   if (options_.object_level == options_.background_level)
     throw std::invalid_argument("binary probe: object_level and background_level must differ");
   if (options_.mask.block_px < 1) throw std::invalid_argument("binary probe: mask.block_px must be at least 1");
+  if (!(options_.edge_px >= 0.0) || !std::isfinite(options_.edge_px))
+    throw std::invalid_argument("binary probe: edge_px must be 0 (hard edges) or a positive number of pixels");
 }
 
 cv::Mat BinaryProbe::acquire(const Pose& world_T_probe, std::uint64_t /*frame_index: noise-free*/) {
-  const cv::Mat inside = imaging::sectionMask(*object_, world_T_probe, geometry_, options_.mask);
-  cv::Mat image(inside.size(), CV_8UC1, cv::Scalar(options_.background_level));
-  image.setTo(options_.object_level, inside);
+  const cv::Mat coverage = options_.edge_px > 0.0
+                               ? imaging::antiAliasedSection(*object_, world_T_probe, geometry_, {options_.edge_px, options_.mask})
+                               : imaging::sectionMask(*object_, world_T_probe, geometry_, options_.mask);
+  // grey = background + (object - background) * coverage / 255
+  const double contrast = (static_cast<double>(options_.object_level) - options_.background_level) / 255.0;
+  cv::Mat image;
+  coverage.convertTo(image, CV_8UC1, contrast, options_.background_level);
   return image;
 }
 

@@ -106,7 +106,7 @@ ImagingSettings imagingSettingsFromYaml(const sim::Scenario& s) {
   if (!s.probe_image || s.probe_image.IsNull()) return out;
   const sim::YamlFields f(s.probe_image, "probe_image");
   f.allowOnly({"width", "depth", "pixels", "origin", "seed", "frame_noise", "inside_echogenicity", "harmonics",
-               "seed_point"});
+               "seed_point", "edge_px"});
   readGeometry(f, out.geometry);
   const int seed = f.integer("seed", 1);
   if (seed < 0) throw ConfigError("probe_image.seed: must be >= 0");
@@ -114,6 +114,10 @@ ImagingSettings imagingSettingsFromYaml(const sim::Scenario& s) {
   out.bmode.frame_noise = f.number("frame_noise", out.bmode.frame_noise);
   out.bmode.inside_echogenicity = f.number("inside_echogenicity", out.bmode.inside_echogenicity);
   out.snake.harmonics = f.integer("harmonics", out.snake.harmonics);
+  out.binary_edge_px = f.number("edge_px", 0.0);
+  if (!(out.binary_edge_px >= 0.0 && out.binary_edge_px <= 16.0))
+    throw ConfigError("probe_image.edge_px: expected 0 (hard edges) .. 16 pixels");
+  if (f.has("edge_px") && s.imaging != "binary") throw ConfigError("probe_image.edge_px: only for imaging: binary");
   if (f.has("seed_point")) {
     const auto p = f.numbers("seed_point", 2);
     out.seed_point = Eigen::Vector2d(p[0], p[1]);
@@ -157,9 +161,15 @@ std::unique_ptr<hardware::ProbeDriver> makeScenarioProbe(const sim::Scenario& s,
   if (!volume) {
     auto field = std::make_shared<imaging::PhantomField>(
         std::shared_ptr<const phantom::Phantom>(&s.phantom, [](const phantom::Phantom*) {}));
-    if (binary) return std::make_unique<hardware::BinaryProbe>(field, settings.geometry);
+    if (binary) {
+      hardware::BinaryProbeOptions options;
+      options.edge_px = settings.binary_edge_px;
+      return std::make_unique<hardware::BinaryProbe>(field, settings.geometry, options);
+    }
     return std::make_unique<hardware::BModeProbe>(field, settings.geometry, settings.bmode);
   }
+  if (settings.binary_edge_px > 0.0)
+    throw ConfigError("probe_image.edge_px: only for binary images of the phantom, not of a volume");
   hardware::VolumeProbeOptions options;
   options.bmode = settings.bmode;
   if (volume->kind == imaging::VolumeContent::Intensity) {

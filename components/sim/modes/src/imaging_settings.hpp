@@ -22,6 +22,8 @@ struct ImagingSettings {
   imaging::BModeParameters bmode;
   imaging::PolarSnakeOptions snake;
   imaging::BinarySegmentationOptions binary;
+  /// `edge_px`: width of the edge ramp of binary images of a phantom (0: hard edges, as the thesis).
+  double binary_edge_px = 0.0;
   /// Probe-frame point (m) inside the section at the start pose, where the segmentation starts
   /// (the user's click); without it the exact section of the phantom is used.
   std::optional<Eigen::Vector2d> seed_point;

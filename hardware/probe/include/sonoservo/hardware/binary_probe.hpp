@@ -13,6 +13,9 @@ struct BinaryProbeOptions {
   unsigned char object_level = 0;        ///< grey level of the section (0: black on white)
   unsigned char background_level = 255;
   imaging::SectionMaskOptions mask;      ///< block_px = 1 for exact per-pixel evaluation
+  /// 0: hard one-pixel edges (the thesis's binary images). > 0: a linear edge ramp this many pixels
+  /// wide (anti_aliased_section.hpp), from which sub-pixel segmentation recovers the boundary.
+  double edge_px = 0.0;
 };
 
 class BinaryProbe : public ProbeDriver {
