@@ -8,6 +8,9 @@
 #include "sonoservo/imaging/binary_segmentation.hpp"
 #include "sonoservo/imaging/polar_snake.hpp"
 #include "sonoservo/imaging/volume_generators.hpp"
+#ifdef HAVE_SONOSERVO_STEADY_ALLOCATOR
+#include <sonoservo/runtime/steady_allocator.hpp>
+#endif
 
 namespace {
 
@@ -54,6 +57,19 @@ void BM_RenderBinary(benchmark::State& state) {
 }
 BENCHMARK(BM_RenderBinary)->Name("BM_RenderBinary/640x480")->Args({640, 480})->Unit(benchmark::kMillisecond);
 
+// The same with 3 px edge ramps (the graph's probe for exact-contour scenarios).
+void BM_RenderBinaryEdgeRamp(benchmark::State& state) {
+  hardware::BinaryProbeOptions options;
+  options.edge_px = 3.0;
+  hardware::BinaryProbe probe(testing::sceneEllipsoid().field(), geometryOf(state), options);
+  std::uint64_t frame = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(probe.acquire(testing::sceneProbe(static_cast<int>(frame % 20)), frame));
+    ++frame;
+  }
+}
+BENCHMARK(BM_RenderBinaryEdgeRamp)->Name("BM_RenderBinaryEdgeRamp/640x480")->Args({640, 480})->Unit(benchmark::kMillisecond);
+
 void BM_SnakeTrack(benchmark::State& state) {
   const ImageGeometry g = geometryOf(state);
   hardware::BModeProbe probe(testing::sceneEllipsoid().field(), g);
@@ -98,4 +114,15 @@ BENCHMARK(BM_ResliceVolume)->Name("BM_ResliceVolume/640x480")->Args({640, 480})-
 
 }  // namespace
 
-BENCHMARK_MAIN();
+// The malloc settings of the containers and of `sonoservo` (SONOSERVO_DEFAULT_MALLOC=1: glibc's
+// defaults, under which a 640x480 render or segmentation page-faults its buffers every frame).
+int main(int argc, char** argv) {
+#ifdef HAVE_SONOSERVO_STEADY_ALLOCATOR
+  sonoservo::runtime::useSteadyAllocator();
+#endif
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -4,6 +4,10 @@ find_package(fastrtps REQUIRED)
 find_package(CycloneDDS REQUIRED)
 find_package(Threads REQUIRED)
 
+# DDS-free: malloc settings for frame-rate processes (containers, `sonoservo`, benchmarks).
+add_library(sonoservo_steady_allocator src/steady_allocator.cpp)
+target_include_directories(sonoservo_steady_allocator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+
 add_library(sonoservo_runtime
   src/vendor.cpp
   src/qos.cpp
@@ -21,12 +25,11 @@ add_library(sonoservo_runtime
   src/component.cpp
   src/component_registry.cpp
   src/container.cpp
-  src/steady_allocator.cpp
   src/topic_rate.cpp
   src/topic_discovery.cpp
   src/message_format.cpp
 )
 target_include_directories(sonoservo_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(sonoservo_runtime
-  PUBLIC sonoservo_idl_fastdds yaml-cpp Threads::Threads
+  PUBLIC sonoservo_idl_fastdds sonoservo_steady_allocator yaml-cpp Threads::Threads
   PRIVATE sonoservo_idl_cyclone CycloneDDS::ddsc)

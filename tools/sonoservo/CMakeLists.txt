@@ -3,6 +3,11 @@ find_package(nlohmann_json REQUIRED)
 add_executable(sonoservo main.cpp section_json.cpp contour_csv.cpp cmd_inspect.cpp cmd_features.cpp cmd_sim.cpp run_report.cpp)
 target_link_libraries(sonoservo PRIVATE sonoservo_sim sonoservo_phantom sonoservo_core CLI11::CLI11
                                         nlohmann_json::nlohmann_json)
+# Frame-rate buffers reused instead of page-faulted each frame (runtime/steady_allocator.hpp).
+if(TARGET sonoservo_steady_allocator)
+  target_link_libraries(sonoservo PRIVATE sonoservo_steady_allocator)
+  target_compile_definitions(sonoservo PRIVATE HAVE_SONOSERVO_STEADY_ALLOCATOR=1)
+endif()
 # Optional modes register themselves when their libraries are in the build.
 foreach(optional sonoservo_estimation_sim sonoservo_imaging_sim)
   if(TARGET ${optional})

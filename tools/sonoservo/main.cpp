@@ -9,8 +9,14 @@
 #ifdef HAVE_SONOSERVO_IMAGING_SIM
 #include "sonoservo/imaging_sim/register.hpp"
 #endif
+#ifdef HAVE_SONOSERVO_STEADY_ALLOCATOR
+#include <sonoservo/runtime/steady_allocator.hpp>
+#endif
 
 int main(int argc, char** argv) {
+#ifdef HAVE_SONOSERVO_STEADY_ALLOCATOR
+  sonoservo::runtime::useSteadyAllocator();  // `sim` with images allocates the same buffers every frame
+#endif
 #ifdef HAVE_SONOSERVO_ESTIMATION_SIM
   sonoservo::estimation_sim::registerNormalSources();
 #endif
