@@ -12,7 +12,7 @@
 // previous one are skipped (cannot be told apart). Both topics are read by an observer in this
 // process, a DDS reader like the robot driver's, on the same host clock (system_clock).
 //
-//   bench_graph_latency [--frames N] [--jitter-frames N] [--scenario FILE] [--domain D] [--json FILE]
+//   bench_graph_latency [--frames N] [--jitter-frames N] [--configs LIST] [--json FILE] ... (--help)
 #include <sonoservo/launch/child_process.hpp>
 #include <sonoservo/runtime/component_registry.hpp>
 #include <sonoservo/runtime/container.hpp>
@@ -476,7 +476,7 @@ std::vector<GraphConfig> graphConfigs() {
 }
 
 struct Options {
-  int frames = 1000;
+  int frames = 1150;  ///< images per graph: ~8 % give a command equal to the previous one (not timed), so >= 1000 latencies
   int jitterFrames = 250;
   std::string scenario;
   int domain = 120;
@@ -508,9 +508,15 @@ Options parseOptions(int argc, char** argv) {
     else if (a == "--raw-only") o.rawOnly = true;
     else if (a == "--raw-iterations") o.rawIterations = std::stoi(next());
     else if (a == "--help" || a == "-h") {
-      std::cout << "usage: bench_graph_latency [--frames N (1000)] [--jitter-frames N (250)] [--scenario FILE]\n"
-                   "                           [--domain D (120..126 used)] [--json FILE]\n"
-                   "Real-time: about (3 * frames + 4 * jitter-frames) / 25 s plus start-up.\n";
+      std::cout << "usage: bench_graph_latency [--frames N (1150)] [--jitter-frames N (250)] [--scenario FILE]\n"
+                   "                           [--configs 0,1,2,3,4] [--no-raw | --raw-only] [--raw-gap-ms MS (2)]\n"
+                   "                           [--raw-iterations N] [--domain D (120.. used)] [--json FILE]\n"
+                   "configs: 0 one process, 1 Fast DDS, 2 Cyclone DDS, 3 mixed (control on Cyclone),\n"
+                   "         4 mixed (perception on Cyclone); 1 kHz jitter runs for the multi-process ones.\n"
+                   "Frames whose command equals the previous one cannot be timed and are skipped\n"
+                   "(about 8 %): the default 1150 images give at least 1000 latency samples per graph.\n"
+                   "Environment: BENCH_NO_CONTOUR_STAGE=1 leaves the observer's contour reader out.\n"
+                   "Real-time: about (frames * configs + jitter-frames * 4) / 25 s plus start-up.\n";
       std::exit(0);
     } else throw std::invalid_argument("unknown option " + a);
   }
