@@ -16,7 +16,8 @@ struct SteadyAllocatorSettings {
 };
 
 /// Applies the settings to the whole process (mallopt). Idempotent; false if glibc refused one.
-/// Called by every Container; SONOSERVO_DEFAULT_MALLOC=1 in the environment skips it (to measure).
+/// Called by every Container, the `sonoservo` CLI and bench_imaging; SONOSERVO_DEFAULT_MALLOC=1 in
+/// the environment skips it (to measure).
 bool useSteadyAllocator(const SteadyAllocatorSettings& settings = {});
 
 }  // namespace sonoservo::runtime
