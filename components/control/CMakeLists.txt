@@ -17,5 +17,5 @@ if(TARGET sonoservo_runtime)
     src/command_streamer_component.cpp)
   target_include_directories(sonoservo_control_components PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_link_libraries(sonoservo_control_components PUBLIC sonoservo_runtime sonoservo_control_core
-                                                     PRIVATE sonoservo_message_conversions)
+                                                     sonoservo_message_conversions)  # its headers use them
 endif()

@@ -42,7 +42,7 @@ std::unique_ptr<runtime::Container> containerWith(Vendor vendor, int domain, con
 
 msgs::NormalField_ fieldOf(const Contour& c, std::uint32_t sequence, std::chrono::system_clock::time_point stamp) {
   msgs::NormalField_ f;
-  f.header().stamp(control::toStamp(stamp));
+  f.header().stamp(graph::toTimeMsg(stamp));
   f.header().frame_id("probe");
   f.frame_sequence(sequence);
   f.section_id(0);
@@ -103,7 +103,7 @@ TEST_P(ServoComponent, CommandsAsTheCoreAndFaultsOnBadInput) {
   core.setTarget({0, captured.s_star, scenario.control.tolerance});
   const Twist expected = core.onFrame({1, {section}}).command;
   EXPECT_GT(expected.norm(), 0.0);
-  EXPECT_LT((control::fromTwistMessage(commands.first().twist()) - expected).norm(), 1e-15);
+  EXPECT_LT((graph::fromTwistMsg(commands.first().twist()) - expected).norm(), 1e-15);
   EXPECT_EQ(commands.first().header().stamp().sec(), good.header().stamp().sec());  // tied to the frame
   EXPECT_EQ(commands.first().header().stamp().nanosec(), good.header().stamp().nanosec());
   const auto f = features.first();
@@ -116,7 +116,7 @@ TEST_P(ServoComponent, CommandsAsTheCoreAndFaultsOnBadInput) {
   auto lastCommandIsZeroAfter = [&](std::size_t count) {
     if (!waitFor([&] { return commands.count() > count; })) return false;
     std::lock_guard l(commands.mutex);
-    return control::fromTwistMessage(commands.received.back().twist()).isZero(0);
+    return graph::fromTwistMsg(commands.received.back().twist()).isZero(0);
   };
   auto lastFault = [&] {
     std::lock_guard l(status.mutex);
@@ -126,7 +126,7 @@ TEST_P(ServoComponent, CommandsAsTheCoreAndFaultsOnBadInput) {
   // NaN in a point.
   auto nan = good;
   nan.frame_sequence(2);
-  nan.header().stamp(control::nowStamp());
+  nan.header().stamp(graph::nowMsg());
   nan.points()[7].x(std::nan(""));
   std::size_t before = commands.count();
   normals->write(&nan);
@@ -137,14 +137,14 @@ TEST_P(ServoComponent, CommandsAsTheCoreAndFaultsOnBadInput) {
   // Stale frame (2 s old), then points and normals of different sizes: zero command, fault.
   auto stale = good;
   stale.frame_sequence(3);
-  stale.header().stamp(control::toStamp(std::chrono::system_clock::now() - 2s));
+  stale.header().stamp(graph::toTimeMsg(std::chrono::system_clock::now() - 2s));
   before = commands.count();
   normals->write(&stale);
   EXPECT_TRUE(lastCommandIsZeroAfter(before));
   ASSERT_TRUE(waitFor([&] { return lastFault().find("stale") != std::string::npos; })) << lastFault();
   auto mismatched = good;
   mismatched.frame_sequence(4);
-  mismatched.header().stamp(control::nowStamp());
+  mismatched.header().stamp(graph::nowMsg());
   mismatched.points().pop_back();
   before = commands.count();
   normals->write(&mismatched);
@@ -154,7 +154,7 @@ TEST_P(ServoComponent, CommandsAsTheCoreAndFaultsOnBadInput) {
   // A good frame again: servoing resumes.
   auto again = good;
   again.frame_sequence(5);
-  again.header().stamp(control::nowStamp());
+  again.header().stamp(graph::nowMsg());
   before = commands.count();
   normals->write(&again);
   ASSERT_TRUE(waitFor([&] { return commands.count() > before; }));
@@ -189,7 +189,7 @@ TEST_P(StreamerComponent, HoldsTheRateLimitsAccelerationAndRampsToZero) {
                                     [&](void* sample, const runtime::SampleMeta&) {
                                       const auto* m = static_cast<const gm::TwistStamped_*>(sample);
                                       std::lock_guard l(mutex);
-                                      arrivals.push_back({std::chrono::steady_clock::now(), control::fromTwistMessage(m->twist())});
+                                      arrivals.push_back({std::chrono::steady_clock::now(), graph::fromTwistMsg(m->twist())});
                                     });
   auto writer = probe->createWriter("rt/servo/cmd_twist", runtime::messageType<gm::TwistStamped_>(), runtime::qos::stream());
   ASSERT_TRUE(waitFor([&] { return reader->matchedWriters() >= 1 && writer->matchedReaders() >= 1; }));
@@ -197,10 +197,10 @@ TEST_P(StreamerComponent, HoldsTheRateLimitsAccelerationAndRampsToZero) {
   Twist v;
   v << 0.01, 0, 0, 0, 0, 0.2;
   gm::TwistStamped_ command;
-  command.twist(control::toTwistMessage(v));
+  command.twist(graph::toTwistMsg(v));
   const auto start = std::chrono::steady_clock::now();
   for (int k = 0; k < 25; ++k) {  // 1 s of 25 Hz servo commands
-    command.header().stamp(control::nowStamp());
+    command.header().stamp(graph::nowMsg());
     writer->write(&command);
     std::this_thread::sleep_until(start + (k + 1) * 40ms);
   }

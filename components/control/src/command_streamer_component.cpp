@@ -38,7 +38,7 @@ class CommandStreamer : public runtime::Component {
         input_(context().createSubscription<geometry::TwistStamped_>(
             options.parameters.declare<std::string>("input", "servo/cmd_twist", runtime::check::notEmpty()),
             runtime::qos::stream(), [this](const std::shared_ptr<const geometry::TwistStamped_>& t) {
-              shaper_.setCommand(fromTwistMessage(t->twist()), seconds(Clock::now()));
+              shaper_.setCommand(graph::fromTwistMsg(t->twist()), seconds(Clock::now()));
             })) {
     timer_ = context().createTimer(
         std::chrono::duration_cast<runtime::Nanoseconds>(std::chrono::duration<double>(1.0 / rate_)), [this] { tick(); });
@@ -52,9 +52,9 @@ class CommandStreamer : public runtime::Component {
  private:
   void tick() {
     geometry::TwistStamped_ command;
-    command.header().stamp(nowStamp());  // freshness: the robot stops on old stamps
+    command.header().stamp(graph::nowMsg());  // freshness: the robot stops on old stamps
     command.header().frame_id("probe");
-    command.twist(toTwistMessage(shaper_.step(seconds(Clock::now()))));
+    command.twist(graph::toTwistMsg(shaper_.step(seconds(Clock::now()))));
     output_.publish(command);
   }
 

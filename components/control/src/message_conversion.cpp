@@ -8,32 +8,16 @@
 
 namespace sonoservo::control {
 
-// Stamps, poses and twists: the graph's shared conversions (sonoservo_message_conversions).
-builtin_interfaces::msg::dds_::Time_ toStamp(std::chrono::system_clock::time_point t) { return graph::toTimeMsg(t); }
-std::chrono::system_clock::time_point fromStamp(const builtin_interfaces::msg::dds_::Time_& stamp) {
-  return graph::fromTimeMsg(stamp);
-}
-builtin_interfaces::msg::dds_::Time_ nowStamp() { return graph::nowMsg(); }
-
 Contour contourOf(const msgs::NormalField_& field) {
   Contour c;
-  if constexpr (requires { field.points(); }) {
-    for (const auto& p : field.points()) c.points.emplace_back(p.x(), p.y());
-  } else {
-    throw std::invalid_argument("this build's NormalField_ carries no contour points");
-  }
-  for (const auto& n : field.normals()) c.normals.emplace_back(n.x(), n.y(), n.z());
+  c.points = graph::fromPointMsgs(field.points());
+  c.normals = graph::fromVectorMsgs(field.normals());
   if (c.points.empty()) throw std::invalid_argument("normal field without contour points");
   if (c.points.size() != c.normals.size())
     throw std::invalid_argument("normal field has " + std::to_string(c.points.size()) + " points but " +
                                 std::to_string(c.normals.size()) + " normals");
   return c;  // finiteness, orientation and self-intersection are checked by computeSectionFeatures
 }
-
-geometry::Twist_ toTwistMessage(const Twist& v) { return graph::toTwistMsg(v); }
-Twist fromTwistMessage(const geometry::Twist_& t) { return graph::fromTwistMsg(t); }
-Pose fromPoseMessage(const geometry::Pose_& m) { return graph::fromPoseMsg(m); }
-geometry::Pose_ toPoseMessage(const Pose& p) { return graph::toPoseMsg(p); }
 
 namespace {
 std::vector<double> values(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
@@ -61,7 +45,7 @@ msgs::ServoFeatures_ toFeaturesMessage(const ServoStep& step, const std::vector<
 
 msgs::ServoStatus_ toStatusMessage(const ServoStep& step) {
   msgs::ServoStatus_ m;
-  m.header().stamp(nowStamp());
+  m.header().stamp(graph::nowMsg());
   m.header().frame_id("probe");
   m.state(static_cast<std::uint8_t>(step.state));
   m.target_id(step.target_id < 0 ? 0u : static_cast<std::uint32_t>(step.target_id));

@@ -9,25 +9,18 @@
 #include "sonoservo/control/servo_state_machine.hpp"
 #include "sonoservo/core/contour.hpp"
 #include "sonoservo/core/pose.hpp"
+#include "sonoservo/graph/message_conversions.hpp"
 
 namespace sonoservo::control {
 
 namespace msgs = sonoservo_msgs::msg::dds_;
 namespace geometry = geometry_msgs::msg::dds_;
 
-builtin_interfaces::msg::dds_::Time_ toStamp(std::chrono::system_clock::time_point t);
-std::chrono::system_clock::time_point fromStamp(const builtin_interfaces::msg::dds_::Time_& stamp);
-builtin_interfaces::msg::dds_::Time_ nowStamp();
+// Stamps, poses and twists: sonoservo/graph/message_conversions.hpp (graph::toTimeMsg, fromTwistMsg, ...).
 
 /// The contour a NormalField carries (its `points`, one per normal). Throws std::invalid_argument
 /// when the field has no points, a different number of points and normals, or non-finite values.
 Contour contourOf(const msgs::NormalField_& field);
-
-geometry::Twist_ toTwistMessage(const Twist& twist);
-Twist fromTwistMessage(const geometry::Twist_& twist);
-
-Pose fromPoseMessage(const geometry::Pose_& pose);
-geometry::Pose_ toPoseMessage(const Pose& pose);
 
 msgs::ServoFeatures_ toFeaturesMessage(const ServoStep& step, const std::vector<std::string>& labels,
                                        std::uint32_t frame_sequence, const builtin_interfaces::msg::dds_::Time_& stamp);

@@ -60,7 +60,7 @@ class Servo : public runtime::Component {
   void onDeactivate() override {
     // The streamer ramps to zero on its own when commands stop; say it explicitly anyway.
     geometry::TwistStamped_ zero;
-    zero.header().stamp(nowStamp());
+    zero.header().stamp(graph::nowMsg());
     command_.publish(zero);  // gated: dropped once inactive, harmless
   }
 
@@ -74,7 +74,7 @@ class Servo : public runtime::Component {
         spec.s_star = Eigen::Map<const Eigen::VectorXd>(t.s_star().data(), static_cast<Eigen::Index>(t.s_star().size()));
       } else if (t.has_pose()) {
         // s* from a pose: the exact section of the scenario's phantom there (as the simulated loop).
-        spec.s_star = captureTarget(scenario_.phantom, fromPoseMessage(t.pose()), machine_.settings().features,
+        spec.s_star = captureTarget(scenario_.phantom, graph::fromPoseMsg(t.pose()), machine_.settings().features,
                                     scenario_.contour_points).s_star;
       } else {
         throw std::invalid_argument("target " + std::to_string(spec.id) + " has neither s_star nor a pose");
@@ -96,7 +96,7 @@ class Servo : public runtime::Component {
   }
 
   void onNormals(const NormalField& field) {
-    const auto age = std::chrono::duration<double>(std::chrono::system_clock::now() - fromStamp(field.header().stamp())).count();
+    const auto age = graph::ageOf(field.header().stamp());
     if (age > max_frame_age_) {
       publish(machine_.onBadFrame("stale frame " + std::to_string(field.frame_sequence()) + " (" +
                                   std::to_string(age) + " s old)"),
@@ -133,7 +133,7 @@ class Servo : public runtime::Component {
     geometry::TwistStamped_ command;
     command.header().stamp(stamp);  // ties the command to its image (latency, trace)
     command.header().frame_id("probe");
-    command.twist(toTwistMessage(step.command));
+    command.twist(graph::toTwistMsg(step.command));
     command_.publish(command);
     if (step.has_features) features_.publish(toFeaturesMessage(step, labels_, sequence, stamp));
     publishStatus(step);

@@ -62,7 +62,7 @@ class BatchedEstimator final : public NormalEstimator {
         theta_[i] = slidingLeastSquares(i, a, b);
         if (hand_over) recursive_state_[i] = initialRecursiveState();  // METHOD 9.9 step 4
       } else {
-        recursiveUpdate(i, a, b, pointStep(points, i));
+        recursiveUpdate(i, a, b, recursion_ == Recursion::Kalman ? pointStep(points, i) : 0.0);
       }
       if (!theta_[i].allFinite() || !recursive_state_[i].allFinite()) {  // never keep NaN/inf state
         theta_[i] = previous_theta;
@@ -71,7 +71,7 @@ class BatchedEstimator final : public NormalEstimator {
       }
       storeNormal(i, points, frame);
     }
-    previous_points_ = points;
+    if (recursion_ == Recursion::Kalman) previous_points_ = points;  // only the Kalman drift uses them
     ++frames_;
   }
 

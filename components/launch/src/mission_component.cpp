@@ -67,7 +67,6 @@ struct MissionComponent::Impl {
   mutable std::mutex mutex;
   MissionRecorder recorder;
   MissionAction outcome = MissionAction::None;
-  bool servo_seen = false;
   int sent = -1;
   std::string last_status = "no servo status yet";
   runtime::Publisher<msgs::ServoTarget_> target;
@@ -116,7 +115,6 @@ MissionComponent::MissionComponent(const runtime::ComponentOptions& options)
   impl->status = ctx.createSubscription<msgs::ServoStatus_>(
       "servo/status", runtime::qos::latched(), [impl](const std::shared_ptr<const msgs::ServoStatus_>& m) {
         std::lock_guard lock(impl->mutex);
-        impl->servo_seen = true;
         StatusSample s;
         s.state = static_cast<control::ServoState>(m->state());
         s.target_id = static_cast<int>(m->target_id());
@@ -138,9 +136,7 @@ MissionComponent::MissionComponent(const runtime::ComponentOptions& options)
       });
   impl->commands = ctx.createSubscription<geometry::TwistStamped_>(
       "servo/cmd_twist", runtime::qos::stream(), [impl](const std::shared_ptr<const geometry::TwistStamped_>& m) {
-        const auto& t = m->twist();
-        Twist v;
-        v << t.linear().x(), t.linear().y(), t.linear().z(), t.angular().x(), t.angular().y(), t.angular().z();
+        const Twist v = graph::fromTwistMsg(m->twist());
         std::lock_guard lock(impl->mutex);
         impl->recorder.onCommand(CommandSample{seconds(m->header().stamp()), v});
       });
@@ -162,10 +158,6 @@ MissionComponent::~MissionComponent() = default;
 MissionAction MissionComponent::outcome() const {
   std::lock_guard lock(impl_->mutex);
   return impl_->outcome;
-}
-bool MissionComponent::servoSeen() const {
-  std::lock_guard lock(impl_->mutex);
-  return impl_->servo_seen;
 }
 void MissionComponent::abort(const std::string& reason) {
   std::lock_guard lock(impl_->mutex);

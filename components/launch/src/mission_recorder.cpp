@@ -45,14 +45,7 @@ MissionRecorder::MissionRecorder(sim::Scenario scenario, SectionCapture capture)
     exact_.push_back(exact);
     try {
       if (capture) {
-        auto sections = capture(scenario_, pose, static_cast<int>(i));
-        if (static_cast<int>(sections.size()) < set_.sections())
-          throw std::runtime_error("the target image shows " + std::to_string(sections.size()) + " section(s), " +
-                                   std::to_string(set_.sections()) + " needed");
-        sections.resize(set_.sections());
-        std::vector<SectionFeatures> values;
-        for (const auto& c : sections) values.push_back(computeSectionFeatures(Contour{c.points, {}}));
-        targets_.push_back(control::CapturedTarget{set_.value(values), sections});
+        targets_.push_back(control::targetFromSections(capture(scenario_, pose, static_cast<int>(i)), set_, "the target image"));
         continue;
       }
       targets_.push_back(control::captureScenarioTarget(scenario_, static_cast<int>(i), sensor.get()));

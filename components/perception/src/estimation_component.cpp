@@ -103,10 +103,14 @@ void EstimationComponent::process(const so::Contour_& msg, const Pose& world_T_p
     logCounted(name(), ++rejected_, std::string("contour rejected, no normals: ") + e.what());
     return;
   }
-  Contour out;
+  so::NormalField_ field;
+  field.header().stamp(msg.header().stamp());
+  field.header().frame_id("probe");
+  field.frame_sequence(msg.frame_sequence());
+  field.section_id(msg.section_id());
   if (method_ == "model") {
-    out.points = contour.points;
-    out.normals = phantom::normalsAt(scenario_->phantom, world_T_probe, contour.points);
+    field.points(graph::toPointMsgs(contour.points));
+    field.normals(graph::toVectorMsgs(phantom::normalsAt(scenario_->phantom, world_T_probe, contour.points)));
   } else {
     const estimation::ModelFreeResult r = pipelineFor(msg.section_id()).update(contour, world_T_probe);
     if (r.status.health == estimation::Health::WarmingUp) {
@@ -117,16 +121,9 @@ void EstimationComponent::process(const so::Contour_& msg, const Pose& world_T_p
       logCounted(name(), ++faults_, "normal estimation fault, no normals: " + r.status.reason);
       return;
     }
-    out.points = r.points;
-    out.normals = r.normals;
+    field.points(graph::toPointMsgs(r.points));
+    field.normals(graph::toVectorMsgs(r.normals));
   }
-  so::NormalField_ field;
-  field.header().stamp(msg.header().stamp());
-  field.header().frame_id("probe");
-  field.frame_sequence(msg.frame_sequence());
-  field.section_id(msg.section_id());
-  field.points(graph::toPointMsgs(out.points));
-  field.normals(graph::toVectorMsgs(out.normals));
   normals_.publish(field);
   ++published_;
 }

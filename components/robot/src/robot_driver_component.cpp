@@ -27,8 +27,6 @@ void logLine(const std::string& component, const std::string& message) {
   std::cerr << "[" << component << "] " << message << std::endl;
 }
 
-bool finite(const gm::TwistStamped_& c) { return graph::fromTwistMsg(c.twist()).allFinite(); }
-
 }  // namespace
 
 RobotDriverComponent::RobotDriverComponent(const runtime::ComponentOptions& options, RobotDriverSetup setup)
@@ -82,7 +80,8 @@ void RobotDriverComponent::stopStateTimer() {
 }
 
 void RobotDriverComponent::onCommand(const gm::TwistStamped_& command) {
-  if (!finite(command)) {
+  const Twist twist = graph::fromTwistMsg(command.twist());  // converted once per command (500 Hz - 1 kHz)
+  if (!twist.allFinite()) {
     if (++invalid_ == 1 || invalid_ % 500 == 0) logLine(name(), "rejected a non-finite twist command (" + std::to_string(invalid_) + " so far)");
     return;
   }
@@ -93,7 +92,7 @@ void RobotDriverComponent::onCommand(const gm::TwistStamped_& command) {
                           std::to_string(settings_.command_timeout) + " s; " + std::to_string(stale_) + " so far)");
     return;
   }
-  if (!driver_->writeCommand(graph::fromTwistMsg(command.twist()))) {
+  if (!driver_->writeCommand(twist)) {
     ++refused_;
     return;
   }

@@ -17,7 +17,6 @@ class MissionComponent : public runtime::Component {
   ~MissionComponent() override;
 
   MissionAction outcome() const;  ///< None while running
-  bool servoSeen() const;         ///< a servo status arrived (the graph is up)
   void abort(const std::string& reason);
   sim::SimulationResult result() const;
   bool robotAtRest(double window) const;

@@ -39,8 +39,8 @@ struct PublisherCore {
   bool allowed() const { return when == PublishWhen::Always || active->load(); }
   /// DDS matches the container's own readers too; only write when someone else listens, or, for a
   /// latched topic, may listen later.
-  bool hasRemoteReaders() const {
-    return latched || writer->matchedReaders() > static_cast<int>(bus->readerCount(topic));
+  bool hasRemoteReaders(std::size_t localReaders) const {
+    return latched || writer->matchedReaders() > static_cast<int>(localReaders);
   }
 };
 }  // namespace detail
@@ -54,14 +54,15 @@ class Publisher {
   /// False if dropped by the lifecycle gate. Local readers get a shared copy, remote ones the DDS sample.
   bool publish(const T& message) const {
     if (!core_->allowed()) return false;
-    if (core_->bus->readerCount(core_->topic) > 0) core_->bus->deliver(core_->topic, std::make_shared<const T>(message));
-    if (core_->hasRemoteReaders()) core_->writer->write(&message);
+    const std::size_t local = core_->bus->readerCount(core_->topic);  // one lookup per sample
+    if (local > 0) core_->bus->deliver(core_->topic, std::make_shared<const T>(message));
+    if (core_->hasRemoteReaders(local)) core_->writer->write(&message);
     return true;
   }
   /// Zero-copy for local readers.
   bool publish(std::shared_ptr<const T> message) const {
     if (!core_->allowed()) return false;
-    if (core_->hasRemoteReaders()) core_->writer->write(message.get());
+    if (core_->hasRemoteReaders(core_->bus->readerCount(core_->topic))) core_->writer->write(message.get());
     core_->bus->deliver(core_->topic, message);
     return true;
   }

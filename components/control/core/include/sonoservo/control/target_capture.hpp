@@ -9,12 +9,21 @@
 #include "sonoservo/core/pose.hpp"
 #include "sonoservo/phantom/phantom.hpp"
 
+#include <string>
+#include <vector>
+
 namespace sonoservo::control {
 
 struct CapturedTarget {
   Eigen::VectorXd s_star;
   std::vector<Contour> sections;  ///< the exact sections used, largest first, with exact normals
 };
+
+/// s* from the first `features.sections()` of `sections` (largest first), from the points only:
+/// normals do not change s. `source` names where they came from in the error ("the target pose",
+/// "the target image"). Throws std::runtime_error when there are too few sections or a feature is
+/// undefined.
+CapturedTarget targetFromSections(std::vector<Contour> sections, const FeatureSet& features, const std::string& source);
 
 /// Throws std::runtime_error when the pose shows fewer sections than the feature set stacks, or
 /// a feature is undefined there.
