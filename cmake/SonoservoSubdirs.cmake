@@ -22,9 +22,16 @@ function(sonoservo_add_all_subdirectories)
 endfunction()
 
 # sonoservo_add_gtest(name SOURCES a.cpp b.cpp LIBS lib1 lib2): one GoogleTest executable in bin/, registered with CTest.
+# Tests labelled e2e or netns run whole DDS graphs in real time and assert timing (frames, rates,
+# watchdog delays): they share the CTest resource lock "realtime_graph", so `ctest -j2` never runs
+# two of them at once on a 2-core machine (two graphs at once starve each other's 500 Hz threads).
 function(sonoservo_add_gtest name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
+  set(extra_properties "")
+  if("e2e" IN_LIST T_LABELS OR "netns" IN_LIST T_LABELS)
+    set(extra_properties RESOURCE_LOCK realtime_graph)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}" ${extra_properties})
 endfunction()

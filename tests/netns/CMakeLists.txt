@@ -1,5 +1,5 @@
-# Multi-host deployment, simulated with network namespaces and a veth pair (needs root; skips
-# otherwise). Separate processes per "host" (tests/netns/dds_netns_peer).
+# Multi-host deployment, simulated with network namespaces and a veth pair (needs root: skips when
+# not root, fails as root when the namespaces cannot be made). Separate processes per "host" (tests/netns/dds_netns_peer).
 if(TARGET sonoservo_runtime)
   add_executable(dds_netns_peer dds_netns_peer.cpp)
   target_link_libraries(dds_netns_peer PRIVATE sonoservo_runtime)
@@ -12,5 +12,6 @@ if(TARGET sonoservo_runtime)
     add_dependencies(test_netns sonoservo)
   endif()
   # Namespace and veth names carry the test process's pid; each namespace pair is its own network
-  # stack, so tests can run in parallel.
+  # stack. The tests still hold the "realtime_graph" lock (label netns, sonoservo_add_gtest): they
+  # run a servo graph in real time and must not share the 2 cores with another one.
 endif()

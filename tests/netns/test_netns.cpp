@@ -2,7 +2,8 @@
 // the test creates and removes itself. A DDS publisher in one namespace and a reader in the other
 // must meet through unicast discovery on the veth addresses, for all four vendor pairs, and a
 // participant left at the default (loopback only) must not see anything across the link.
-// Needs root (CAP_NET_ADMIN) and `ip` (iproute2); skips with the reason otherwise.
+// Needs root (CAP_NET_ADMIN) and `ip` (iproute2). Skips only when not root; as root, a namespace
+// or link that cannot be made is a failure (a broken setup must not pass as "skipped").
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <spawn.h>
@@ -102,7 +103,8 @@ class TwoHosts : public ::testing::Test {
     const std::string subnet = "10.231.0.";  // private to this pair of namespaces
     addressA_ = subnet + "1";
     addressB_ = subnet + "2";
-    if (run({"ip", "netns", "add", hostA_}) != 0) GTEST_SKIP() << "`ip netns add` failed (no iproute2 or no CAP_NET_ADMIN)";
+    // As root the namespaces must be made: a failure here is a failure, not a skip.
+    ASSERT_EQ(run({"ip", "netns", "add", hostA_}), 0) << "`ip netns add` failed as root (iproute2 missing?)";
     created_ = true;
     ASSERT_EQ(run({"ip", "netns", "add", hostB_}), 0);
     ASSERT_EQ(run({"ip", "link", "add", vethA, "netns", hostA_, "type", "veth", "peer", "name", vethB, "netns", hostB_}), 0);
