@@ -2,6 +2,7 @@
 sonoservo_add_gtest(test_imaging
   SOURCES
     test_volume_io.cpp
+    test_volume_bounds.cpp
     test_reslice.cpp
     test_fourier_contour.cpp
     test_binary_segmentation.cpp
@@ -12,5 +13,5 @@ sonoservo_add_gtest(test_imaging
     test_overlay.cpp
     test_volume_generators.cpp
     test_phantom_field.cpp
-  LIBS sonoservo_probe_sim sonoservo_imaging opencv_imgcodecs
+  LIBS sonoservo_probe_sim sonoservo_imaging opencv_imgcodecs z
   LABELS imaging)

@@ -2,7 +2,9 @@
 // axis in turn (ITK writes the direction matrix column by column), Offset is the world position of
 // voxel (0,0,0), ElementSpacing the voxel size; lengths in file units (mm by default).
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -75,7 +77,8 @@ Eigen::Vector3i parseDimSize(const std::string& text, const std::string& path) {
   const auto dims = parseNumbers(text, 3, path + ": DimSize");
   Eigen::Vector3i size;
   for (int a = 0; a < 3; ++a) {
-    if (dims[a] < 1 || dims[a] != static_cast<int>(dims[a]))
+    // Range first: casting a double beyond int's range is undefined.
+    if (!(dims[a] >= 1 && dims[a] <= std::numeric_limits<int>::max()) || dims[a] != std::floor(dims[a]))
       throw VolumeFormatError(path + ": bad MetaImage header: DimSize must hold 3 positive integers, got '" + text + "'");
     size[a] = static_cast<int>(dims[a]);
   }
@@ -108,7 +111,10 @@ Pose parseMetaPose(const MetaHeader& header, double unit, const std::string& pat
 }  // namespace
 
 Volume loadMetaImage(const std::string& path, const VolumeFileOptions& options) {
-  const std::string file = detail::readWholeFile(path);
+  return parseMetaImage(detail::readWholeFile(path), path, options);
+}
+
+Volume parseMetaImage(const std::string& file, const std::string& path, const VolumeFileOptions& options) {
   const MetaHeader header = parseMetaHeader(file, path);
   const std::string& ndims = requireField(header, "NDims", path);
   if (ndims != "3") throw VolumeFormatError(path + ": NDims = " + ndims + ", only 3-D volumes are supported");
@@ -140,7 +146,10 @@ Volume loadMetaImage(const std::string& path, const VolumeFileOptions& options) 
   } else {
     bytes = detail::readWholeFile(detail::siblingPath(path, data_file));
   }
-  if (is_compressed) bytes = detail::gunzip(bytes, path);  // MetaIO writes zlib streams
+  // Sizes first: the data must match the header before the volume is allocated.
+  const std::size_t expected = detail::expectedDataBytes(size, type, path);
+  if (is_compressed) bytes = detail::gunzip(bytes, expected, path);  // MetaIO writes zlib streams
+  detail::requireDataBytes(bytes.size(), expected, type, path);
 
   Volume volume;
   try {

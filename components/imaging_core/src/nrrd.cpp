@@ -1,7 +1,9 @@
 // NRRD (.nrrd attached data, .nhdr + detached data file) reader and writer, 3-D scalar volumes,
 // raw or gzip encoding. "space directions" gives one vector per axis (direction * spacing), as
 // NRRD0004 defines it; "spacings" is accepted for files without a space.
+#include <cmath>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -107,14 +109,18 @@ void parseGeometry(const NrrdHeader& header, double unit, const std::string& pat
 }  // namespace
 
 Volume loadNrrd(const std::string& path, const VolumeFileOptions& options) {
-  const std::string file = detail::readWholeFile(path);
+  return parseNrrd(detail::readWholeFile(path), path, options);
+}
+
+Volume parseNrrd(const std::string& file, const std::string& path, const VolumeFileOptions& options) {
   const NrrdHeader header = parseNrrdHeader(file, path);
   const std::string& dimension = requireField(header, "dimension", path);
   if (dimension != "3") throw VolumeFormatError(path + ": dimension: " + dimension + ", only 3-D volumes are supported");
   const auto sizes = parseNumbers(requireField(header, "sizes", path), 3, path + ": sizes");
   Eigen::Vector3i size;
   for (int a = 0; a < 3; ++a) {
-    if (sizes[a] < 1 || sizes[a] != static_cast<int>(sizes[a]))
+    // Range first: casting a double beyond int's range is undefined.
+    if (!(sizes[a] >= 1 && sizes[a] <= std::numeric_limits<int>::max()) || sizes[a] != std::floor(sizes[a]))
       throw VolumeFormatError(path + ": sizes must be 3 positive integers");
     size[a] = static_cast<int>(sizes[a]);
   }
@@ -144,7 +150,10 @@ Volume loadNrrd(const std::string& path, const VolumeFileOptions& options) {
   } else {
     bytes = file.substr(header.data_offset);
   }
-  if (encoding != "raw") bytes = detail::gunzip(bytes, path);
+  // Sizes first: the data must match the header before the volume is allocated.
+  const std::size_t expected = detail::expectedDataBytes(size, type, path);
+  if (encoding != "raw") bytes = detail::gunzip(bytes, expected, path);
+  detail::requireDataBytes(bytes.size(), expected, type, path);
 
   Volume volume;
   try {

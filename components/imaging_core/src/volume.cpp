@@ -14,15 +14,30 @@ std::string toString(VoxelType type) {
   return "unknown";
 }
 
-Volume::Volume(const Eigen::Vector3i& size, const Eigen::Vector3d& spacing, const Pose& world_T_volume, float fill)
-    : size_(size), spacing_(spacing) {
+std::size_t checkedVoxelCount(const Eigen::Vector3i& size) {
+  std::size_t count = 1;
   for (int a = 0; a < 3; ++a) {
     if (size[a] <= 0) throw std::invalid_argument("volume: size along axis " + std::to_string(a) + " must be positive");
+    const auto n = static_cast<std::size_t>(size[a]);
+    // count * n > limit, tested as a division so that the product never overflows.
+    if (count > kMaxVolumeVoxels / n)
+      throw std::invalid_argument("volume: " + std::to_string(size.x()) + " x " + std::to_string(size.y()) + " x " +
+                                  std::to_string(size.z()) + " voxels exceed the limit of " +
+                                  std::to_string(kMaxVolumeVoxels) + " voxels");
+    count *= n;
+  }
+  return count;
+}
+
+Volume::Volume(const Eigen::Vector3i& size, const Eigen::Vector3d& spacing, const Pose& world_T_volume, float fill)
+    : size_(size), spacing_(spacing) {
+  const std::size_t count = checkedVoxelCount(size);
+  for (int a = 0; a < 3; ++a) {
     if (!(spacing[a] > 0.0) || !std::isfinite(spacing[a]))
       throw std::invalid_argument("volume: spacing along axis " + std::to_string(a) + " must be positive and finite");
   }
   setWorldTVolume(world_T_volume);
-  data_.assign(static_cast<std::size_t>(size.x()) * size.y() * size.z(), fill);
+  data_.assign(count, fill);
 }
 
 void Volume::setWorldTVolume(const Pose& world_T_volume) {

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <sstream>
 
 #include "sonoservo/imaging/errors.hpp"
@@ -22,6 +23,24 @@ std::size_t bytesPerVoxel(VoxelType type) {
     case VoxelType::Float32: return 4;
   }
   return 0;
+}
+
+std::size_t expectedDataBytes(const Eigen::Vector3i& size, VoxelType type, const std::string& source) {
+  try {
+    return checkedVoxelCount(size) * bytesPerVoxel(type);  // <= 2^31: cannot overflow
+  } catch (const std::invalid_argument& e) {
+    throw VolumeFormatError(source + ": " + e.what());
+  }
+}
+
+void requireDataBytes(std::size_t present, std::size_t expected, VoxelType type, const std::string& source) {
+  if (present < expected)
+    throw VolumeFormatError(source + ": truncated data: the header's dimensions need " + std::to_string(expected) +
+                            " bytes of " + toString(type) + " but only " + std::to_string(present) +
+                            " are present");
+  if (present > expected)
+    throw VolumeFormatError(source + ": the data holds " + std::to_string(present) + " bytes but the header's " +
+                            "dimensions need " + std::to_string(expected) + " (wrong dimensions or voxel type?)");
 }
 
 namespace {
@@ -42,14 +61,8 @@ T readScalar(const char* p, bool swap) {
 std::vector<float> decodeVoxels(const std::string& bytes, std::size_t voxel_count, VoxelType type, bool big_endian,
                                 const std::string& source) {
   const std::size_t width = bytesPerVoxel(type);
-  const std::size_t expected = voxel_count * width;
-  if (bytes.size() < expected)
-    throw VolumeFormatError(source + ": truncated data: the header's dimensions need " + std::to_string(expected) +
-                            " bytes of " + toString(type) + " but only " + std::to_string(bytes.size()) +
-                            " are present");
-  if (bytes.size() > expected)
-    throw VolumeFormatError(source + ": the data holds " + std::to_string(bytes.size()) + " bytes but the header's " +
-                            "dimensions need " + std::to_string(expected) + " (wrong dimensions or voxel type?)");
+  if (voxel_count > kMaxVolumeVoxels) throw VolumeFormatError(source + ": too many voxels");
+  requireDataBytes(bytes.size(), voxel_count * width, type, source);
   const bool swap = big_endian != (std::endian::native == std::endian::big);
   std::vector<float> values(voxel_count);
   const char* p = bytes.data();
@@ -92,26 +105,38 @@ std::string encodeVoxels(const std::vector<float>& values, VoxelType type, const
   return bytes;
 }
 
-std::string gunzip(const std::string& compressed, const std::string& source) {
+std::string gunzip(const std::string& compressed, std::size_t expected_bytes, const std::string& source) {
+  if (compressed.size() > std::numeric_limits<uInt>::max())
+    throw VolumeFormatError(source + ": gzip data of " + std::to_string(compressed.size()) + " bytes is too large");
+  // Deflate cannot expand more than 1032:1 (a 258-byte match in 2 bits): a stream too short for
+  // the announced size is refused before the output is allocated.
+  constexpr std::size_t kMaxDeflateRatio = 1032;
+  if (expected_bytes / kMaxDeflateRatio > compressed.size() + 64)
+    throw VolumeFormatError(source + ": gzip data of " + std::to_string(compressed.size()) +
+                            " bytes cannot hold the " + std::to_string(expected_bytes) +
+                            " bytes the header's dimensions need (truncated)");
   z_stream stream{};
   // 32 + MAX_WBITS: accept both gzip (NRRD) and zlib (MetaIO CompressedData) streams.
   if (inflateInit2(&stream, 32 + MAX_WBITS) != Z_OK) throw VolumeFormatError(source + ": cannot start gzip decoder");
   stream.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(compressed.data()));
   stream.avail_in = static_cast<uInt>(compressed.size());
-  std::string out;
-  char buffer[1 << 16];
+  // Exactly the announced size plus one byte: a stream producing that extra byte is too long, and
+  // nothing beyond it is ever inflated.
+  std::string out(expected_bytes + 1, '\0');
+  stream.next_out = reinterpret_cast<Bytef*>(out.data());
+  stream.avail_out = static_cast<uInt>(out.size());
   int status = Z_OK;
-  while (status == Z_OK) {
-    stream.next_out = reinterpret_cast<Bytef*>(buffer);
-    stream.avail_out = sizeof(buffer);
-    status = inflate(&stream, Z_NO_FLUSH);
-    if (status != Z_OK && status != Z_STREAM_END) break;
-    out.append(buffer, sizeof(buffer) - stream.avail_out);
-    if (status == Z_OK && stream.avail_in == 0 && stream.avail_out != 0) break;  // input exhausted early
-  }
+  while (status == Z_OK && stream.avail_out > 0) status = inflate(&stream, Z_NO_FLUSH);
+  const std::size_t produced = out.size() - stream.avail_out;
   inflateEnd(&stream);
+  if (produced > expected_bytes)
+    throw VolumeFormatError(source + ": gzip data inflates to more than the " + std::to_string(expected_bytes) +
+                            " bytes the header's dimensions need");
   if (status != Z_STREAM_END)
-    throw VolumeFormatError(source + ": gzip data is corrupt or truncated (zlib status " + std::to_string(status) + ")");
+    throw VolumeFormatError(source + ": gzip data is corrupt or truncated (zlib status " + std::to_string(status) +
+                            ", " + std::to_string(produced) + " of " + std::to_string(expected_bytes) +
+                            " bytes decoded)");
+  out.resize(produced);
   return out;
 }
 
@@ -132,9 +157,21 @@ std::string gzip(const std::string& plain) {
 }
 
 std::string readWholeFile(const std::string& path) {
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error))
+    throw VolumeFormatError(path + ": cannot open file for reading (missing or not a regular file)");
+  const auto size = std::filesystem::file_size(path, error);
+  if (error) throw VolumeFormatError(path + ": cannot open file for reading (" + error.message() + ")");
+  if (size > kMaxVolumeFileBytes)
+    throw VolumeFormatError(path + ": file of " + std::to_string(size) + " bytes exceeds the limit of " +
+                            std::to_string(kMaxVolumeFileBytes) + " bytes");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw VolumeFormatError(path + ": cannot open file for reading");
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  std::string content(static_cast<std::size_t>(size), '\0');
+  in.read(content.data(), static_cast<std::streamsize>(content.size()));
+  if (in.gcount() != static_cast<std::streamsize>(content.size()))
+    throw VolumeFormatError(path + ": file changed size while being read");
+  return content;
 }
 
 void writeWholeFile(const std::string& path, const std::string& content) {

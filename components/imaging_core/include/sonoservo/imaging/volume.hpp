@@ -18,11 +18,20 @@ std::string toString(VoxelType type);
 /// What the values mean: echo intensity (0..255 for B-mode) or object labels (0 outside, >0 inside).
 enum class VolumeContent { Intensity, Labels };
 
+/// Largest volume the project allocates: 2^29 voxels (2 GiB of float values in memory, e.g.
+/// 812^3). Sizes come from files and messages, so every product is overflow-checked against it
+/// before anything is allocated.
+inline constexpr std::size_t kMaxVolumeVoxels = std::size_t{1} << 29;
+
+/// size.x * size.y * size.z. Throws std::invalid_argument naming the problem for a non-positive
+/// axis or a product above kMaxVolumeVoxels (checked without overflow).
+std::size_t checkedVoxelCount(const Eigen::Vector3i& size);
+
 class Volume {
  public:
   Volume() = default;
   /// Allocates size.x * size.y * size.z voxels set to `fill`. Throws std::invalid_argument on a
-  /// non-positive size or spacing.
+  /// non-positive size or spacing, or more than kMaxVolumeVoxels voxels.
   Volume(const Eigen::Vector3i& size, const Eigen::Vector3d& spacing, const Pose& world_T_volume = {},
          float fill = 0.0F);
 

@@ -25,4 +25,11 @@ void saveMetaImage(const Volume& volume, const std::string& path, const VolumeFi
 Volume loadNrrd(const std::string& path, const VolumeFileOptions& options = {});
 void saveNrrd(const Volume& volume, const std::string& path, const VolumeFileOptions& options = {});
 
+/// The readers on a file already in memory (`file` = its whole content; `path` names it in errors
+/// and locates a detached data file, read with the same limits). Sizes are bounded: at most
+/// kMaxVolumeVoxels voxels, the data must match the header's dimensions before the volume is
+/// allocated, gzip data is never inflated beyond the size the header announces.
+Volume parseMetaImage(const std::string& file, const std::string& path, const VolumeFileOptions& options = {});
+Volume parseNrrd(const std::string& file, const std::string& path, const VolumeFileOptions& options = {});
+
 }  // namespace sonoservo::imaging
