@@ -5,6 +5,7 @@
 #include <fastdds/rtps/common/SerializedPayload.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <regex>
 #include <tuple>
 
@@ -82,6 +83,52 @@ TEST(MessageTypes, TwistStampedHasTheRos2WireLayout) {
   alignTo(expected, 8);
   for (double v : {0.5, 0.0, 0.0, 0.0, 0.0, -0.25}) appendDouble(expected, v);
   EXPECT_EQ(serialize(twist), expected);
+}
+
+// Received bytes are decoded through the runtime's BoundedPubSubType (message_type.hpp). Found by
+// fuzz_cdr_*: a payload whose encapsulation byte is not 0 made the generated deserialize() throw
+// BadParamException through the DDS listener (the container terminated).
+Bytes garbageEncapsulation() { return Bytes{0x23, 0x00, 0x01, 0x00, 0x00, 0x00, 0xf1, 0x53}; }
+
+bool decode(const runtime::MessageType& type, Bytes bytes, void* sample) {
+  auto support = type.createTypeSupport();
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<uint32_t>(bytes.size()));
+  std::copy(bytes.begin(), bytes.end(), payload.data);
+  payload.length = static_cast<uint32_t>(bytes.size());
+  return support->deserialize(&payload, sample);
+}
+
+TEST(MessageTypes, MalformedPayloadsAreRefusedNotThrown) {
+  geometry_msgs::msg::dds_::PoseStamped_ pose;
+  EXPECT_FALSE(decode(runtime::messageType<geometry_msgs::msg::dds_::PoseStamped_>(), garbageEncapsulation(), &pose));
+  sonoservo_msgs::msg::dds_::Contour_ contour;
+  Bytes truncated = serialize(contour);
+  truncated.resize(truncated.size() / 2);
+  EXPECT_FALSE(decode(runtime::messageType<sonoservo_msgs::msg::dds_::Contour_>(), truncated, &contour));
+  // A sequence length far beyond the bytes present: refused before any resize.
+  contour.section_id(0xabcdef12);  // a marker: `points` (u32 length) follows section_id
+  Bytes claim = serialize(contour);
+  const Bytes marker{0x12, 0xef, 0xcd, 0xab};
+  const auto at = std::search(claim.begin(), claim.end(), marker.begin(), marker.end());
+  ASSERT_NE(at, claim.end());
+  for (int i = 0; i < 4; ++i) *(at + 4 + i) = 0xff;
+  EXPECT_FALSE(decode(runtime::messageType<sonoservo_msgs::msg::dds_::Contour_>(), claim, &contour));
+}
+
+TEST(MessageTypes, PayloadsAboveTheTypeLimitAreRefused) {
+  const auto& type = runtime::messageType<sonoservo_msgs::msg::dds_::Contour_>();
+  EXPECT_EQ(type.maxPayloadBytes, runtime::kMaxPayloadBytes);
+  EXPECT_EQ(runtime::messageType<sensor_msgs::msg::dds_::Image_>().maxPayloadBytes, runtime::kMaxImagePayloadBytes);
+  sonoservo_msgs::msg::dds_::Contour_ contour;
+  contour.points(std::vector<sonoservo_msgs::msg::dds_::Point2_>(runtime::kMaxPayloadBytes / 16 + 1));
+  const Bytes big = serialize(contour);
+  ASSERT_GT(big.size(), runtime::kMaxPayloadBytes);
+  EXPECT_FALSE(runtime::payloadWithinLimit(type, big.size()));
+  sonoservo_msgs::msg::dds_::Contour_ out;
+  EXPECT_FALSE(decode(type, big, &out));
+  contour.points(std::vector<sonoservo_msgs::msg::dds_::Point2_>(1000));
+  EXPECT_TRUE(decode(type, serialize(contour), &out));
+  EXPECT_EQ(out.points().size(), 1000u);
 }
 
 }  // namespace

@@ -127,6 +127,7 @@ class CycloneReader final : public RawReader {
   CycloneReader(dds_entity_t participant, dds_entity_t topic, const MessageType& type, const QosProfile& profile,
                 SampleHandler onSample, EventSink sink)
       : typeSupport_(type.createTypeSupport()),
+        maxPayloadBytes_(type.maxPayloadBytes),
         scratch_(typeSupport_->createData()),
         onSample_(std::move(onSample)),
         sink_(std::move(sink)) {
@@ -178,6 +179,11 @@ class CycloneReader final : public RawReader {
   }
   void deliver(ddsi_serdata& serdata, const dds_sample_info_t& info) {
     const uint32_t size = ddsi_serdata_size(&serdata);
+    if (size > maxPayloadBytes_) {  // bounded before the buffer is sized for it (message_type.hpp)
+      std::fprintf(stderr, "sonoservo: dropped a sample of %u bytes on '%s' (limit %zu)\n", size, sink_.topic.c_str(),
+                   maxPayloadBytes_);
+      return;
+    }
     if (payload_.max_size < size) payload_.reserve(size);
     ddsi_serdata_to_ser(&serdata, 0, size, payload_.data);
     payload_.length = size;
@@ -193,6 +199,7 @@ class CycloneReader final : public RawReader {
   }
 
   std::unique_ptr<eprosima::fastdds::dds::TopicDataType> typeSupport_;
+  std::size_t maxPayloadBytes_;
   void* scratch_;
   std::mutex takeMutex_;  // guards scratch_ and payload_
   SampleHandler onSample_;

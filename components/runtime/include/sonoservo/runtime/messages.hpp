@@ -23,7 +23,7 @@ SONOSERVO_DECLARE_MESSAGE(geometry_msgs::msg::dds_, Twist_);
 SONOSERVO_DECLARE_MESSAGE(geometry_msgs::msg::dds_, TwistStamped_);
 SONOSERVO_DECLARE_MESSAGE(geometry_msgs::msg::dds_, Wrench_);
 SONOSERVO_DECLARE_MESSAGE(geometry_msgs::msg::dds_, WrenchStamped_);
-SONOSERVO_DECLARE_MESSAGE(sensor_msgs::msg::dds_, Image_);
+SONOSERVO_DECLARE_MESSAGE_MAX(sensor_msgs::msg::dds_, Image_, sonoservo::runtime::kMaxImagePayloadBytes);
 SONOSERVO_DECLARE_MESSAGE(sonoservo_msgs::msg::dds_, ImageGeometry_);
 SONOSERVO_DECLARE_MESSAGE(sonoservo_msgs::msg::dds_, Point2_);
 SONOSERVO_DECLARE_MESSAGE(sonoservo_msgs::msg::dds_, Contour_);
