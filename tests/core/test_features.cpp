@@ -81,5 +81,21 @@ TEST(FeatureSet, StacksSectionsAndLabelsRows) {
   EXPECT_THROW(set.value({fa}), std::invalid_argument);
 }
 
+// Found by fuzz_contour_features (fuzz/corpus/contour_features/regression_moment_overflow): finite
+// vertices whose moments overflow gave inf/NaN features marked usable. Now a clear error.
+TEST(Features, MomentsOutOfDoublePrecisionAreAnError) {
+  const Contour huge{{{0.0, 0.0}, {1e-3, 0.0}, {0.0, 1e80}}, {}};
+  try {
+    computeSectionFeatures(huge);
+    ADD_FAILURE() << "no error for moments that overflow";
+  } catch (const InvalidContour& e) {
+    EXPECT_NE(std::string(e.what()).find("not finite"), std::string::npos) << e.what();
+  }
+  // The same shape at a sane scale is fine.
+  const SectionFeatures f = computeSectionFeatures(Contour{{{0.0, 0.0}, {1e-3, 0.0}, {0.0, 2e-3}}, {}});
+  for (int k = 0; k < kFeatureCount; ++k)
+    if (f.usable(kAllFeatures[k])) EXPECT_TRUE(std::isfinite(f.value[k])) << featureName(kAllFeatures[k]);
+}
+
 }  // namespace
 }  // namespace sonoservo

@@ -113,6 +113,26 @@ void SectionFeatures::requireUsable(Feature f) const {
   if (reason) throw FeatureUndefined(*reason);
 }
 
+namespace {
+
+// Finite vertices can still overflow the moments (a vertex at 1e70 m: y^4 terms are inf) or make
+// the area underflow: such a section gets an error, never inf/NaN features called usable.
+void requireFiniteResult(const SectionFeatures& out) {
+  for (int i = 0; i <= RawMoments::kMaxOrder; ++i)
+    for (int j = 0; i + j <= RawMoments::kMaxOrder; ++j)
+      if (!std::isfinite(out.moments.m[i][j]) || !std::isfinite(out.central.mu[i][j]))
+        throw InvalidContour("contour: moment m" + std::to_string(i) + std::to_string(j) +
+                             " is not finite (coordinates too large or area too small for double precision)");
+  for (int k = 0; k < kFeatureCount; ++k) {
+    if (!out.usable(kAllFeatures[k])) continue;
+    if (!std::isfinite(out.value[k]) || (out.has_interaction && !out.interaction[k].allFinite()))
+      throw InvalidContour("contour: feature " + std::string(featureName(kAllFeatures[k])) +
+                           " is not finite (coordinates or normals out of double precision range)");
+  }
+}
+
+}  // namespace
+
 SectionFeatures computeSectionFeatures(const Contour& input) {
   const bool clockwise = validateContour(input) < 0.0;
   const Contour contour = clockwise ? counterClockwise(input) : input;
@@ -142,6 +162,7 @@ SectionFeatures computeSectionFeatures(const Contour& input) {
     for (auto& row : out.interaction) row = toProbeFrame(row, shift);
     out.has_interaction = true;
   }
+  requireFiniteResult(out);
   return out;
 }
 
