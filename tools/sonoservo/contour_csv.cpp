@@ -32,11 +32,15 @@ bool parseRow(const std::string& line, std::vector<double>& values) {
 Contour readContourCsv(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::invalid_argument("cannot read contour file '" + path + "'");
+  return parseContourCsv(in, path);
+}
+
+Contour parseContourCsv(std::istream& in, const std::string& path) {
   Contour c;
   std::string line;
   std::vector<double> v;
   std::size_t columns = 0;
-  for (int number = 1; std::getline(in, line); ++number) {
+  for (std::size_t number = 1; std::getline(in, line); ++number) {
     if (line.find_first_not_of(" \t\r") == std::string::npos || line[line.find_first_not_of(" \t")] == '#') continue;
     const std::string where = path + ":" + std::to_string(number) + ": ";
     if (!parseRow(line, v)) {
@@ -47,6 +51,8 @@ Contour readContourCsv(const std::string& path) {
     if (columns != 0 && v.size() != columns) throw std::invalid_argument(where + "column count differs from earlier lines");
     for (double x : v)
       if (!std::isfinite(x)) throw std::invalid_argument(where + "value is not finite");
+    if (c.points.size() == kMaxCsvVertices)
+      throw std::invalid_argument(where + "more than " + std::to_string(kMaxCsvVertices) + " vertices");
     columns = v.size();
     c.points.emplace_back(v[0], v[1]);
     if (columns == 5) c.normals.emplace_back(v[2], v[3], v[4]);
