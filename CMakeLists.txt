@@ -28,6 +28,7 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(cmake/SonoservoSubdirs.cmake)
+include(cmake/SonoservoFuzzing.cmake)
 
 # The DDS-free core first, then what builds on it. Each folder owns its CMakeLists.
 sonoservo_add_subdirectory_if_present(components/core)
@@ -56,6 +57,11 @@ endif()
 if(SONOSERVO_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   sonoservo_add_subdirectory_if_present(bench)
+endif()
+
+# libFuzzer targets (docs/fuzzing.md): only with -DSONOSERVO_BUILD_FUZZERS=ON, in their own tree.
+if(SONOSERVO_BUILD_FUZZERS)
+  sonoservo_add_subdirectory_if_present(fuzz)
 endif()
 
 install(DIRECTORY idl/ DESTINATION share/sonoservo/idl FILES_MATCHING PATTERN "*.idl")

@@ -6,3 +6,5 @@ top=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 "$top/tools/setup/build.sh"
 cd "${BUILD_DIR:-$top/build}"
 ctest --output-on-failure -j "${JOBS:-$(nproc)}" --timeout 600
+# libFuzzer smoke run: every fuzz target on its committed corpus (docs/fuzzing.md).
+"$top/tools/setup/run-fuzz-smoke.sh"

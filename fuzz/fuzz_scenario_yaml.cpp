@@ -1,0 +1,27 @@
+// Scenario YAML (bringup/scenarios/*.yaml) -> validated Scenario and its feature set.
+#include <yaml-cpp/yaml.h>
+
+#include <cstdint>
+#include <string>
+
+#include "sonoservo/phantom/phantom.hpp"
+#include "sonoservo/sim/scenario.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(std::string(reinterpret_cast<const char*>(data), size));
+  } catch (const YAML::Exception&) {
+    return 0;
+  }
+  try {
+    const sonoservo::sim::Scenario scenario = sonoservo::sim::scenarioFromYaml(root, "fuzz");
+    volatile int rows = scenario.featureSet().rows();
+    (void)rows;
+  } catch (const sonoservo::sim::ConfigError&) {
+  } catch (const sonoservo::phantom::InvalidPhantom&) {
+  } catch (const YAML::Exception&) {
+  } catch (const std::invalid_argument&) {  // FeatureSet::fromNames
+  }
+  return 0;
+}
