@@ -29,6 +29,7 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(cmake/SonoservoSubdirs.cmake)
 include(cmake/SonoservoFuzzing.cmake)
+include(cmake/SonoservoTargetFlags.cmake)
 
 # The DDS-free core first, then what builds on it. Each folder owns its CMakeLists.
 sonoservo_add_subdirectory_if_present(components/core)
@@ -45,6 +46,9 @@ if(SONOSERVO_WITH_DDS)
   sonoservo_add_subdirectory_if_present(components/robot)
   sonoservo_add_subdirectory_if_present(components/control)
   sonoservo_add_subdirectory_if_present(components/launch)
+else()
+  # Without DDS only the control core (DDS-free, guarded there), e.g. for the ASan tree.
+  sonoservo_add_subdirectory_if_present(components/control)
 endif()
 sonoservo_add_subdirectory_if_present(tools)
 
@@ -58,6 +62,9 @@ if(SONOSERVO_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   sonoservo_add_subdirectory_if_present(bench)
 endif()
+
+# -Werror and sanitizers (SONOSERVO_WERROR, SONOSERVO_SANITIZE) on every target defined above.
+sonoservo_apply_target_flags()
 
 # libFuzzer targets (docs/fuzzing.md): only with -DSONOSERVO_BUILD_FUZZERS=ON, in their own tree.
 if(SONOSERVO_BUILD_FUZZERS)

@@ -55,12 +55,15 @@ add_custom_command(
   VERBATIM)
 
 add_library(sonoservo_idl_fastdds STATIC ${fast_sources})
-target_include_directories(sonoservo_idl_fastdds PUBLIC ${generated_root})
+# SYSTEM: the generated headers are not ours to lint, also where project code includes them (-Werror).
+target_include_directories(sonoservo_idl_fastdds SYSTEM PUBLIC ${generated_root})
 target_link_libraries(sonoservo_idl_fastdds PUBLIC fastrtps fastcdr)
 # Generated code is not ours to lint.
 target_compile_options(sonoservo_idl_fastdds PRIVATE -w)
+set_target_properties(sonoservo_idl_fastdds PROPERTIES SONOSERVO_GENERATED_CODE ON)
 
 add_library(sonoservo_idl_cyclone STATIC ${cyclone_sources})
-target_include_directories(sonoservo_idl_cyclone PUBLIC ${generated_root})
+target_include_directories(sonoservo_idl_cyclone SYSTEM PUBLIC ${generated_root})
 target_link_libraries(sonoservo_idl_cyclone PUBLIC CycloneDDS::ddsc)
 target_compile_options(sonoservo_idl_cyclone PRIVATE -w)
+set_target_properties(sonoservo_idl_cyclone PROPERTIES SONOSERVO_GENERATED_CODE ON)

@@ -94,7 +94,9 @@ TEST(Features, MomentsOutOfDoublePrecisionAreAnError) {
   // The same shape at a sane scale is fine.
   const SectionFeatures f = computeSectionFeatures(Contour{{{0.0, 0.0}, {1e-3, 0.0}, {0.0, 2e-3}}, {}});
   for (int k = 0; k < kFeatureCount; ++k)
-    if (f.usable(kAllFeatures[k])) EXPECT_TRUE(std::isfinite(f.value[k])) << featureName(kAllFeatures[k]);
+    if (f.usable(kAllFeatures[k])) {  // braces: EXPECT_* expands to an if/else (-Wdangling-else)
+      EXPECT_TRUE(std::isfinite(f.value[k])) << featureName(kAllFeatures[k]);
+    }
 }
 
 }  // namespace

@@ -102,7 +102,9 @@ TEST(LaunchFile, ShippedLaunchFilesParse) {
     EXPECT_FALSE(f.containers.empty()) << name;
     for (const auto& c : f.containers)
       for (const auto& component : c.components)
-        if (component.type != "command_streamer") EXPECT_TRUE(component.parameters["scenario"]) << name << " " << component.name;
+        if (component.type != "command_streamer") {  // braces: EXPECT_* is an if/else (-Wdangling-else)
+          EXPECT_TRUE(component.parameters["scenario"]) << name << " " << component.name;
+        }
   }
   const LaunchFile mixed = loadLaunchFile(kBringup + "/sim_mixed.launch.yaml", {}, kTypes);
   ASSERT_EQ(mixed.containers.size(), 3u);

@@ -67,7 +67,9 @@ TEST(ImagingReproduction, BinaryAsymmetricObjectCapturesSixFeaturesFromImages_V1
   EXPECT_LT(d.segment<2>(3).cwiseAbs().maxCoeff(), 5e-5);   // sqrt_a, l1, m
   EXPECT_LT(std::abs(d[5]), 0.05 * std::abs(t.exact_desired_features[5]));  // phi2, the fragile one
   for (const auto& row : r.trace)
-    if (row.phase == Phase::Excitation) EXPECT_EQ(row.status, "excitation");
+    if (row.phase == Phase::Excitation) {  // braces: EXPECT_* is an if/else (-Wdangling-else)
+      EXPECT_EQ(row.status, "excitation");
+    }
 }
 
 // V1 on binary images, first target in full (3500 frames): the pose is recovered. Measured

@@ -16,6 +16,12 @@ foreach(name ${interop_idls})
   list(APPEND cyclone_idl_files ${idl_dir}/${name}.idl)
 endforeach()
 idlc_generate(TARGET interop_cyclone_types FILES ${cyclone_idl_files} INCLUDES ${idl_dir})
+# Generated code is not ours to lint (-Werror, cmake/SonoservoTargetFlags.cmake): idlc's sources are
+# compiled into the programs below, its headers included by them.
+get_target_property(cyclone_generated interop_cyclone_types INTERFACE_SOURCES)
+set_source_files_properties(${cyclone_generated} PROPERTIES COMPILE_OPTIONS -w)
+get_target_property(cyclone_generated_dirs interop_cyclone_types INTERFACE_INCLUDE_DIRECTORIES)
+set_property(TARGET interop_cyclone_types APPEND PROPERTY INTERFACE_SYSTEM_INCLUDE_DIRECTORIES ${cyclone_generated_dirs})
 add_executable(interop_cyclone_echo interop_cyclone_echo.c)
 target_link_libraries(interop_cyclone_echo PRIVATE interop_cyclone_types CycloneDDS::ddsc)
 add_executable(interop_cyclone_graph interop_cyclone_graph.c)
@@ -37,7 +43,9 @@ add_custom_command(
   COMMENT "fastddsgen: types for the plain Fast DDS interop program"
   VERBATIM)
 add_library(interop_fastdds_types STATIC ${fast_outputs})
-target_include_directories(interop_fastdds_types PUBLIC ${fast_gen})
+# SYSTEM and SONOSERVO_GENERATED_CODE: generated code is exempt from -Werror (cmake/SonoservoTargetFlags.cmake).
+target_include_directories(interop_fastdds_types SYSTEM PUBLIC ${fast_gen})
+set_target_properties(interop_fastdds_types PROPERTIES SONOSERVO_GENERATED_CODE ON)
 target_link_libraries(interop_fastdds_types PUBLIC fastrtps fastcdr)
 add_executable(interop_fastdds_echo interop_fastdds_echo.cpp)
 target_link_libraries(interop_fastdds_echo PRIVATE interop_fastdds_types)

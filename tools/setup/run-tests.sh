@@ -6,5 +6,7 @@ top=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 "$top/tools/setup/build.sh"
 cd "${BUILD_DIR:-$top/build}"
 ctest --output-on-failure -j "${JOBS:-$(nproc)}" --timeout 600
+# ASan+UBSan and TSan trees (docs/sanitizers.md).
+"$top/tools/setup/run-sanitizers.sh"
 # libFuzzer smoke run: every fuzz target on its committed corpus (docs/fuzzing.md).
 "$top/tools/setup/run-fuzz-smoke.sh"

@@ -10,7 +10,12 @@ nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : 
 nlohmann::json sectionJson(const SectionFeatures& f) {
   nlohmann::json j;
   for (int i = 0; i <= 3; ++i)
-    for (int k = 0; i + k <= 3; ++k) j["moments"]["m" + std::to_string(i) + std::to_string(k)] = f.moments(i, k);
+    for (int k = 0; i + k <= 3; ++k) {
+      // Appended piecewise: gcc 12's "const char* + std::string&&" trips a false -Wrestrict (PR 105329).
+      std::string key("m");
+      key.append(std::to_string(i)).append(std::to_string(k));
+      j["moments"][key] = f.moments(i, k);
+    }
   j["undefined_features"] = nlohmann::json::object();
   for (Feature feature : kAllFeatures) {
     const std::string name(featureName(feature));

@@ -34,8 +34,12 @@ FeatureSet FeatureSet::fromNames(const std::vector<std::string>& names, int sect
 std::vector<std::string> FeatureSet::labels() const {
   std::vector<std::string> out;
   for (int s = 0; s < sections_; ++s)
-    for (Feature f : selection_)
-      out.push_back(std::string(featureName(f)) + (sections_ > 1 ? "[" + std::to_string(s) + "]" : ""));
+    for (Feature f : selection_) {
+      // Appended piecewise: gcc 12's "const char* + std::string&&" trips a false -Wrestrict (PR 105329).
+      std::string label(featureName(f));
+      if (sections_ > 1) label.append("[").append(std::to_string(s)).append("]");
+      out.push_back(std::move(label));
+    }
   return out;
 }
 

@@ -10,6 +10,7 @@
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
+#include <atomic>
 #include <cstring>
 #include <mutex>
 #include <stdexcept>
@@ -155,9 +156,20 @@ class FastReader final : public RawReader, private dds::DataReaderListener {
   }
 
  private:
+  // Fast may call this from a receive thread and, for in-process writers, from the writer's thread,
+  // with the reader's own mutex held; take_next_sample locks that mutex again. Blocking on takeMutex_
+  // here would order it both before and after Fast's mutex (a lock inversion, reported by TSan), so
+  // only one thread drains at a time and a thread that finds it busy leaves its notification in
+  // pending_ for the drainer, which re-checks after unlocking.
   void on_data_available(dds::DataReader* reader) override {
-    // Fast may call this from a receive thread and, for in-process writers, from the writer's thread.
-    std::lock_guard lock(takeMutex_);
+    pending_.store(true);
+    while (pending_.load()) {
+      std::unique_lock lock(takeMutex_, std::try_to_lock);
+      if (!lock.owns_lock()) return;  // the drainer sees pending_
+      while (pending_.exchange(false)) drain(reader);
+    }
+  }
+  void drain(dds::DataReader* reader) {
     dds::SampleInfo info;
     while (reader->take_next_sample(scratch_, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
@@ -189,7 +201,8 @@ class FastReader final : public RawReader, private dds::DataReaderListener {
   std::string topicName_;
   std::unique_ptr<dds::TopicDataType> typeSupport_;
   void* scratch_;
-  std::mutex takeMutex_;  // guards scratch_
+  std::mutex takeMutex_;  // guards scratch_: held by the one thread that drains
+  std::atomic<bool> pending_{false};  // a notification not yet drained
   SampleHandler onSample_;
   EventHandler onEvent_;
   dds::DataReader* reader_ = nullptr;
