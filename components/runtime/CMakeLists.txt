@@ -20,6 +20,7 @@ add_library(sonoservo_runtime
   src/cyclone_transport.cpp
   src/parameters.cpp
   src/executor.cpp
+  src/fault_injection.cpp
   src/intra_process_bus.cpp
   src/component_context.cpp
   src/component.cpp

@@ -1,6 +1,6 @@
 # The component graph (issue #4): the DDS-free control core and launch files, the servo and
 # streamer components in containers (both vendors), and end-to-end runs of the launch files.
-# DDS tests use domains 200-215 (+ SONOSERVO_TEST_DOMAIN_BASE - 150 when set; see graph_test_support.hpp).
+# DDS tests use domains 200-224 (+ SONOSERVO_TEST_DOMAIN_BASE - 150 when set; see graph_test_support.hpp).
 find_package(nlohmann_json REQUIRED)
 set(graph_defs SONOSERVO_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/bringup/scenarios"
                SONOSERVO_BRINGUP_DIR="${PROJECT_SOURCE_DIR}/bringup"
@@ -27,6 +27,15 @@ if(TARGET sonoservo AND TARGET sonoservo_launch_components AND TARGET sonoservo_
                       LABELS "graph;dds;e2e")
   target_compile_definitions(test_graph_e2e PRIVATE ${graph_defs} SONOSERVO_EXECUTABLE="$<TARGET_FILE:sonoservo>")
   add_dependencies(test_graph_e2e sonoservo)
+endif()
+
+# Fault injection end to end: image loss, late poses, a stalled stage, killed and respawned containers.
+if(TARGET sonoservo AND TARGET sonoservo_launch_components AND TARGET sonoservo_perception_components
+   AND TARGET sonoservo_robot_component)
+  sonoservo_add_gtest(test_graph_faults SOURCES test_graph_faults.cpp LIBS sonoservo_runtime sonoservo_core nlohmann_json::nlohmann_json
+                      LABELS "graph;dds;e2e")
+  target_compile_definitions(test_graph_faults PRIVATE ${graph_defs} SONOSERVO_EXECUTABLE="$<TARGET_FILE:sonoservo>")
+  add_dependencies(test_graph_faults sonoservo)
 endif()
 
 # Plain vendor programs (tools/interop, no project code) against a running graph.

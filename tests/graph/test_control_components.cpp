@@ -34,7 +34,7 @@ std::unique_ptr<runtime::Container> containerWith(Vendor vendor, int domain, con
   transport.vendor = vendor;
   transport.domain = domain;
   auto c = std::make_unique<runtime::Container>(runtime::ContainerOptions{"control", transport});
-  c->load({type, type, parameters, type == "command_streamer"});
+  c->load({type, type, parameters, type == "command_streamer", {}});
   c->configureAll();
   c->activateAll();
   return c;
@@ -67,6 +67,8 @@ TEST_P(ServoComponent, CommandsAsTheCoreAndFaultsOnBadInput) {
   const int domain = graphDomain(vendor == Vendor::FastDds ? 0 : 1);
   YAML::Node parameters;
   parameters["scenario"] = kScenario;
+  parameters["frame_timeout"] = 60.0;  // frames come one by one here; the watchdog has its own test
+  parameters["abandon_after_silence"] = 120.0;
   auto container = containerWith(vendor, domain, "servo", parameters);
   auto probe = test::transportFor(other(vendor), domain, "servo_probe");
   Collector<gm::TwistStamped_> commands(*probe, "rt/servo/cmd_twist", runtime::qos::stream());
@@ -142,6 +144,14 @@ TEST_P(ServoComponent, CommandsAsTheCoreAndFaultsOnBadInput) {
   normals->write(&stale);
   EXPECT_TRUE(lastCommandIsZeroAfter(before));
   ASSERT_TRUE(waitFor([&] { return lastFault().find("stale") != std::string::npos; })) << lastFault();
+  // Stamped 2 s in the future: refused too (it would otherwise look fresh for ever).
+  auto future = good;
+  future.frame_sequence(30);
+  future.header().stamp(graph::toTimeMsg(std::chrono::system_clock::now() + 2s));
+  before = commands.count();
+  normals->write(&future);
+  EXPECT_TRUE(lastCommandIsZeroAfter(before));
+  ASSERT_TRUE(waitFor([&] { return lastFault().find("future") != std::string::npos; })) << lastFault();
   auto mismatched = good;
   mismatched.frame_sequence(4);
   mismatched.header().stamp(graph::nowMsg());
@@ -162,6 +172,59 @@ TEST_P(ServoComponent, CommandsAsTheCoreAndFaultsOnBadInput) {
     std::lock_guard l(status.mutex);
     return status.received.back().state() == sonoservo_msgs::msg::ServoStatus_Constants::STATE_SERVOING;
   }));
+}
+
+// No frames at all: one zero command and a "no frames" fault after frame_timeout, servoing again on
+// the next frame, abandoned after abandon_after_silence.
+TEST_P(ServoComponent, SilenceGivesAZeroCommandAndAFaultThenResumesOrAbandons) {
+  const Vendor vendor = GetParam();
+  const int domain = graphDomain(vendor == Vendor::FastDds ? 5 : 6);
+  YAML::Node parameters;
+  parameters["scenario"] = kScenario;
+  parameters["frame_timeout"] = 0.2;
+  parameters["abandon_after_silence"] = 1.5;
+  auto container = containerWith(vendor, domain, "servo", parameters);
+  auto probe = test::transportFor(other(vendor), domain, "servo_silence_probe");
+  Collector<gm::TwistStamped_> commands(*probe, "rt/servo/cmd_twist", runtime::qos::stream());
+  Collector<msgs::ServoStatus_> status(*probe, "rt/servo/status", runtime::qos::latched());
+  auto targets = probe->createWriter("rt/servo/target", runtime::messageType<msgs::ServoTarget_>(), runtime::qos::latched());
+  auto normals = probe->createWriter("rt/estimation/normals", runtime::messageType<msgs::NormalField_>(), runtime::qos::stream());
+  ASSERT_TRUE(waitFor([&] { return normals->matchedReaders() >= 1 && targets->matchedReaders() >= 1 &&
+                                   commands.reader->matchedWriters() >= 1 && status.reader->matchedWriters() >= 1; }));
+  const sim::Scenario scenario = sim::loadScenarioFile(kScenario);
+  const auto captured = control::captureScenarioTarget(scenario, 0, nullptr);
+  msgs::ServoTarget_ target;
+  target.target_id(0);
+  target.s_star(std::vector<double>(captured.s_star.data(), captured.s_star.data() + captured.s_star.size()));
+  targets->write(&target);
+  phantom::SliceOptions options;
+  options.points = scenario.contour_points;
+  const Contour section = phantom::slice(scenario.phantom, scenario.start_pose, options).front();
+  auto lastStatus = [&] {
+    std::lock_guard l(status.mutex);
+    return status.received.empty() ? msgs::ServoStatus_() : status.received.back();
+  };
+  auto lastCommand = [&] {
+    std::lock_guard l(commands.mutex);
+    return graph::fromTwistMsg(commands.received.back().twist());
+  };
+  const std::uint8_t kFault = sonoservo_msgs::msg::ServoStatus_Constants::STATE_FAULT;
+  const std::uint8_t kServoing = sonoservo_msgs::msg::ServoStatus_Constants::STATE_SERVOING;
+  for (std::uint32_t round = 1; round <= 2; ++round) {
+    auto frame = fieldOf(section, round, std::chrono::system_clock::now());
+    const std::size_t before = commands.count();
+    normals->write(&frame);
+    ASSERT_TRUE(waitFor([&] { return commands.count() > before && lastStatus().state() == kServoing; }));
+    EXPECT_GT(lastCommand().norm(), 0.0);
+    // Silence: the fault names it, the last command is zero, and it is no abandonment (yet).
+    ASSERT_TRUE(waitFor([&] { return lastStatus().fault_reason().find("no frames") != std::string::npos; }, 3s))
+        << lastStatus().fault_reason();
+    EXPECT_EQ(lastStatus().state(), kFault);
+    EXPECT_EQ(lastStatus().fault_reason().find("abandoned"), std::string::npos);
+    ASSERT_TRUE(waitFor([&] { return lastCommand().isZero(0); }));
+  }
+  ASSERT_TRUE(waitFor([&] { return lastStatus().fault_reason().starts_with("abandoned: no frames"); }, 5s))
+      << lastStatus().fault_reason();
 }
 
 INSTANTIATE_TEST_SUITE_P(BothVendors, ServoComponent, ::testing::Values(Vendor::FastDds, Vendor::CycloneDds),
@@ -239,7 +302,7 @@ TEST(ControlComponents, BadParametersNameTheParameter) {
   YAML::Node rate;
   rate["rate"] = 5000.0;
   try {
-    c.load({"command_streamer", "streamer", rate, false});
+    c.load({"command_streamer", "streamer", rate, false, {}});
     FAIL() << "a rate of 5 kHz was accepted";
   } catch (const runtime::ParameterError& e) {
     EXPECT_NE(std::string(e.what()).find("rate"), std::string::npos) << e.what();
@@ -247,12 +310,12 @@ TEST(ControlComponents, BadParametersNameTheParameter) {
   YAML::Node missing;
   missing["scenario"] = "/nonexistent/scenario.yaml";
   try {
-    c.load({"servo", "servo", missing, false});
+    c.load({"servo", "servo", missing, false, {}});
     FAIL() << "a missing scenario was accepted";
   } catch (const runtime::ParameterError& e) {
     EXPECT_NE(std::string(e.what()).find("scenario"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(c.load({"servo", "servo2", YAML::Node(), false}), runtime::ParameterError);  // scenario is required
+  EXPECT_THROW(c.load({"servo", "servo2", YAML::Node(), false, {}}), runtime::ParameterError);  // scenario is required
 }
 
 }  // namespace

@@ -112,6 +112,54 @@ TEST(ServoStateMachine, ConsecutiveFaultsAbandonTheTarget) {
   EXPECT_EQ(machine.onFrame(frameAt(s, s.start_pose)).state, ServoState::Servoing);
 }
 
+TEST(ServoStateMachine, SilenceFaultsWithoutCountingThenResumesOrAbandons) {
+  const sim::Scenario s = defaultScenario();
+  ServoSettings settings = servoSettingsFromScenario(s);
+  ServoStateMachine machine(settings);
+  // Without a target, silence is nothing to report.
+  EXPECT_EQ(machine.onSilence(10.0, 0.08, 5.0).state, ServoState::Idle);
+  machine.setTarget({0, captureScenarioTarget(s, 0, nullptr).s_star, std::nullopt});
+  ASSERT_EQ(machine.onFrame(frameAt(s, s.start_pose)).state, ServoState::Servoing);
+  // Below the timeout: nothing changes.
+  EXPECT_EQ(machine.onSilence(0.05, 0.08, 5.0).state, ServoState::Servoing);
+  // Many silent ticks (more than max_consecutive_faults): a fault that names the silence, zero
+  // command, but never abandoned before abandon_after.
+  ServoStep step;
+  for (int k = 0; k < 3 * settings.max_consecutive_faults; ++k) step = machine.onSilence(0.1 + 0.01 * k, 0.08, 5.0);
+  EXPECT_EQ(step.state, ServoState::Fault);
+  EXPECT_TRUE(step.command.isZero(0));
+  EXPECT_NE(step.reason.find("no frames"), std::string::npos) << step.reason;
+  EXPECT_FALSE(step.reason.starts_with(kAbandonedPrefix)) << step.reason;
+  // The reason is the same on every tick (the status is published on change only).
+  EXPECT_EQ(machine.onSilence(0.3, 0.08, 5.0).reason, machine.onSilence(2.0, 0.08, 5.0).reason);
+  // Frames come back: servoing resumes on the next good frame.
+  step = machine.onFrame(frameAt(s, s.start_pose));
+  EXPECT_EQ(step.state, ServoState::Servoing);
+  EXPECT_GT(step.command.norm(), 0.0);
+  // A silence as long as abandon_after abandons the target, sticky until a new one.
+  step = machine.onSilence(5.0, 0.08, 5.0);
+  EXPECT_TRUE(step.reason.starts_with(kAbandonedPrefix)) << step.reason;
+  EXPECT_FALSE(machine.targetInProgress());
+  EXPECT_EQ(machine.onFrame(frameAt(s, s.start_pose)).state, ServoState::Fault);
+}
+
+TEST(ServoStateMachine, SilenceDuringTheExcitationKeepsItsFrameBudget) {
+  sim::Scenario s = defaultScenario();
+  ServoSettings settings = servoSettingsFromScenario(s);
+  settings.excitation_frames = 3;
+  settings.excitation_velocity << 0.001, 0, 0, 0, 0, 0;
+  ServoStateMachine machine(settings);
+  machine.setTarget({0, captureScenarioTarget(s, 0, nullptr).s_star, std::nullopt});
+  EXPECT_EQ(machine.onFrame(frameAt(s, s.start_pose)).phase, ServoPhase::Excitation);
+  EXPECT_EQ(machine.onSilence(1.0, 0.08, 5.0).state, ServoState::Fault);
+  // Two more open-loop frames remain: no frame was lost to the silence.
+  EXPECT_EQ(machine.onFrame(frameAt(s, s.start_pose)).phase, ServoPhase::Excitation);
+  const ServoStep last = machine.onFrame(frameAt(s, s.start_pose));
+  EXPECT_EQ(last.phase, ServoPhase::Excitation);
+  EXPECT_TRUE(last.command.isApprox(settings.excitation_velocity));
+  EXPECT_EQ(machine.onFrame(frameAt(s, s.start_pose)).phase, ServoPhase::Servo);
+}
+
 TEST(ServoStateMachine, ExcitationThenServoThenHoldThenNextTarget) {
   const sim::Scenario s = defaultScenario();
   ServoSettings settings = servoSettingsFromScenario(s);

@@ -11,3 +11,7 @@ if(TARGET sonoservo_perception_components)
   gtest_discover_tests(test_perception_components DISCOVERY_TIMEOUT 60
     PROPERTIES LABELS perception RESOURCE_LOCK sonoservo_graph_domains_194_199)
 endif()
+if(TARGET sonoservo_message_conversions)
+  sonoservo_add_gtest(test_message_conversions SOURCES test_message_conversions.cpp
+                      LIBS sonoservo_message_conversions LABELS perception)
+endif()

@@ -71,7 +71,7 @@ TEST_P(PerceptionComponents, ImagingPublishes25HzImagesWithTheirPosesAndStopsOnA
   const int domain = graphTestDomain(4);
   runtime::Container container(containerOptions(GetParam(), domain, "imaging_rig"));
   auto& imaging = dynamic_cast<ImagingComponent&>(
-      container.load({"imaging", "imaging", YAML::Load("{scenario: " + kModelScenario + "}")}));
+      container.load({"imaging", "imaging", YAML::Load("{scenario: " + kModelScenario + "}"), false, {}}));
   auto peer = testTransport(GetParam(), domain, "imaging_peer");
   PeriodicWriter<gm::PoseStamped_> robot_pose(*peer, "rt/robot/probe_pose", runtime::qos::robotState());
   Collector<sm::Image_> images(*peer, "rt/probe/image", runtime::qos::image());
@@ -137,7 +137,7 @@ TEST_P(PerceptionComponents, SegmentationContourMatchesTheExactSectionAndRejects
   PhantomTruth truth(kModelScenario);
   runtime::Container container(containerOptions(GetParam(), domain, "segmentation_rig"));
   auto& segmentation = dynamic_cast<SegmentationComponent&>(
-      container.load({"segmentation", "segmentation", YAML::Load("{scenario: " + kModelScenario + "}")}));
+      container.load({"segmentation", "segmentation", YAML::Load("{scenario: " + kModelScenario + "}"), false, {}}));
   auto peer = testTransport(GetParam(), domain, "segmentation_peer");
   PeriodicWriter<so::ImageGeometry_> geometry(*peer, "rt/probe/geometry", runtime::qos::latched());
   PeriodicWriter<sm::Image_> images(*peer, "rt/probe/image", runtime::qos::image());
@@ -219,7 +219,7 @@ struct EstimationRig {
   EstimationRig(runtime::Vendor vendor, int domainIndex, const std::string& scenario)
       : container(containerOptions(vendor, graphTestDomain(domainIndex), "estimation_rig")),
         estimation(dynamic_cast<EstimationComponent&>(
-            container.load({"estimation", "estimation", YAML::Load("{scenario: " + scenario + "}")}))),
+            container.load({"estimation", "estimation", YAML::Load("{scenario: " + scenario + "}"), false, {}}))),
         peer(testTransport(vendor, graphTestDomain(domainIndex), "estimation_peer")),
         poses(*peer, "rt/probe/pose", runtime::qos::stream()),
         contours(*peer, "rt/segmentation/contour", runtime::qos::stream()),
@@ -342,7 +342,7 @@ TEST_P(PerceptionComponents, ChainInOneContainerPublishesNormalsAtFrameRate) {
   PhantomTruth truth(kModelScenario);
   runtime::Container container(containerOptions(GetParam(), domain, "perception_chain"));
   const YAML::Node parameters = YAML::Load("{scenario: " + kModelScenario + "}");
-  container.load({"sim_robot", "robot", parameters, true});
+  container.load({"sim_robot", "robot", parameters, true, {}});
   auto& imaging = dynamic_cast<ImagingComponent&>(container.load({"imaging", "imaging", parameters}));
   auto& segmentation = dynamic_cast<SegmentationComponent&>(container.load({"segmentation", "segmentation", parameters}));
   auto& estimation = dynamic_cast<EstimationComponent&>(container.load({"estimation", "estimation", parameters}));
@@ -395,7 +395,7 @@ TEST_P(PerceptionComponents, SnakeSegmentationTracksTheSectionInBModeImages) {
   PhantomTruth truth(kBModeScenario);
   runtime::Container container(containerOptions(GetParam(), domain, "bmode_chain"));
   const YAML::Node parameters = YAML::Load("{scenario: " + kBModeScenario + "}");
-  container.load({"sim_robot", "robot", parameters, true});
+  container.load({"sim_robot", "robot", parameters, true, {}});
   auto& imaging = dynamic_cast<ImagingComponent&>(container.load({"imaging", "imaging", parameters}));
   auto& segmentation = dynamic_cast<SegmentationComponent&>(container.load({"segmentation", "segmentation", parameters}));
   auto peer = testTransport(GetParam(), domain, "bmode_peer");

@@ -46,7 +46,7 @@ struct RobotRig {
   RobotRig(runtime::Vendor vendor, int domainIndex, const std::string& parameters)
       : container(containerOptions(vendor, graphTestDomain(domainIndex), "robot_rig")),
         robot(dynamic_cast<RobotDriverComponent&>(
-            container.load({"sim_robot", "robot", YAML::Load(parameters), /*realtime=*/true}))),
+            container.load({"sim_robot", "robot", YAML::Load(parameters), /*realtime=*/true, {}}))),
         peer(testTransport(vendor, graphTestDomain(domainIndex), "robot_peer")),
         poses(*peer, "rt/robot/probe_pose", runtime::qos::robotState()),
         states(*peer, "rt/robot/state", runtime::qos::robotState()),
@@ -185,7 +185,7 @@ TEST_P(SimRobotComponent, SimRobotParameters) {
   runtime::Container container(containerOptions(GetParam(), graphTestDomain(3), "robot_params"));
   auto expectError = [&](const std::string& parameters, const std::string& name) {
     try {
-      container.load({"sim_robot", "bad", YAML::Load(parameters)});
+      container.load({"sim_robot", "bad", YAML::Load(parameters), false, {}});
       ADD_FAILURE() << parameters << " accepted";
     } catch (const runtime::ParameterError& e) {
       EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();

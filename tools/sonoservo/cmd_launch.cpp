@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <thread>
 
 #include "commands.hpp"
@@ -73,17 +74,32 @@ class Graph {
                                     "--scenario", file_.scenario.string(), "--domain", std::to_string(file_.domain)};
       if (network.interfaceAddress) argv.insert(argv.end(), {"--interface", *network.interfaceAddress});
       for (const auto& p : network.peers) argv.insert(argv.end(), {"--peer", p});
-      children_.push_back({&c, launch::ChildProcess::spawn(argv)});
+      children_.push_back({&c, launch::ChildProcess::spawn(argv), argv});
       std::cerr << "sonoservo launch: container '" << c.name << "' (" << c.vendor << ") pid "
                 << children_.back().process.pid() << "\n";
     }
   }
 
-  /// A container process that ended by itself (crash, bad parameter), or empty.
+  /// A container process that ended by itself (crash, bad parameter, killed) and is not respawned,
+  /// or empty. A `respawn: true` container is restarted after its delay, up to respawn_max times.
   std::string deadContainer() {
-    for (auto& c : children_)
-      if (!c.process.running())
-        return "container '" + c.entry->name + "' exited (status " + std::to_string(c.process.exitStatus().value_or(-1)) + ")";
+    for (auto& c : children_) {
+      if (c.process.running()) continue;
+      const std::string what = "container '" + c.entry->name + "' exited (status " +
+                               std::to_string(c.process.exitStatus().value_or(-1)) + ")";
+      if (!c.entry->respawn || c.restarts >= c.entry->respawn_max)
+        return what + (c.restarts > 0 ? " after " + std::to_string(c.restarts) + " restart(s)" : "");
+      if (!c.diedAt) {
+        c.diedAt = Clock::now();
+        std::cerr << "sonoservo launch: " << what << "; respawning in " << c.entry->respawn_delay << " s\n";
+      }
+      if (Clock::now() - *c.diedAt < std::chrono::duration<double>(c.entry->respawn_delay)) continue;
+      c.process = launch::ChildProcess::spawn(c.argv);
+      c.diedAt.reset();
+      ++c.restarts;
+      std::cerr << "sonoservo launch: container '" << c.entry->name << "' respawned (" << c.restarts << " of "
+                << c.entry->respawn_max << "), pid " << c.process.pid() << "\n";
+    }
     return "";
   }
 
@@ -106,6 +122,9 @@ class Graph {
   struct Child {
     const launch::ContainerEntry* entry;
     launch::ChildProcess process;
+    std::vector<std::string> argv;
+    int restarts = 0;
+    std::optional<Clock::time_point> diedAt{};
   };
   struct Local {
     const launch::ContainerEntry* entry;
@@ -125,11 +144,13 @@ int runLaunch(const LaunchOptions& o) {
   const auto file = launch::loadLaunchFile(o.file, overrides, knownComponentTypes());
 
   // The mission: its own participant, in this process, in every mode.
-  launch::ContainerEntry missionEntry{"mission", file.mission.vendor, {}, std::nullopt, {}};
+  launch::ContainerEntry missionEntry;
+  missionEntry.name = "mission";
+  missionEntry.vendor = file.mission.vendor;
   YAML::Node parameters;
   parameters["scenario"] = file.scenario.string();
   parameters["capture"] = file.mission.capture;
-  missionEntry.components.push_back({"mission", "mission", parameters, false});
+  missionEntry.components.push_back({"mission", "mission", parameters, false, YAML::Node()});
   NetworkOverride network;
   if (!o.interfaceAddress.empty()) network.interfaceAddress = o.interfaceAddress;
   network.peers = o.peers;

@@ -2,7 +2,10 @@
 // (ServoStateMachine, DDS-free) and the frame-rate command on servo/cmd_twist for the streamer.
 //
 // Parameters: scenario (path, required): features, sections, gain, tolerance, excitation and holds;
-// max_frame_age (s, default 0.5): an older frame is stale (zero command, fault).
+// max_frame_age (s, default 0.5): an older frame is stale (zero command, fault); max_future_stamp (s,
+// default 0.05): a frame stamped further ahead of this clock is refused the same way; frame_timeout
+// (s, default 5 control periods): no frame at all for longer gives a zero command and a fault, and
+// abandon_after_silence (s, default 5) abandons the target (a stage that restarts within it resumes).
 // Topics: in estimation/normals (NormalField, points + normals), servo/target (latched);
 // out servo/cmd_twist (TwistStamped, stamp = the frame's acquisition stamp), servo/features,
 // servo/status (latched, on change).
@@ -38,6 +41,12 @@ class Servo : public runtime::Component {
       : Component(options),
         scenario_(loadScenarioParameter(options.parameters)),
         max_frame_age_(options.parameters.declare<double>("max_frame_age", 0.5, runtime::check::positive<double>())),
+        max_future_stamp_(options.parameters.declare<double>("max_future_stamp", graph::kDefaultMaxFutureStamp,
+                                                             runtime::check::positive<double>())),
+        frame_timeout_(options.parameters.declare<double>("frame_timeout", 5.0 * scenario_.control.period,
+                                                          runtime::check::positive<double>())),
+        abandon_after_silence_(options.parameters.declare<double>("abandon_after_silence", 5.0,
+                                                                  runtime::check::positive<double>())),
         machine_(servoSettingsFromScenario(scenario_)),
         labels_(machine_.settings().features.labels()),
         command_(context().createPublisher<geometry::TwistStamped_>("servo/cmd_twist", runtime::qos::stream())),
@@ -53,10 +62,14 @@ class Servo : public runtime::Component {
     announce_ = context().createTimer(std::chrono::milliseconds(200), [this] {
       if (!published_) publishStatus(ServoStep{});
     });
+    watchdog_ = context().createTimer(std::chrono::milliseconds(10), [this] { checkSilence(); });
   }
 
  protected:
-  void onActivate() override { published_ = false; }
+  void onActivate() override {
+    published_ = false;
+    last_frame_ = Clock::now();
+  }
   void onDeactivate() override {
     // The streamer ramps to zero on its own when commands stop; say it explicitly anyway.
     geometry::TwistStamped_ zero;
@@ -95,11 +108,29 @@ class Servo : public runtime::Component {
     publishStatus(step);
   }
 
+  // A frame that never comes is a fault too: the streamer would hold the last command for its
+  // timeout, so the servo says zero and why as soon as the frames stop (10 ms resolution).
+  void checkSilence() {
+    const double silent = std::chrono::duration<double>(Clock::now() - last_frame_).count();
+    if (!machine_.targetInProgress() || silent <= frame_timeout_) {
+      silence_reported_ = false;
+      return;
+    }
+    const ServoStep step = machine_.onSilence(silent, frame_timeout_, abandon_after_silence_);
+    if (!silence_reported_ || step.reason.starts_with(kAbandonedPrefix)) {
+      geometry::TwistStamped_ zero;  // once at the onset: the streamer holds it and ramps to rest
+      zero.header().stamp(graph::nowMsg());
+      zero.header().frame_id("probe");
+      command_.publish(zero);
+    }
+    silence_reported_ = true;
+    publishStatus(step);
+  }
+
   void onNormals(const NormalField& field) {
-    const auto age = graph::ageOf(field.header().stamp());
-    if (age > max_frame_age_) {
-      publish(machine_.onBadFrame("stale frame " + std::to_string(field.frame_sequence()) + " (" +
-                                  std::to_string(age) + " s old)"),
+    last_frame_ = Clock::now();
+    if (const auto problem = graph::stampProblem(field.header().stamp(), max_frame_age_, max_future_stamp_)) {
+      publish(machine_.onBadFrame("frame " + std::to_string(field.frame_sequence()) + ": " + *problem),
               field.frame_sequence(), field.header().stamp());
       return;
     }
@@ -146,14 +177,21 @@ class Servo : public runtime::Component {
     published_ = true;
   }
 
+  using Clock = std::chrono::steady_clock;
+
   sim::Scenario scenario_;
   double max_frame_age_;
+  double max_future_stamp_;
+  double frame_timeout_;
+  double abandon_after_silence_;
+  Clock::time_point last_frame_ = Clock::now();
+  bool silence_reported_ = false;
   ServoStateMachine machine_;
   std::vector<std::string> labels_;
   std::map<int, Contour> pending_;  // sections of the frame being assembled, by section id
   std::uint32_t pending_sequence_ = 0;
   builtin_interfaces::msg::dds_::Time_ pending_stamp_;
-  runtime::TimerHandle announce_;
+  runtime::TimerHandle announce_, watchdog_;
   ServoStep last_;
   bool published_ = false;
   runtime::Publisher<geometry::TwistStamped_> command_;

@@ -59,7 +59,7 @@ YAML::Node substituteAll(const YAML::Node& node, const LaunchFile& launch, const
 
 ComponentEntry parseComponent(const YAML::Node& node, const std::string& where, const LaunchFile& launch,
                               const std::vector<std::string>& knownTypes) {
-  allowOnly(node, where, {"type", "name", "parameters", "realtime"});
+  allowOnly(node, where, {"type", "name", "parameters", "realtime", "faults"});
   ComponentEntry c;
   c.type = requiredText(node, where, "type");
   if (!knownTypes.empty() && std::find(knownTypes.begin(), knownTypes.end(), c.type) == knownTypes.end()) {
@@ -72,6 +72,10 @@ ComponentEntry parseComponent(const YAML::Node& node, const std::string& where, 
   if (node["parameters"] && !node["parameters"].IsNull()) {
     if (!node["parameters"].IsMap()) throw LaunchError(path(where, "parameters") + ": expected a map");
     c.parameters = substituteAll(node["parameters"], launch, path(where, "parameters"));
+  }
+  if (node["faults"] && !node["faults"].IsNull()) {
+    if (!node["faults"].IsMap()) throw LaunchError(path(where, "faults") + ": expected a map");
+    c.faults = YAML::Clone(node["faults"]);
   }
   return c;
 }
@@ -148,7 +152,7 @@ LaunchFile parseLaunchFile(const YAML::Node& root, const std::filesystem::path& 
   std::set<std::string> containerNames, componentNames;
   for (std::size_t i = 0; i < containers.size(); ++i) {
     const std::string where = "containers[" + std::to_string(i) + "]";
-    allowOnly(containers[i], where, {"name", "vendor", "components", "interface", "peers"});
+    allowOnly(containers[i], where, {"name", "vendor", "components", "interface", "peers", "respawn", "respawn_delay", "respawn_max"});
     ContainerEntry c;
     c.name = requiredText(containers[i], where, "name");
     if (!containerNames.insert(c.name).second) throw LaunchError(path(where, "name") + ": container '" + c.name + "' is named twice");
@@ -159,6 +163,15 @@ LaunchFile parseLaunchFile(const YAML::Node& root, const std::filesystem::path& 
       if (!peers.IsSequence()) throw LaunchError(path(where, "peers") + ": expected a list of IPv4 addresses");
       for (std::size_t k = 0; k < peers.size(); ++k)
         c.peers.push_back(scalar<std::string>(peers[k], path(where, "peers") + "[" + std::to_string(k) + "]", "an IPv4 address"));
+    }
+    if (containers[i]["respawn"]) c.respawn = scalar<bool>(containers[i]["respawn"], path(where, "respawn"), "true or false");
+    if (containers[i]["respawn_delay"]) {
+      c.respawn_delay = scalar<double>(containers[i]["respawn_delay"], path(where, "respawn_delay"), "a number (s)");
+      if (!(c.respawn_delay >= 0 && c.respawn_delay <= 60)) throw LaunchError(path(where, "respawn_delay") + ": must be in [0, 60] s");
+    }
+    if (containers[i]["respawn_max"]) {
+      c.respawn_max = scalar<int>(containers[i]["respawn_max"], path(where, "respawn_max"), "an integer");
+      if (c.respawn_max < 1 || c.respawn_max > 100) throw LaunchError(path(where, "respawn_max") + ": must be in [1, 100]");
     }
     const YAML::Node list = containers[i]["components"];
     if (!list || !list.IsSequence() || list.size() == 0) throw LaunchError(path(where, "components") + ": expected a non-empty list");

@@ -1,5 +1,8 @@
 #include "sonoservo/launch/mission_component.hpp"
 
+#include <atomic>
+#include <iostream>
+
 #include <sonoservo/runtime/component_registry.hpp>
 #include <sonoservo/runtime/messages.hpp>
 #include <sonoservo/graph/message_conversions.hpp>
@@ -69,6 +72,7 @@ struct MissionComponent::Impl {
   MissionAction outcome = MissionAction::None;
   int sent = -1;
   std::string last_status = "no servo status yet";
+  std::atomic<std::uint64_t> bad_poses{0};
   runtime::Publisher<msgs::ServoTarget_> target;
   runtime::Subscription<msgs::ServoStatus_> status;
   runtime::Subscription<msgs::ServoFeatures_> features;
@@ -142,8 +146,15 @@ MissionComponent::MissionComponent(const runtime::ComponentOptions& options)
       });
   impl->poses = ctx.createSubscription<geometry::PoseStamped_>(
       "robot/probe_pose", runtime::qos::robotState(), [impl](const std::shared_ptr<const geometry::PoseStamped_>& m) {
+        Pose pose;
+        try {
+          pose = graph::fromPoseMsg(m->pose());
+        } catch (const std::invalid_argument& e) {  // not recorded: the trace keeps the last good pose
+          if (impl->bad_poses.fetch_add(1) == 0) std::cerr << "mission: ignoring a bad robot/probe_pose: " << e.what() << "\n";
+          return;
+        }
         std::lock_guard lock(impl->mutex);
-        impl->recorder.onPose(PoseSample{seconds(m->header().stamp()), graph::fromPoseMsg(m->pose())});
+        impl->recorder.onPose(PoseSample{seconds(m->header().stamp()), pose});
       });
   // The first target once active (publishers open after onActivate); latched, so a servo that
   // starts later still gets it.

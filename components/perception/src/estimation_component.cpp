@@ -16,6 +16,9 @@ namespace so = sonoservo_msgs::msg::dds_;
 
 namespace {
 constexpr std::size_t kMaxPendingContours = 16;
+// One estimator per section id, and ids come from outside: bounded like segmentation's `sections`
+// (1..16), so a stream of made-up ids cannot grow the estimator map without end.
+constexpr std::uint32_t kMaxSectionId = 15;
 }
 
 EstimationComponent::EstimationComponent(const runtime::ComponentOptions& options)
@@ -93,6 +96,11 @@ bool EstimationComponent::tryProcess(const ContourPtr& contour) {
 }
 
 void EstimationComponent::process(const so::Contour_& msg, const Pose& world_T_probe) {
+  if (msg.section_id() > kMaxSectionId) {
+    logCounted(name(), ++rejected_, "contour rejected: section_id " + std::to_string(msg.section_id()) + " > " +
+                                        std::to_string(kMaxSectionId));
+    return;
+  }
   Contour contour;
   contour.points = graph::fromPointMsgs(msg.points());
   try {

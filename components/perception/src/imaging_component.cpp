@@ -22,6 +22,8 @@ ImagingComponent::ImagingComponent(const runtime::ComponentOptions& options)
       scenario_path_(options.parameters.declare<std::string>("scenario", "", runtime::check::notEmpty())),
       rate_(options.parameters.declare<double>("rate", 25.0, runtime::check::inRange(0.1, 1000.0))),
       pose_timeout_(options.parameters.declare<double>("pose_timeout", 0.1, runtime::check::positive<double>())),
+      max_future_stamp_(options.parameters.declare<double>("max_future_stamp", graph::kDefaultMaxFutureStamp,
+                                                           runtime::check::positive<double>())),
       image_(context().createPublisher<sm::Image_>("probe/image", runtime::qos::image())),
       pose_(context().createPublisher<gm::PoseStamped_>("probe/pose", runtime::qos::stream())),
       geometry_(context().createPublisher<so::ImageGeometry_>("probe/geometry", runtime::qos::latched(),
@@ -87,11 +89,11 @@ void ImagingComponent::onProbePose(const gm::PoseStamped_& pose) { latest_pose_ 
 // One frame: image and pose share the acquisition stamp; the pose goes first so that a consumer
 // matching contours to poses by stamp normally has the pose already.
 void ImagingComponent::tick() {
-  if (!latest_pose_ || graph::ageOf(latest_pose_->header().stamp()) > pose_timeout_) {
+  const auto problem = latest_pose_ ? graph::stampProblem(latest_pose_->header().stamp(), pose_timeout_, max_future_stamp_)
+                                    : std::optional<std::string>("no probe pose yet on robot/probe_pose");
+  if (problem) {
     ++stale_frames_;
-    if (!reporting_stale_)
-      logLine(name(), latest_pose_ ? "probe pose is stale (older than pose_timeout): no image until a fresh one"
-                                   : "no probe pose yet on robot/probe_pose: no image until one arrives");
+    if (!reporting_stale_) logLine(name(), "probe pose unusable: " + *problem + ": no image until a fresh one");
     reporting_stale_ = true;
     return;
   }

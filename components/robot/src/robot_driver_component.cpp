@@ -85,11 +85,10 @@ void RobotDriverComponent::onCommand(const gm::TwistStamped_& command) {
     if (++invalid_ == 1 || invalid_ % 500 == 0) logLine(name(), "rejected a non-finite twist command (" + std::to_string(invalid_) + " so far)");
     return;
   }
-  const double age = graph::ageOf(command.header().stamp());
-  if (!(age <= settings_.command_timeout && age >= -settings_.command_timeout)) {
+  // A command may be neither older nor further ahead than the watchdog's timeout.
+  if (const auto problem = graph::stampProblem(command.header().stamp(), settings_.command_timeout, settings_.command_timeout)) {
     if (++stale_ == 1 || stale_ % 500 == 0)
-      logLine(name(), "rejected a command stamped " + std::to_string(age) + " s ago (timeout " +
-                          std::to_string(settings_.command_timeout) + " s; " + std::to_string(stale_) + " so far)");
+      logLine(name(), "rejected a command: " + *problem + " (" + std::to_string(stale_) + " so far)");
     return;
   }
   if (!driver_->writeCommand(twist)) {

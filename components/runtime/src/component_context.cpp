@@ -1,6 +1,7 @@
 #include <sonoservo/runtime/component_context.hpp>
 
 #include <iostream>
+#include <thread>
 
 namespace sonoservo::runtime {
 
@@ -11,8 +12,9 @@ std::string ddsTopicName(const std::string& rosName) {
   return topic;
 }
 
-ComponentContext::ComponentContext(std::string componentName, Transport& transport, IntraProcessBus& bus, bool realtime)
-    : componentName_(std::move(componentName)), transport_(transport), bus_(bus) {
+ComponentContext::ComponentContext(std::string componentName, Transport& transport, IntraProcessBus& bus, bool realtime,
+                                   FaultPlan faults)
+    : componentName_(std::move(componentName)), transport_(transport), bus_(bus), faults_(std::move(faults)) {
   SerialExecutor::Options options;
   options.name = componentName_;
   options.realtime = realtime;
@@ -34,8 +36,14 @@ TimerHandle ComponentContext::createTimer(Nanoseconds period, std::function<void
 
 void ComponentContext::setActive(bool active) {
   active_.store(active);
-  if (active)
-    for (auto& entry : subscriptions_) entry.reschedule();  // deliver what arrived while inactive
+  if (!active) return;
+  for (auto& entry : subscriptions_) entry.reschedule();  // deliver what arrived while inactive
+  for (const StallFault& stall : faults_.stalls)  // injected: the whole component stops responding
+    executor_->postAfter(std::chrono::nanoseconds(static_cast<std::int64_t>(stall.at * 1e9)),
+                         [name = componentName_, duration = stall.duration] {
+                           std::cerr << "sonoservo: component '" << name << "': injected stall of " << duration << " s\n";
+                           std::this_thread::sleep_for(std::chrono::duration<double>(duration));
+                         });
 }
 
 void ComponentContext::close() {

@@ -32,7 +32,9 @@ Component& Container::load(const ComponentSpec& spec) {
   if (std::any_of(components_.begin(), components_.end(), [&](const Loaded& l) { return l.component->name() == name; }))
     throw std::invalid_argument("container '" + options_.name + "': component name '" + name + "' is used twice");
   Loaded loaded;
-  loaded.context = std::make_unique<ComponentContext>(name, *transport_, bus_, spec.realtime);
+  FaultPlan faults = faultPlanFromYaml(spec.faults, "component '" + name + "': faults");
+  if (!faults.empty()) std::fprintf(stderr, "[container %s] component '%s' runs with injected faults\n", options_.name.c_str(), name.c_str());
+  loaded.context = std::make_unique<ComponentContext>(name, *transport_, bus_, spec.realtime, std::move(faults));
   Parameters parameters(name, spec.parameters);
   loaded.component = ComponentRegistry::instance().create(spec.type, ComponentOptions{name, parameters, *loaded.context});
   parameters.rejectUndeclared();  // a typo in a launch file is an error, not a silent default

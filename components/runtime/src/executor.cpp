@@ -80,6 +80,17 @@ SerialExecutor::TimerId SerialExecutor::addTimer(std::chrono::nanoseconds period
   return id;
 }
 
+bool SerialExecutor::postAfter(std::chrono::nanoseconds delay, std::function<void()> task) {
+  if (delay.count() <= 0) return post(std::move(task));
+  {
+    std::lock_guard lock(mutex_);
+    if (stopping_) return false;
+    timers_[nextTimerId_++] = Timer{delay, Clock::now() + delay, std::move(task), true};
+  }
+  wake_.notify_one();
+  return true;
+}
+
 void SerialExecutor::cancelTimer(TimerId id) {
   std::lock_guard lock(mutex_);
   timers_.erase(id);
@@ -107,6 +118,14 @@ bool SerialExecutor::fireDueTimer(std::unique_lock<std::mutex>& lock) {
     if (it->second.next <= now && (due == timers_.end() || it->second.next < due->second.next)) due = it;
   if (due == timers_.end()) return false;
   Timer& timer = due->second;
+  if (timer.oneShot) {
+    auto task = std::move(timer.callback);
+    timers_.erase(due);
+    lock.unlock();
+    runGuarded(task);
+    lock.lock();
+    return true;
+  }
   timer.next += timer.period;
   if (timer.next <= now) {  // more than a period late: skip the missed ticks, keep the phase
     const auto missed = (now - timer.next) / timer.period + 1;

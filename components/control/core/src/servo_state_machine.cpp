@@ -133,6 +133,31 @@ ServoStep ServoStateMachine::onBadFrame(const std::string& reason) {
   return step;
 }
 
+bool ServoStateMachine::targetInProgress() const {
+  if (!target_) return false;
+  if (state_ == ServoState::Fault) return !reason_.starts_with(kAbandonedPrefix);
+  return state_ == ServoState::Servoing || state_ == ServoState::Holding;
+}
+
+ServoStep ServoStateMachine::onSilence(double silent, double timeout, double abandon_after) {
+  ServoStep step = base();
+  if (!targetInProgress() || !(silent > timeout)) return step;
+  // The reason names the limit, not the running duration: the status changes once, not every tick.
+  const bool abandon = silent >= abandon_after;
+  const std::string what = "no frames for " + std::to_string(abandon ? abandon_after : timeout) +
+                           " s or more (perception stopped or lost?)";
+  step.state = ServoState::Fault;
+  step.command = Twist::Zero();
+  step.reason = what;
+  if (abandon) {
+    state_ = ServoState::Fault;
+    excitation_left_ = 0;
+    reason_ = std::string(kAbandonedPrefix) + what;
+    step.reason = reason_;
+  }
+  return step;
+}
+
 ServoStep ServoStateMachine::excitationStep(const ServoFrame& frame) {
   ServoStep step = base();
   step.phase = ServoPhase::Excitation;

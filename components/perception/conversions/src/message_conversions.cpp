@@ -25,7 +25,22 @@ WallClock::time_point fromTimeMsg(const bi::Time_& time) {
 bi::Time_ nowMsg() { return toTimeMsg(WallClock::now()); }
 
 double secondsBetween(const bi::Time_& a, const bi::Time_& b) {
-  return static_cast<double>(b.sec() - a.sec()) + (static_cast<double>(b.nanosec()) - a.nanosec()) * 1e-9;
+  // Widen before subtracting: int32 seconds from outside can be anything, and their difference
+  // overflows int32 (undefined behaviour) for stamps far apart.
+  const std::int64_t seconds = static_cast<std::int64_t>(b.sec()) - static_cast<std::int64_t>(a.sec());
+  const std::int64_t nanos = static_cast<std::int64_t>(b.nanosec()) - static_cast<std::int64_t>(a.nanosec());
+  return static_cast<double>(seconds) + static_cast<double>(nanos) * 1e-9;
+}
+
+std::optional<std::string> stampProblem(const bi::Time_& stamp, double max_age, double max_future) {
+  if (stamp.nanosec() >= 1'000'000'000u)
+    return "malformed stamp (nanosec " + std::to_string(stamp.nanosec()) + " >= 1e9)";
+  const double age = ageOf(stamp);
+  if (age > max_age) return "stale stamp (" + std::to_string(age) + " s old, limit " + std::to_string(max_age) + " s)";
+  if (age < -max_future)
+    return "stamp in the future (" + std::to_string(-age) + " s ahead, limit " + std::to_string(max_future) +
+           " s: clocks not synchronised?)";
+  return std::nullopt;
 }
 
 double ageOf(const bi::Time_& stamp) { return secondsBetween(stamp, nowMsg()); }

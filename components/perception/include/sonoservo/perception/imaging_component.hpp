@@ -44,6 +44,7 @@ class ImagingComponent : public runtime::Component {
   std::string scenario_path_;
   double rate_;
   double pose_timeout_;
+  double max_future_stamp_;  // s: a pose stamped further ahead of this clock is refused
   std::shared_ptr<const sim::Scenario> scenario_;
   std::unique_ptr<hardware::ProbeDriver> probe_;
   std::optional<geometry_msgs::msg::dds_::PoseStamped_> latest_pose_;

@@ -8,6 +8,7 @@
 // Active. Samples arriving earlier wait in the subscription's keep-last mailbox (depth = QoS depth)
 // and are delivered on activation, so latched data (geometry, target) is never missed.
 #include <sonoservo/runtime/executor.hpp>
+#include <sonoservo/runtime/fault_injection.hpp>
 #include <sonoservo/runtime/intra_process_bus.hpp>
 #include <sonoservo/runtime/message_type.hpp>
 #include <sonoservo/runtime/qos.hpp>
@@ -82,8 +83,18 @@ class SubscriptionCore : public std::enable_shared_from_this<SubscriptionCore<T>
                    Callback callback)
       : topic_(std::move(topic)), depth_(depth), executor_(executor), active_(active), callback_(std::move(callback)) {}
 
-  /// From any thread: keep the newest `depth` samples, schedule one drain on the executor.
+  /// From any thread: through the fault gate if there is one (test aid), then into the mailbox.
   void push(std::shared_ptr<const T> sample) {
+    if (!gate) return enqueue(std::move(sample));
+    const auto delay = gate->admit();
+    if (!delay) return;  // injected loss
+    if (delay->count() == 0) return enqueue(std::move(sample));
+    executor_.postAfter(*delay, [weak = this->weak_from_this(), sample = std::move(sample)]() mutable {
+      if (auto self = weak.lock()) self->enqueue(std::move(sample));
+    });
+  }
+  /// Keep the newest `depth` samples, schedule one drain on the executor.
+  void enqueue(std::shared_ptr<const T> sample) {
     std::lock_guard lock(mutex_);
     mailbox_.push_back(std::move(sample));
     if (static_cast<int>(mailbox_.size()) > depth_) {
@@ -100,6 +111,7 @@ class SubscriptionCore : public std::enable_shared_from_this<SubscriptionCore<T>
 
   IntraProcessBus::ReaderId busId = 0;
   IntraProcessBus* bus = nullptr;
+  std::unique_ptr<InputFaultGate> gate;  ///< fault injection (test aid), usually none
   std::unique_ptr<RawReader> reader;  // destroyed first (in ~Subscription), before the mailbox
 
  private:
@@ -162,7 +174,8 @@ class TimerHandle {
 
 class ComponentContext {
  public:
-  ComponentContext(std::string componentName, Transport& transport, IntraProcessBus& bus, bool realtime);
+  ComponentContext(std::string componentName, Transport& transport, IntraProcessBus& bus, bool realtime,
+                   FaultPlan faults = {});
   ~ComponentContext();
 
   template <class T>
@@ -190,6 +203,7 @@ class ComponentContext {
     std::weak_ptr<detail::SubscriptionCore<T>> weak = core;
     const std::string topic = ddsTopicName(rosTopic);
     core->bus = &bus_;
+    if (const InputFault* fault = faults_.forTopic(topic)) core->gate = std::make_unique<InputFaultGate>(*fault, faults_.seed);
     core->busId = bus_.addReader(topic, [weak](const std::shared_ptr<const void>& sample) {
       if (auto self = weak.lock()) self->push(std::static_pointer_cast<const T>(sample));
     });
@@ -235,6 +249,7 @@ class ComponentContext {
   std::atomic<bool> active_{false};
   std::unique_ptr<SerialExecutor> executor_;
   std::vector<SubscriptionEntry> subscriptions_;
+  FaultPlan faults_;
 };
 
 }  // namespace sonoservo::runtime

@@ -25,6 +25,7 @@ struct ComponentSpec {
   std::string name;         ///< instance name (defaults to the type)
   YAML::Node parameters;    ///< map of parameter name -> value
   bool realtime = false;    ///< ask for SCHED_FIFO on the component's executor (the command streamer)
+  YAML::Node faults{};      ///< fault injection (test aid, fault_injection.hpp); null: none
 };
 
 class Container {

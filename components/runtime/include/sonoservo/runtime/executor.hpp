@@ -42,6 +42,9 @@ class SerialExecutor {
   void runSync(const std::function<void()>& task);
 
   TimerId addTimer(std::chrono::nanoseconds period, std::function<void()> callback);
+  /// Runs `task` once, `delay` from now (a one-shot timer; delayed deliveries of fault injection).
+  /// False once stopped.
+  bool postAfter(std::chrono::nanoseconds delay, std::function<void()> task);
   void cancelTimer(TimerId id);
 
   bool realtimeGranted() const { return realtimeGranted_; }
@@ -53,6 +56,7 @@ class SerialExecutor {
     std::chrono::nanoseconds period;
     Clock::time_point next;
     std::function<void()> callback;
+    bool oneShot = false;
   };
   void run();
   void runGuarded(const std::function<void()>& task);

@@ -80,6 +80,13 @@ class ServoStateMachine {
   ServoStep onFrame(const ServoFrame& frame);
   /// A frame the caller already rejected (stale, malformed): counted like any bad frame.
   ServoStep onBadFrame(const std::string& reason);
+  /// No frame at all for `silent` s > `timeout` (perception stalled, lost or restarting): with a target in
+  /// progress, a zero command and a Fault saying so. No frame was seen, so the excitation, hold and
+  /// bad-frame counters stay as they are and the next good frame resumes; once `silent` reaches
+  /// `abandon_after` s the target is abandoned. Without a target in progress: nothing (base step).
+  ServoStep onSilence(double silent, double timeout, double abandon_after);
+  /// A target is set and neither reached for good nor abandoned.
+  bool targetInProgress() const;
 
   ServoState state() const { return state_; }
   const ServoSettings& settings() const { return settings_; }

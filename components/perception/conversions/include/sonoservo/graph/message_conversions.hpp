@@ -29,6 +29,13 @@ double secondsBetween(const bi::Time_& a, const bi::Time_& b);
 /// Age of a stamp against the wall clock now, in seconds (negative for a stamp in the future).
 double ageOf(const bi::Time_& stamp);
 bool sameStamp(const bi::Time_& a, const bi::Time_& b);
+/// Why a received stamp cannot be used, or nothing: older than `max_age` s, more than `max_future`
+/// s ahead of this host's clock (a future stamp would otherwise always look fresh), or nanosec out
+/// of range. Every component that judges freshness uses this one rule.
+/// Default of the components' `max_future_stamp` (s): the clock skew tolerated between hosts
+/// (NTP/PTP keep a lab's hosts within a few ms; 50 ms is two frames' worth of margin below 25 Hz).
+inline constexpr double kDefaultMaxFutureStamp = 0.05;
+std::optional<std::string> stampProblem(const bi::Time_& stamp, double max_age, double max_future);
 
 /// Pose_ (position + unit quaternion) <-> Pose. fromPoseMsg throws std::invalid_argument for a
 /// non-finite pose or a quaternion whose norm is far from 1 (a malformed message).
