@@ -73,14 +73,16 @@ TEST(EllipsoidCrossing, NoiseFreeAllMethodsConvergeCurveBest) {
   report("quadric clean", quadric);
   report("kalman clean", kalman);
   for (const RunResult* r : {&curve, &line, &quadric, &kalman}) EXPECT_TRUE(r->all_usable_after_warmup);
-  EXPECT_LT(curve.median_deg, 0.1);
-  EXPECT_LT(curve.p90_deg, 0.5);
-  EXPECT_LT(line.median_deg, 1.5);
-  EXPECT_LT(line.p90_deg, 5.0);
-  EXPECT_LT(quadric.median_deg, 1.5);
-  EXPECT_LT(quadric.p90_deg, 5.0);
-  EXPECT_LT(kalman.median_deg, 0.2);
-  EXPECT_LT(kalman.p90_deg, 1.0);
+  // README "Kalman estimator" table, measured 2026-12-16 (median / p90): curve 0.010 / 0.191, line
+  // 0.810 / 3.174, quadric 0.691 / 3.319, Kalman 0.061 / 0.442 deg; bounds 1.25x (fixed seed).
+  EXPECT_LT(curve.median_deg, 0.013);
+  EXPECT_LT(curve.p90_deg, 0.24);
+  EXPECT_LT(line.median_deg, 1.0);
+  EXPECT_LT(line.p90_deg, 4.0);
+  EXPECT_LT(quadric.median_deg, 0.87);
+  EXPECT_LT(quadric.p90_deg, 4.2);
+  EXPECT_LT(kalman.median_deg, 0.077);
+  EXPECT_LT(kalman.p90_deg, 0.55);
   // Thesis ranking (4.5): the curved line is the best of the three.
   EXPECT_LT(curve.median_deg, line.median_deg);
   EXPECT_LT(curve.median_deg, quadric.median_deg);
@@ -103,14 +105,16 @@ TEST(EllipsoidCrossing, NoisyContoursStayWithinBounds) {
   report("quadric noisy", quadric);
   report("kalman noisy", kalman);
   for (const RunResult* r : {&curve, &line, &quadric, &kalman}) EXPECT_TRUE(r->all_usable_after_warmup);
-  EXPECT_LT(curve.median_deg, 8.0);
-  EXPECT_LT(curve.p90_deg, 20.0);
-  EXPECT_LT(line.median_deg, 5.0);
-  EXPECT_LT(line.p90_deg, 10.0);
-  EXPECT_LT(quadric.median_deg, 12.0);
-  EXPECT_LT(quadric.p90_deg, 25.0);
-  EXPECT_LT(kalman.median_deg, 7.0);
-  EXPECT_LT(kalman.p90_deg, 12.0);
+  // README table, 0.4 mm noise, measured 2026-12-16 (median / p90): curve 5.241 / 12.659, line
+  // 3.080 / 6.079, quadric 8.087 / 15.740, Kalman 4.183 / 7.680 deg; bounds 1.25x (fixed seed).
+  EXPECT_LT(curve.median_deg, 6.6);
+  EXPECT_LT(curve.p90_deg, 15.8);
+  EXPECT_LT(line.median_deg, 3.85);
+  EXPECT_LT(line.p90_deg, 7.6);
+  EXPECT_LT(quadric.median_deg, 10.1);
+  EXPECT_LT(quadric.p90_deg, 19.7);
+  EXPECT_LT(kalman.median_deg, 5.2);
+  EXPECT_LT(kalman.p90_deg, 9.6);
   // Thesis (C11, 4.5): the quadric is the least robust to noise.
   EXPECT_GT(quadric.median_deg, line.median_deg);
   EXPECT_GT(quadric.median_deg, kalman.median_deg);

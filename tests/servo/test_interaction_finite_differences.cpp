@@ -2,6 +2,8 @@
 // phantoms, for all 6 DOF at random poses: the acceptance test of the exact interaction matrix.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <iostream>
 #include <random>
 
 #include "sonoservo/core/feature_set.hpp"
@@ -54,6 +56,7 @@ void checkRandomPoses(const Case& c, int poses, double tolerance, unsigned seed,
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> offset(-0.004, 0.004), angle(-0.5, 0.5);
   int checked = 0;
+  double worst = 0;
   for (int attempt = 0; checked < poses && attempt < 50 * poses; ++attempt) {
     const Pose pose = poseOf(offset(rng), offset(rng), offset(rng), angle(rng), angle(rng), angle(rng));
     std::vector<Contour> sections;
@@ -71,13 +74,18 @@ void checkRandomPoses(const Case& c, int poses, double tolerance, unsigned seed,
     const SectionFeatures at_pose = computeSectionFeatures(phantom::slice(ph, pose, {1000, centre})[0]);
     for (Feature f : c.features) {
       const RowVector6d fd = finiteDifferenceRow(ph, pose, f, centre, 1000, 1e-5);
-      EXPECT_LT(relativeError(at_pose.row(f), fd), tolerance)
+      const double error = relativeError(at_pose.row(f), fd);
+      worst = std::max(worst, error);
+      EXPECT_LT(error, tolerance)
           << c.name << " feature " << featureName(f) << " pose " << pose.toVector().transpose() << "\nanalytic "
           << at_pose.row(f) << "\nfd       " << fd;
     }
     ++checked;
   }
   EXPECT_EQ(checked, poses) << c.name << ": not enough usable random poses";
+  // The figure the README quotes (Notes: "measured worst relative error").
+  std::cout << c.name << (fixed_centre ? " (fixed centre)" : " (as inspect)") << ": worst relative error " << worst
+            << " (bound " << tolerance << ")\n";
 }
 
 const std::vector<Feature> kSymmetric = {Feature::Xg,  Feature::Yg,          Feature::Alpha, Feature::SqrtA,
@@ -110,20 +118,22 @@ Phantom asymmetricUnion() {
 
 class InteractionFiniteDifferences : public ::testing::TestWithParam<bool> {};
 
+// Bounds: 2x the worst relative error measured over the seeded poses (README "Notes": ellipsoid
+// 5.84e-4, sphere 1.35e-7, cylinder 8.43e-5 in both samplings, measured 2026-12-16).
 TEST_P(InteractionFiniteDifferences, Ellipsoid) {
-  checkRandomPoses({"ellipsoid", ellipsoid, kSymmetric}, 4, 2e-3, 1, GetParam());
+  checkRandomPoses({"ellipsoid", ellipsoid, kSymmetric}, 4, 1.2e-3, 1, GetParam());
 }
 TEST_P(InteractionFiniteDifferences, Sphere) {
-  checkRandomPoses({"sphere", sphere, {Feature::Xg, Feature::Yg, Feature::SqrtA}}, 4, 2e-3, 2, GetParam());
+  checkRandomPoses({"sphere", sphere, {Feature::Xg, Feature::Yg, Feature::SqrtA}}, 4, 3e-7, 2, GetParam());
 }
 TEST_P(InteractionFiniteDifferences, Cylinder) {
-  checkRandomPoses({"cylinder", cylinder, kSymmetric}, 4, 2e-3, 3, GetParam());
+  checkRandomPoses({"cylinder", cylinder, kSymmetric}, 4, 1.7e-4, 3, GetParam());
 }
 TEST_P(InteractionFiniteDifferences, AsymmetricUnion) {
   // With a fixed sampling centre, in-plane motion slides the samples past the union's corners,
   // and the polygon's O(kappa h^3) chord error near a corner depends on that phase: the finite
-  // differences then carry up to 2.8e-3 of discretisation (measured), the analytic rows do not.
-  // Sampled as the slicer does by default (about the section's own centroid) it stays below 2e-3.
+  // differences then carry up to 2.8e-3 of discretisation (measured 2.80e-3), the analytic rows do
+  // not. Sampled as the slicer does by default (about the section's own centroid): 1.85e-3.
   checkRandomPoses({"union", asymmetricUnion, kAll}, 4, GetParam() ? 3.5e-3 : 2e-3, 4, GetParam());
 }
 

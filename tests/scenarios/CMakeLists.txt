@@ -1,0 +1,36 @@
+# Every shipped scenario (bringup/scenarios/*.yaml) run through `sonoservo sim` as a user runs it,
+# with its key figures (iterations, final errors, recovered pose) asserted against the values the
+# README states (expectations in scenario_expectations.cpp, one CTest entry per file).
+# Labels: scenarios, plus long for runs over ~30 s on the 2-core VM (cost in scenario_expectations.cpp).
+if(TARGET sonoservo)
+  find_package(nlohmann_json REQUIRED)
+  add_executable(test_scenarios test_scenarios.cpp scenario_expectations.cpp)
+  target_link_libraries(test_scenarios PRIVATE nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+  target_compile_definitions(test_scenarios PRIVATE SONOSERVO_BIN="$<TARGET_FILE:sonoservo>"
+                                                    SONOSERVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(test_scenarios sonoservo)
+
+  # The long runs (label long). CPU seconds of `sonoservo sim` measured in the ASan tree (about 3-4x
+  # the Release figure): binary_curved_line_6features (7000 frames of 640x640 binary images) the
+  # longest (README: 40-75 s per target in Release), union_straight / union_curved_line_6features 164 /
+  # 152 s, union_two_lobes 135 s, egg_curved / egg_straight 110 / 100 s; every other scenario 5-46 s.
+  # `ctest -LE long` leaves them out; the test command runs them all.
+  set(long_scenarios binary_curved_line_6features egg_curved_line_two_targets egg_straight_line_two_targets
+                     union_curved_line_6features union_straight_line_6features union_two_lobes_curved_line)
+  file(GLOB shipped RELATIVE ${PROJECT_SOURCE_DIR}/bringup/scenarios ${PROJECT_SOURCE_DIR}/bringup/scenarios/*.yaml)
+  list(SORT shipped)
+  foreach(file ${shipped})
+    get_filename_component(name ${file} NAME_WE)
+    add_test(NAME scenario.${name} COMMAND test_scenarios --gtest_filter=Shipped/ScenarioRun.ReproducesItsFigures/${name})
+    set(labels scenarios)
+    set(timeout 300)
+    if(name IN_LIST long_scenarios)
+      list(APPEND labels long)
+      set(timeout 900)
+    endif()
+    set_tests_properties(scenario.${name} PROPERTIES LABELS "${labels}" TIMEOUT ${timeout})
+  endforeach()
+  # A new scenario file without an expectation (or an expectation without a file) fails here.
+  add_test(NAME scenario.every_file_has_expectations COMMAND test_scenarios --gtest_filter=ShippedScenarios.*)
+  set_tests_properties(scenario.every_file_has_expectations PROPERTIES LABELS scenarios)
+endif()

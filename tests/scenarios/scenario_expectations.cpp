@@ -1,0 +1,161 @@
+// Expected figures of every shipped scenario, as the README states them ("Results", "Imaging in the
+// loop"). `sonoservo sim` is deterministic (seeded noise), so the bounds are tight: iteration counts
+// within max(3, 1 %) of the measured count, final errors and floors within 1.15x of the measured
+// value where the README quotes it, pose errors at the floating-point floor (1e-12..1e-10 m) within
+// 3x. Measured 2026-12-16 with `sonoservo sim --no-plots` of the ASan+UBSan tree (build-asan: the
+// Release tree was being rebuilt); where the README had Release figures of the same code they agree
+// to every printed digit (B1-B6, F1, C1, C10, V1, V2, the six-feature model run).
+#include "scenario_expectations.hpp"
+
+#include <algorithm>
+#include <ostream>
+
+namespace sonoservo::testing {
+namespace {
+
+/// Iterations within max(3, 1 %) of the measured count.
+TargetBounds near(int measured, double maxErrorNorm) {
+  TargetBounds b;
+  const int slack = std::max(3, measured / 100);
+  b.minIterations = measured - slack;
+  b.maxIterations = measured + slack;
+  b.maxFeatureErrorNorm = maxErrorNorm;
+  return b;
+}
+
+/// A model-based ellipsoid run to 1e-6 (B1-B3): 471 iterations against the ideal 470; the symmetric
+/// ellipsoid's pose is not unique, so the reached pose stays millimetres from the capture pose.
+TargetBounds ellipsoidModel() {
+  TargetBounds b = near(471, 1e-6);
+  b.minPositionError = 1e-3;  // measured 2.2 mm, 0.56 rad
+  b.maxPositionError = 4e-3;
+  b.maxRotationError = 0.7;
+  return b;
+}
+
+/// B4-B6: 0.3 mm contour noise, run to the 400-frame horizon; the final |s - s*| is the noise floor.
+TargetBounds ellipsoidNoise(double measuredFloor) {
+  TargetBounds b;
+  b.maxIterations = 400;
+  b.maxFeatureErrorNorm = 1.15 * measuredFloor;
+  return b;
+}
+
+/// A six-feature run that recovers the pose to the floating-point floor.
+TargetBounds poseRecovered(int iterations, double tolerance, double position, double rotation) {
+  TargetBounds b = near(iterations, tolerance);
+  b.maxPositionError = 3 * position;
+  b.maxRotationError = 3 * rotation;
+  return b;
+}
+
+TargetBounds withNormals(TargetBounds b, double measuredMeanDeg) {
+  b.maxNormalErrorMeanDeg = 1.1 * measuredMeanDeg;
+  b.minNormalErrorMeanDeg = 0.9 * measuredMeanDeg;
+  return b;
+}
+
+std::vector<ScenarioExpectation> build() {
+  std::vector<ScenarioExpectation> all;
+  // --- ellipsoid, model normals (B1-B6) ---
+  all.push_back({"ellipsoid_model_l1", true, {ellipsoidModel()}, {}, "B1: 471 iterations, 2.2 mm / 0.56 rad"});
+  all.push_back({"ellipsoid_model_l1_over_sqrt_a", true, {ellipsoidModel()}, {}, "B2: 471"});
+  all.push_back({"ellipsoid_model_phi1", true, {ellipsoidModel()}, {}, "B3: 471"});
+  all.push_back({"ellipsoid_model_l1_noise", true, {ellipsoidNoise(2.61e-4)}, {}, "B4: floor 2.61e-4 at 400"});
+  all.push_back({"ellipsoid_model_l1_over_sqrt_a_noise", true, {ellipsoidNoise(2.82e-4)}, {}, "B5: floor 2.82e-4"});
+  all.push_back({"ellipsoid_model_phi1_noise", true, {ellipsoidNoise(2.94e-4)}, {}, "B6: floor 2.94e-4"});
+  // --- ellipsoid, model-free normals ---
+  all.push_back({"ellipsoid_curved_line", true, {withNormals(near(502, 1e-6), 0.749)}, {},
+                 "F1: 502 iterations, mean normal error 0.749 deg at the end"});
+  {
+    // F2: 0.4 mm noise, 600 frames to the horizon; the floor (final |s - s*|) 1.03e-3, and the normals
+    // degrade once the probe stops (79 deg mean at the end: no motion, nothing to estimate from).
+    TargetBounds b;
+    b.maxIterations = 620;
+    b.maxFeatureErrorNorm = 1.15 * 1.03e-3;
+    b.minNormalErrorMeanDeg = 70;
+    all.push_back({"ellipsoid_curved_line_noise", true, {b}, {}, "F2: floor 1.03e-3, normals 79 deg"});
+  }
+  {
+    TargetBounds b = withNormals(near(390, 1e-6), 0.254);
+    all.push_back({"ellipsoid_straight_line", true, {b}, {}, "C1: 390, 0.254 deg mean / 0.875 max"});
+  }
+  all.push_back({"ellipsoid_quadric", true, {withNormals(near(826, 1e-5), 13.02)}, {},
+                 "C10: 826 to 1e-5, 13.0 deg mean"});
+  all.push_back({"ellipsoid_kalman", true, {withNormals(near(600, 1e-6), 9.38)}, {},
+                 "Kalman: 600, 9.38 deg mean at the end"});
+  all.push_back({"ellipsoid_two_targets_hold", true,
+                 {withNormals(near(502, 1e-6), 0.749), withNormals(near(537, 1e-6), 1.283)}, {},
+                 "502 + 537 with 250 still frames between"});
+  // --- six features on unions (pose recovered) ---
+  all.push_back({"union_model_6features", true,
+                 {poseRecovered(741, 1e-9, 1.1e-12, 2.8e-11), poseRecovered(796, 1e-9, 6.0e-13, 5.2e-11)}, {},
+                 "741 / 796 to 1e-9, pose 1.1e-12 m / 2.8e-11 rad and 6.0e-13 m / 5.2e-11 rad"});
+  all.push_back({"union_curved_line_6features", true,
+                 {poseRecovered(2451, 1e-9, 1.07e-11, 2.16e-10), poseRecovered(2496, 1e-9, 7.28e-12, 9.82e-11)}, {},
+                 "V1: 2451 + 2496, 1.07e-11 m / 2.16e-10 rad and 7.28e-12 m / 9.82e-11 rad"});
+  all.push_back({"union_straight_line_6features", true,
+                 {poseRecovered(2498, 1e-9, 7.6e-12, 1.9e-10), poseRecovered(2507, 1e-9, 6.5e-12, 9.2e-11)}, {},
+                 "V2: 2498 + 2507, 7.6e-12 m / 1.9e-10 rad and 6.5e-12 m / 9.2e-11 rad"});
+  // Regression runs on other asymmetric unions (one target, gain 0.5).
+  all.push_back({"union_tilted_lobe_curved_line", true, {withNormals(poseRecovered(1168, 1e-10, 2.32e-13, 6.14e-12), 0.419)},
+                 {}, "1168, 2.3e-13 m / 6.1e-12 rad"});
+  all.push_back({"union_tilted_lobe_straight_line", true, {withNormals(poseRecovered(1222, 1e-10, 1.37e-13, 5.22e-12), 0.423)},
+                 {}, "1222, 1.4e-13 m / 5.2e-12 rad"});
+  all.push_back({"union_two_lobes_curved_line", true, {withNormals(poseRecovered(1551, 1e-9, 1.95e-12, 1.13e-10), 3.48)},
+                 {}, "1551, 1.9e-12 m / 1.1e-10 rad, 3.5 deg mean normal error at the end"});
+  // --- images in the loop ---
+  {
+    // B-mode + snake, s* segmented from the target image: 171 frames to 1e-3, then to the 500-frame
+    // horizon; centroid 10.6 mm at the start, 1.7 um from s* at the end.
+    TargetBounds b = near(171, 1.15 * 3.95e-4);
+    b.maxCentroidError = 2 * 1.72e-6;
+    all.push_back({"ellipsoid_model_l1_bmode", true, {b}, std::pair{10.0e-3, 11.2e-3},
+                   "171 to 1e-3, |e| 3.95e-4 at 500, centroid 10.6 mm -> 1.7 um"});
+  }
+  {
+    // U1: B-mode volume + snake, curved line, 940 servo frames per target to the horizon. Floors: RMS
+    // of the last 200 trace rows of each target (target 1's include its 100 still frames).
+    TargetBounds t1 = near(44, 2e-2), t2 = near(16, 2e-2);
+    t1.floorRows = t2.floorRows = 200;
+    t1.floors = {{"xg", 1.15 * 1.29e-5}, {"yg", 1.15 * 9.52e-6}, {"alpha", 1.15 * 2.55e-3},
+                 {"sqrt_a", 1.15 * 1.19e-5}, {"l1", 1.15 * 1.96e-5}};
+    t2.floors = {{"xg", 1.15 * 3.91e-5}, {"yg", 1.15 * 2.17e-5}, {"alpha", 1.15 * 9.61e-3},
+                 {"sqrt_a", 1.15 * 3.11e-5}, {"l1", 1.15 * 2.09e-5}};
+    all.push_back({"egg_curved_line_two_targets", true, {t1, t2}, {}, "U1: floors as in the README"});
+  }
+  {
+    // U2: straight line, noisier than U1 (target 2's alpha floor 1.7e-2 rad, its final |e| 1.8e-2
+    // just below the 2e-2 tolerance).
+    TargetBounds t1 = near(62, 2e-2), t2 = near(3, 2e-2);
+    t1.floorRows = t2.floorRows = 200;
+    t1.floors = {{"xg", 1.15 * 1.44e-5}, {"yg", 1.15 * 4.94e-5}, {"alpha", 1.15 * 4.11e-3},
+                 {"sqrt_a", 1.15 * 6.8e-5}, {"l1", 1.15 * 1.06e-4}};
+    t2.floors = {{"xg", 1.15 * 1.04e-4}, {"yg", 1.15 * 3.77e-5}, {"alpha", 1.15 * 1.71e-2},
+                 {"sqrt_a", 1.15 * 7.4e-5}, {"l1", 1.15 * 1.6e-4}};
+    all.push_back({"egg_straight_line_two_targets", true, {t1, t2}, {}, "U2: floors as in the README"});
+  }
+  {
+    // V1 on binary images, 3500 servo frames per target to the horizon: the pose is recovered to the
+    // pixel grid's floor. Figures of the README (6.0e-5 m / 1.25e-4 rad, 2.5e-5 m / 3.4e-4 rad;
+    // 699 + 210 frames to 5e-2), bounds 1.5x (the pixel quantisation makes the last digits chaotic).
+    TargetBounds t1 = near(699, 5e-2), t2 = near(210, 5e-2);
+    t1.maxPositionError = 1.5 * 6.0e-5;
+    t1.maxRotationError = 1.5 * 1.25e-4;
+    t2.maxPositionError = 1.5 * 2.5e-5;
+    t2.maxRotationError = 1.5 * 3.4e-4;
+    all.push_back({"binary_curved_line_6features", true, {t1, t2}, {}, "V1 on binary images"});
+  }
+  return all;
+}
+
+}  // namespace
+
+void PrintTo(const ScenarioExpectation& e, std::ostream* os) { *os << e.name; }
+
+const std::vector<ScenarioExpectation>& shippedScenarioExpectations() {
+  static const std::vector<ScenarioExpectation> all = build();
+  return all;
+}
+
+}  // namespace sonoservo::testing

@@ -1,0 +1,48 @@
+// What each shipped scenario must reproduce when run through `sonoservo sim`: the figures the README
+// states, with bounds derived from the measured values (stated per entry).
+#pragma once
+
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sonoservo::testing {
+
+/// RMS of one feature's error over the last rows of a target in trace.csv (a noise floor).
+struct FloorBound {
+  std::string feature;  ///< xg, yg, alpha, ...
+  double maxRms = 0;    ///< m or rad
+};
+
+/// Bounds on one target's entry of summary.json (and its rows of trace.csv).
+struct TargetBounds {
+  int minIterations = 0;       ///< inclusive
+  int maxIterations = 1 << 30; ///< inclusive
+  bool converged = true;
+  double maxFeatureErrorNorm = 0;                  ///< |s − s*| at the end
+  std::optional<double> maxPositionError;          ///< m, reached vs capture pose
+  std::optional<double> maxRotationError;          ///< rad
+  std::optional<double> minPositionError;          ///< m: the symmetric ellipsoid's non-unique pose
+  std::optional<double> maxNormalErrorMeanDeg;     ///< model-free runs with a known truth
+  std::optional<double> minNormalErrorMeanDeg;
+  std::optional<double> maxCentroidError;          ///< m, hypot of the final xg, yg errors
+  int floorRows = 0;                               ///< last rows of the target the floors are taken over
+  std::vector<FloorBound> floors;
+};
+
+struct ScenarioExpectation {
+  std::string name;  ///< file name in bringup/scenarios without .yaml
+  bool ok = true;    ///< summary.json "ok" (exit status 0)
+  std::vector<TargetBounds> targets;
+  /// Centroid error of the first trace row (the start), for runs that state it (m): [min, max].
+  std::optional<std::pair<double, double>> startCentroidError;
+  std::string measured;  ///< where the figures come from, measured values, run time
+};
+
+const std::vector<ScenarioExpectation>& shippedScenarioExpectations();
+
+/// GoogleTest prints a parameter by its name.
+void PrintTo(const ScenarioExpectation& e, std::ostream* os);
+
+}  // namespace sonoservo::testing
