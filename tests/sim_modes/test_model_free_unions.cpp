@@ -1,6 +1,8 @@
 // Six-feature model-free servoing on asymmetric unions (issue #3, thesis 5.4 / C.3): after the
-// thesis's open loop the probe must recover the target pose, not only the image, within 1e-5 m
-// and 2e-3 rad. The runs go through runScenario with the shipped scenario files, as `sonoservo sim`.
+// thesis's open loop the probe must recover the target pose, not only the image, to the
+// floating-point floor: measured 2.3e-13 / 1.4e-13 / 1.9e-12 m and 6.1e-12 / 5.2e-12 / 1.1e-10 rad
+// (tilted lobe curved / straight, two lobes), bounds 3x the worst. The runs go through runScenario
+// with the shipped scenario files, as `sonoservo sim` (tests/scenarios asserts each one's figures).
 #include <gtest/gtest.h>
 
 #include "sonoservo/estimation_sim/register.hpp"
@@ -22,8 +24,8 @@ void expectPoseRecovered(const std::string& name) {
   for (std::size_t k = 0; k < r.targets.size(); ++k) {
     const TargetResult& t = r.targets[k];
     EXPECT_TRUE(t.converged) << name << " target " << k << ": |e| " << t.feature_error_norm << " " << t.fault;
-    EXPECT_LT(t.position_error, 1e-5) << name << " target " << k;
-    EXPECT_LT(t.rotation_error, 2e-3) << name << " target " << k;
+    EXPECT_LT(t.position_error, 6e-12) << name << " target " << k;
+    EXPECT_LT(t.rotation_error, 3.5e-10) << name << " target " << k;
   }
   // The open loop ran with the estimator (the thesis's 100 frames) and never faulted.
   int excitation_frames = 0;
