@@ -34,6 +34,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -515,6 +516,8 @@ Options parseOptions(int argc, char** argv) {
                    "         4 mixed (perception on Cyclone); 1 kHz jitter runs for the multi-process ones.\n"
                    "Frames whose command equals the previous one cannot be timed and are skipped\n"
                    "(about 8 %): the default 1150 images give at least 1000 latency samples per graph.\n"
+                   "--json FILE writes every figure (runs with stage times and command-stream jitter,\n"
+                   "raw hops, p99 verdicts) for bench/results and tools/bench_tables.py.\n"
                    "Environment: BENCH_NO_CONTOUR_STAGE=1 leaves the observer's contour reader out.\n"
                    "Real-time: about (frames * configs + jitter-frames * 4) / 25 s plus start-up.\n";
       std::exit(0);
@@ -547,6 +550,65 @@ void printRun(const RunResult& r) {
   std::printf("%-34s %6.0f Hz  frames %5zu  matched %5zu/%-5d  p50 %7.3f  p99 %7.3f  max %7.3f ms | stream %7.1f Hz  sd %.3f  p99|dev| %.3f  max|dev| %.3f ms\n",
               r.label.c_str(), r.commandRate, r.frames, r.latency.n, r.matched.distinguishable, r.latency.p50, r.latency.p99,
               r.latency.max, r.jitter.rateHz, r.jitter.stdMs, r.jitter.p99DevMs, r.jitter.maxDevMs);
+}
+
+/// The p99 target of one multi-process graph (see main).
+struct Verdict {
+  std::string label;
+  double p99, raw, inProcessP99, target;
+};
+
+/// JSON numbers: NaN (no sample) is written as null, which JSON can carry.
+std::string number(double v) {
+  if (!std::isfinite(v)) return "null";
+  std::ostringstream s;
+  s.precision(6);
+  s << v;
+  return s.str();
+}
+
+std::string percentilesJson(const Percentiles& p) {
+  return "{\"p50_ms\": " + number(p.p50) + ", \"p99_ms\": " + number(p.p99) + ", \"max_ms\": " + number(p.max) +
+         ", \"n\": " + std::to_string(p.n) + "}";
+}
+
+/// Everything the run measured, for bench/results and tools/bench_tables.py (README tables).
+void writeJson(std::ostream& json, const Options& options, const std::vector<RunResult>& runs,
+               const std::vector<RawHop>& hops, const std::vector<Verdict>& verdicts) {
+  // When and under what load: the figures depend on what else runs on the machine.
+  std::string loadAverage;
+  std::getline(std::ifstream("/proc/loadavg"), loadAverage);
+  const std::time_t now = std::time(nullptr);
+  char date[32];
+  std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  json << "{\"benchmark\": \"bench_graph_latency\", \"date\": \"" << date << "\", \"loadavg_at_end\": \""
+       << loadAverage.substr(0, loadAverage.find(' ', loadAverage.find(' ', loadAverage.find(' ') + 1) + 1)) << "\", \"frames\": " << options.frames
+       << ", \"jitter_frames\": " << options.jitterFrames << ", \"runs\": [";
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const auto& r = runs[i];
+    json << (i ? ",\n  " : "\n  ") << "{\"label\": \"" << r.label << "\", \"rate\": " << number(r.commandRate)
+         << ", \"frames\": " << r.frames << ", \"matched\": " << r.latency.n << ", \"p50_ms\": " << number(r.latency.p50)
+         << ", \"p99_ms\": " << number(r.latency.p99) << ", \"max_ms\": " << number(r.latency.max)
+         << ", \"stages\": {\"imaged\": " << percentilesJson(r.imaged) << ", \"segmented\": " << percentilesJson(r.segmented)
+         << ", \"estimated\": " << percentilesJson(r.estimated) << ", \"servoed\": " << percentilesJson(r.servoed) << "}"
+         << ", \"stream_hz\": " << number(r.jitter.rateHz) << ", \"jitter_sd_ms\": " << number(r.jitter.stdMs)
+         << ", \"jitter_p99_dev_ms\": " << number(r.jitter.p99DevMs) << ", \"jitter_max_dev_ms\": " << number(r.jitter.maxDevMs)
+         << "}";
+  }
+  json << "],\n \"raw\": [";
+  for (std::size_t i = 0; i < hops.size(); ++i) {
+    const auto& h = hops[i];
+    json << (i ? ",\n  " : "\n  ") << "{\"payload\": \"" << h.payload << "\", \"from\": \"" << vendorShort(h.from)
+         << "\", \"to\": \"" << vendorShort(h.to) << "\", \"one_way\": " << percentilesJson(h.oneWay) << "}";
+  }
+  json << "],\n \"verdicts\": [";
+  for (std::size_t i = 0; i < verdicts.size(); ++i) {
+    const auto& v = verdicts[i];
+    json << (i ? ",\n  " : "\n  ") << "{\"label\": \"" << v.label << "\", \"p99_ms\": " << number(v.p99)
+         << ", \"raw_p99_ms\": " << number(v.raw) << ", \"in_process_p99_ms\": " << number(v.inProcessP99)
+         << ", \"target_ms\": " << number(v.target) << "}";
+  }
+  json << "]}\n";
 }
 
 }  // namespace
@@ -584,17 +646,17 @@ int main(int argc, char** argv) {
     runs.push_back(runGraph(i, configs.at(i), scenarioFile, scenario, domain++, 1000.0, options.jitterFrames));
     printRun(runs.back());
   }
-  if (!options.raw) return 0;
   // Raw one-way latency of each cross-process hop's payload, in the vendor pairs the graphs use.
   std::vector<RawHop> hops;
-  for (auto [from, to] : {std::pair{F, F}, std::pair{C, C}, std::pair{F, C}, std::pair{C, F}})
-    for (const char* payload : {"image", "normals", "twist"}) {
-      const int n = options.rawIterations > 0 ? options.rawIterations : payload == std::string("image") ? 300 : 1000;
-      hops.push_back(measureHop(payload, from, to, domain++, n));
-      const auto& h = hops.back();
-      std::printf("raw %-8s %-7s -> %-7s one-way p50 %7.3f  p99 %7.3f  max %7.3f ms (n=%zu)\n", h.payload.c_str(),
-                  vendorShort(h.from).c_str(), vendorShort(h.to).c_str(), h.oneWay.p50, h.oneWay.p99, h.oneWay.max, h.oneWay.n);
-    }
+  if (options.raw)
+    for (auto [from, to] : {std::pair{F, F}, std::pair{C, C}, std::pair{F, C}, std::pair{C, F}})
+      for (const char* payload : {"image", "normals", "twist"}) {
+        const int n = options.rawIterations > 0 ? options.rawIterations : payload == std::string("image") ? 300 : 1000;
+        hops.push_back(measureHop(payload, from, to, domain++, n));
+        const auto& h = hops.back();
+        std::printf("raw %-8s %-7s -> %-7s one-way p50 %7.3f  p99 %7.3f  max %7.3f ms (n=%zu)\n", h.payload.c_str(),
+                    vendorShort(h.from).c_str(), vendorShort(h.to).c_str(), h.oneWay.p50, h.oneWay.p99, h.oneWay.max, h.oneWay.n);
+      }
   auto hop = [&](const std::string& payload, Vendor from, Vendor to) {
     for (const auto& h : hops)
       if (h.payload == payload && h.from == from && h.to == to) return h.oneWay;
@@ -602,35 +664,31 @@ int main(int argc, char** argv) {
   };
   // Target: p99(graph) <= p99(raw hops) + p99(one process) + 2 ms; plus half a command period for
   // the streamer's tick, which the one-process figure already contains.
-  std::printf("\n%-34s %10s %10s %12s %10s %s\n", "graph (500 Hz)", "p99 ms", "raw p99", "target p99", "ratio", "verdict");
-  std::ostringstream json;
-  json << "{\"frames\": " << options.frames << ", \"runs\": [";
-  for (std::size_t i = 0; i < runs.size(); ++i) {
-    const auto& r = runs[i];
-    json << (i ? ", " : "") << "{\"label\": \"" << r.label << "\", \"rate\": " << r.commandRate << ", \"frames\": " << r.frames
-         << ", \"matched\": " << r.latency.n << ", \"p50_ms\": " << r.latency.p50 << ", \"p99_ms\": " << r.latency.p99
-         << ", \"max_ms\": " << r.latency.max << ", \"stream_hz\": " << r.jitter.rateHz << ", \"jitter_sd_ms\": " << r.jitter.stdMs
-         << ", \"jitter_p99_dev_ms\": " << r.jitter.p99DevMs << ", \"jitter_max_dev_ms\": " << r.jitter.maxDevMs << "}";
-  }
-  json << "], \"verdicts\": [";
+  std::vector<Verdict> verdicts;
   const RunResult* inProcess = nullptr;
   for (const auto& r : runs)
     if (r.label == configs[0].label && r.commandRate == 500.0) inProcess = &r;
-  bool first = true;
-  for (const auto& r : runs) {
-    if (r.commandRate != 500.0 || !inProcess || &r == inProcess) continue;
-    const auto c = *std::find_if(configs.begin(), configs.end(), [&](const GraphConfig& g) { return g.label == r.label; });
-    const double raw = hop("image", c.probe, c.perception).p99 + hop("normals", c.perception, c.control).p99 +
-                       hop("twist", c.control, c.observer).p99;
-    const double target = raw + inProcess->latency.p99 + 2.0;
-    std::printf("%-34s %10.3f %10.3f %12.3f %10.2f %s\n", c.label.c_str(), r.latency.p99, raw, target,
-                r.latency.p99 / (raw + inProcess->latency.p99), r.latency.p99 <= target ? "within target" : "OVER target");
-    json << (first ? "" : ", ") << "{\"label\": \"" << c.label << "\", \"p99_ms\": " << r.latency.p99 << ", \"raw_p99_ms\": " << raw
-         << ", \"in_process_p99_ms\": " << inProcess->latency.p99 << ", \"target_ms\": " << target << "}";
-    first = false;
+  if (!hops.empty()) {
+    std::printf("\n%-34s %10s %10s %12s %10s %s\n", "graph (500 Hz)", "p99 ms", "raw p99", "target p99", "ratio", "verdict");
+    for (const auto& r : runs) {
+      if (r.commandRate != 500.0 || !inProcess || &r == inProcess) continue;
+      const auto c = *std::find_if(configs.begin(), configs.end(), [&](const GraphConfig& g) { return g.label == r.label; });
+      const double raw = hop("image", c.probe, c.perception).p99 + hop("normals", c.perception, c.control).p99 +
+                         hop("twist", c.control, c.observer).p99;
+      const Verdict v{c.label, r.latency.p99, raw, inProcess->latency.p99, raw + inProcess->latency.p99 + 2.0};
+      std::printf("%-34s %10.3f %10.3f %12.3f %10.2f %s\n", c.label.c_str(), v.p99, v.raw, v.target,
+                  v.p99 / (v.raw + v.inProcessP99), v.p99 <= v.target ? "within target" : "OVER target");
+      verdicts.push_back(v);
+    }
   }
-  json << "]}\n";
-  if (!options.json.empty()) std::ofstream(options.json) << json.str();
+  if (!options.json.empty()) {
+    std::ofstream out(options.json);
+    writeJson(out, options, runs, hops, verdicts);
+    if (!out) {
+      std::cerr << "bench_graph_latency: cannot write " << options.json << "\n";
+      return 1;
+    }
+  }
   std::remove(scenarioFile.c_str());
   return 0;
 }
