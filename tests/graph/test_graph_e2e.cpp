@@ -192,7 +192,7 @@ TEST(GraphEndToEnd, TopicToolsSeeARunningGraph) {
   }
   const std::string list = output({"topic", "list", "--domain", domain, "--time", "4"}, dir, "list.txt");
   const std::string hz = output({"topic", "hz", "robot/cmd_twist", "--domain", domain, "--vendor", "cyclonedds", "--count", "1",
-                                 "--window", "1", "--discovery", "4"},
+                                 "--window", "3", "--discovery", "4"},
                                 dir, "hz.txt");
   const std::string echo = output({"topic", "echo", "servo/features", "--domain", domain, "--count", "1", "--duration", "5"},
                                   dir, "echo.txt");
@@ -212,7 +212,8 @@ TEST(GraphEndToEnd, TopicToolsSeeARunningGraph) {
     return m;
   }();
   ASSERT_FALSE(rate.empty()) << hz;
-  EXPECT_NEAR(std::stod(rate[1]), 500.0, 50.0) << hz;
+  // 3 s window (1500 samples); measured 499.96-500.04 Hz: 3 % leaves room for a loaded machine.
+  EXPECT_NEAR(std::stod(rate[1]), 500.0, 15.0) << hz;
   EXPECT_NE(echo.find("interaction_matrix:"), std::string::npos) << echo;
   EXPECT_NE(echo.find("alpha"), std::string::npos) << echo;
   EXPECT_TRUE(ended) << slurp(dir / "log.txt");
@@ -313,8 +314,10 @@ TEST(GraphEndToEnd, RatesAndSigkillOfTheControlProcessStopsTheRobot) {
   const auto imageRate = runtime::rateOf(within(images));
   std::cerr << "independent reader: rt/robot/cmd_twist " << commandRate.rateHz << " Hz (max gap "
             << commandRate.maxPeriod * 1e3 << " ms), rt/probe/image " << imageRate.rateHz << " Hz\n";
-  EXPECT_NEAR(commandRate.rateHz, 500.0, 50.0);
-  EXPECT_NEAR(imageRate.rateHz, 25.0, 2.5);
+  // Measured 499.96-500.04 Hz and 24.99-25.00 Hz (README "Rates and stop"); 3 % / 4 % of margin
+  // for a loaded 2-core machine (the test holds the realtime_graph lock: no other graph runs).
+  EXPECT_NEAR(commandRate.rateHz, 500.0, 15.0);
+  EXPECT_NEAR(imageRate.rateHz, 25.0, 1.0);
 
   // SIGKILL the control container while the probe is moving.
   const pid_t control = containerPid(launcher, "control");
@@ -340,7 +343,8 @@ TEST(GraphEndToEnd, RatesAndSigkillOfTheControlProcessStopsTheRobot) {
   // The robot kept publishing: the pose was seen standing still, not merely no longer sent.
   const double stillMs = std::chrono::duration<double, std::milli>(lastArrival - lastMove).count();
   EXPECT_GT(stillMs, 50.0);
-  EXPECT_LT(stopMs, 100.0);
+  // Measured 20.5-21.8 ms (the robot's 20 ms command watchdog): about 2x of margin.
+  EXPECT_LT(stopMs, 40.0);
 
   // The launcher notices the dead container, stops the rest and reports the target not reached.
   int raw = 0;
