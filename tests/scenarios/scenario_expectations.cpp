@@ -137,8 +137,9 @@ std::vector<ScenarioExpectation> build() {
   }
   {
     // V1 on binary images, 3500 servo frames per target to the horizon: the pose is recovered to the
-    // pixel grid's floor. Figures of the README (6.0e-5 m / 1.25e-4 rad, 2.5e-5 m / 3.4e-4 rad;
-    // 699 + 210 frames to 5e-2), bounds 1.5x (the pixel quantisation makes the last digits chaotic).
+    // pixel grid's floor: measured 6.03e-5 m / 1.25e-4 rad and 2.49e-5 m / 3.44e-4 rad, 699 + 210
+    // frames to 5e-2 (as in the README); bounds 1.5x (pixel quantisation: a small change of the path
+    // can move the reached pose by a fraction of a pixel). ASan: 334 s CPU, the longest scenario.
     TargetBounds t1 = near(699, 5e-2), t2 = near(210, 5e-2);
     t1.maxPositionError = 1.5 * 6.0e-5;
     t1.maxRotationError = 1.5 * 1.25e-4;
