@@ -85,6 +85,9 @@ TEST(LaunchFile, ErrorsNameTheProblem) {
   EXPECT_NE(errorOf(replaced("realtime: true", "realtime: maybe")).find("realtime: expected true or false"), std::string::npos);
   EXPECT_NE(errorOf(replaced("name: streamer", "name: servo")).find("component 'servo' is named twice"), std::string::npos);
   EXPECT_NE(errorOf(replaced("ellipsoid_model_l1.yaml", "missing.yaml")).find("scenario: no file"), std::string::npos);
+  // A name the OS refuses (ENAMETOOLONG) is an error too, not a filesystem_error (fuzz_launch_yaml).
+  EXPECT_NE(errorOf(replaced("ellipsoid_model_l1.yaml", std::string(300, 'x'))).find("scenario: no file"),
+            std::string::npos);
   EXPECT_NE(errorOf("scenario: scenarios/ellipsoid_model_l1.yaml\n").find("containers: missing"), std::string::npos);
   EXPECT_NE(errorOf("containers: []\n").find("scenario: missing"), std::string::npos);
   EXPECT_NE(errorOf("scenario: scenarios/ellipsoid_model_l1.yaml\ncontainers: []\n").find("non-empty list"), std::string::npos);

@@ -130,7 +130,11 @@ LaunchFile parseLaunchFile(const YAML::Node& root, const std::filesystem::path& 
     const std::filesystem::path given = requiredText(root, "", "scenario");
     launch.scenario = (given.is_absolute() ? given : launch.file.parent_path() / given).lexically_normal();
   }
-  if (!std::filesystem::exists(launch.scenario)) throw LaunchError("scenario: no file '" + launch.scenario.string() + "'");
+  // The error_code overload: a path the OS refuses (a name too long, ...) is "no file", not a
+  // filesystem_error escaping the parser (found by fuzz_launch_yaml).
+  std::error_code error;
+  if (!std::filesystem::exists(launch.scenario, error))
+    throw LaunchError("scenario: no file '" + launch.scenario.string() + "'" + (error ? " (" + error.message() + ")" : ""));
   launch.domain = root["domain"] ? scalar<int>(root["domain"], "domain", "an integer") : 0;
   if (overrides.domain) launch.domain = *overrides.domain;
   if (launch.domain < 0 || launch.domain > 232) throw LaunchError("domain: must be in [0, 232] (got " + std::to_string(launch.domain) + ")");

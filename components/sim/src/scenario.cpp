@@ -154,7 +154,9 @@ Scenario scenarioFromYaml(const YAML::Node& root, const std::string& name) {
 }
 
 Scenario loadScenarioFile(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw ConfigError("scenario file '" + path + "' does not exist");
+  std::error_code error;  // not the throwing overload: a name too long is a bad path, not a crash
+  if (!std::filesystem::exists(path, error))
+    throw ConfigError("scenario file '" + path + "' does not exist" + (error ? " (" + error.message() + ")" : ""));
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);
