@@ -10,11 +10,12 @@ if(TARGET sonoservo)
                                                     SONOSERVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(test_scenarios sonoservo)
 
-  # The long runs (label long). CPU seconds of `sonoservo sim` measured in the ASan tree (about 3-4x
-  # the Release figure): binary_curved_line_6features (7000 frames of 640x640 binary images) the
-  # longest (README: 40-75 s per target in Release), union_straight / union_curved_line_6features 164 /
-  # 152 s, union_two_lobes 135 s, egg_curved / egg_straight 110 / 100 s; every other scenario 5-46 s.
-  # `ctest -LE long` leaves them out; the test command runs them all.
+  # The long runs (label long): wall time of `sonoservo sim` in the Release tree, 2026-12-16, two
+  # runs at once on the 2-core VM under load ~8: union_curved_line_6features 34 s,
+  # union_straight_line_6features 33 s, egg_curved_line_two_targets 33 s, egg_straight 23 s,
+  # binary_curved_line_6features 19 s, union_two_lobes_curved_line 16 s; the other 16 scenarios
+  # 1.8-12.5 s each (67 s together). All 22: about 225 s of run time, under 2.5 min with ctest -j2.
+  # `ctest -LE long` leaves the long ones out; the test command runs them all.
   set(long_scenarios binary_curved_line_6features egg_curved_line_two_targets egg_straight_line_two_targets
                      union_curved_line_6features union_straight_line_6features union_two_lobes_curved_line)
   file(GLOB shipped RELATIVE ${PROJECT_SOURCE_DIR}/bringup/scenarios ${PROJECT_SOURCE_DIR}/bringup/scenarios/*.yaml)

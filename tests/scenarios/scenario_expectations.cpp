@@ -2,9 +2,8 @@
 // loop"). `sonoservo sim` is deterministic (seeded noise), so the bounds are tight: iteration counts
 // within max(3, 1 %) of the measured count, final errors and floors within 1.15x of the measured
 // value where the README quotes it, pose errors at the floating-point floor (1e-12..1e-10 m) within
-// 3x. Measured 2026-12-16 with `sonoservo sim --no-plots` of the ASan+UBSan tree (build-asan: the
-// Release tree was being rebuilt); where the README had Release figures of the same code they agree
-// to every printed digit (B1-B6, F1, C1, C10, V1, V2, the six-feature model run).
+// 3x. Measured 2026-12-16 with `sonoservo sim --no-plots` of the ASan+UBSan tree and checked
+// again with the Release tree (all 22 pass; the figures agree to every printed digit).
 #include "scenario_expectations.hpp"
 
 #include <algorithm>
