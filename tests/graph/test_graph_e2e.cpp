@@ -4,6 +4,7 @@
 // own participant) counts rt/robot/cmd_twist and rt/probe/image, and sees the robot stop within
 // 100 ms when the control process is SIGKILLed.
 #include "../dds/typed_probe.hpp"
+#include "graph_process_support.hpp"
 #include "graph_test_support.hpp"
 
 #include <signal.h>
@@ -55,11 +56,6 @@ int run(const std::vector<std::string>& args, const fs::path& log) {
   command += " > '" + log.string() + "' 2>&1";
   const int raw = std::system(command.c_str());
   return WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
-}
-
-std::string slurp(const fs::path& file) {
-  std::ifstream in(file);
-  return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
 nlohmann::json summary(const fs::path& dir) { return nlohmann::json::parse(std::ifstream(dir / "summary.json")); }
@@ -220,29 +216,6 @@ TEST(GraphEndToEnd, TopicToolsSeeARunningGraph) {
   EXPECT_TRUE(WIFEXITED(raw) && WEXITSTATUS(raw) == 1) << slurp(dir / "log.txt");  // interrupted: not reached
   EXPECT_NE(slurp(dir / "log.txt").find("stopping: interrupted"), std::string::npos) << slurp(dir / "log.txt");
   EXPECT_TRUE(fs::exists(dir / "summary.json"));
-}
-
-/// The pid of the launcher's child whose command line names the container.
-pid_t containerPid(pid_t launcher, const std::string& name) {
-  for (const auto& entry : fs::directory_iterator("/proc")) {
-    const std::string pid = entry.path().filename();
-    if (pid.find_first_not_of("0123456789") != std::string::npos) continue;
-    std::ifstream stat(entry.path() / "stat");
-    std::string line;
-    std::getline(stat, line);
-    const auto close = line.rfind(')');
-    if (close == std::string::npos) continue;
-    std::istringstream rest(line.substr(close + 2));
-    char state;
-    pid_t ppid;
-    rest >> state >> ppid;
-    if (ppid != launcher) continue;
-    std::string cmdline = slurp(entry.path() / "cmdline");
-    std::replace(cmdline.begin(), cmdline.end(), '\0', ' ');
-    if (cmdline.find(" container ") != std::string::npos && cmdline.find("--name " + name + " ") != std::string::npos)
-      return std::stoi(pid);
-  }
-  return -1;
 }
 
 TEST(GraphEndToEnd, RatesAndSigkillOfTheControlProcessStopsTheRobot) {
