@@ -1,14 +1,13 @@
 #!/usr/bin/env bash
 # Configures and builds the libFuzzer targets (fuzz/, docs/fuzzing.md) into ${FUZZ_BUILD_DIR:-build-fuzz}:
 # clang, ASan + UBSan + libFuzzer coverage on every project library, only the `fuzzers` target
-# and what it links. Targets given as arguments are built too: the sanitizer script builds the
-# ASan + UBSan unit tests in this same tree, so the libraries are compiled once for both.
+# and what it links (no tests, benchmarks or CLI).
 set -euo pipefail
 top=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 build=${FUZZ_BUILD_DIR:-$top/build-fuzz}
 jobs=${JOBS:-$(nproc)}
 mkdir -p "$build"
 CC=clang CXX=clang++ cmake -S "$top" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DSONOSERVO_BUILD_FUZZERS=ON -DSONOSERVO_BUILD_TESTS=ON -DSONOSERVO_BUILD_BENCHMARKS=OFF \
+  -DSONOSERVO_BUILD_FUZZERS=ON -DSONOSERVO_BUILD_TESTS=OFF -DSONOSERVO_BUILD_BENCHMARKS=OFF "$@" \
   > "$build/configure.log" 2>&1 || { cat "$build/configure.log"; exit 1; }
-cmake --build "$build" -j "$jobs" --target fuzzers "$@"
+cmake --build "$build" -j "$jobs" --target fuzzers

@@ -1,10 +1,8 @@
 #!/usr/bin/env bash
 # The sanitizer part of the test command (docs/sanitizers.md): two more build trees, each built only
 # for the tests it runs, then their CTest suites.
-#   build-fuzz  ASan + UBSan (clang, with libFuzzer coverage): the fuzz tree of tools/setup/build-fuzz.sh
-#               also builds the unit tests of every library below the DDS layer and the `sonoservo`
-#               CLI that test_cli and test_sim_imaging run, so the libraries are compiled once for the
-#               fuzzers and these tests. (ASAN_TREE=gcc: a separate gcc tree build-asan instead.)
+#   build-asan  ASan + UBSan, DDS-free: every library below the DDS layer, its unit tests and the
+#               DDS-free `sonoservo` CLI (inspect / features / sim) that test_cli and test_sim_imaging run.
 #   build-tsan  TSan: the runtime (executor, transport on both vendors, components, intra-process
 #               bus, parameters, topic tools) and its tests, on loopback.
 # SANITIZERS=asan or tsan runs one tree only. Exits non-zero when a build or a test fails.
@@ -58,17 +56,11 @@ run_tree() {
   targets=("$@")
   local start=$SECONDS
   mkdir -p "$dir"
-  if [[ ${options[0]:-} == --fuzz-tree ]]; then
-    if ! FUZZ_BUILD_DIR="$dir" "$top/tools/setup/build-fuzz.sh" "${targets[@]}"; then
-      summaries+=("$name: build failed"); status=1; return
-    fi
-  else
-    if ! cmake -S "$top" -B "$dir" "${common[@]}" "${options[@]}" > "$dir/configure.log" 2>&1; then
-      cat "$dir/configure.log"; summaries+=("$name: configure failed"); status=1; return
-    fi
-    if ! cmake --build "$dir" -j "$jobs" --target "${targets[@]}"; then
-      summaries+=("$name: build failed"); status=1; return
-    fi
+  if ! cmake -S "$top" -B "$dir" "${common[@]}" "${options[@]}" > "$dir/configure.log" 2>&1; then
+    cat "$dir/configure.log"; summaries+=("$name: configure failed"); status=1; return
+  fi
+  if ! cmake --build "$dir" -j "$jobs" --target "${targets[@]}"; then
+    summaries+=("$name: build failed"); status=1; return
   fi
   local built=$SECONDS
   # The tests of executables this tree does not build appear as <target>_NOT_BUILT: not run here.
@@ -83,14 +75,8 @@ run_tree() {
 
 for tree in $which; do
   case $tree in
-    asan)
-      if [[ ${ASAN_TREE:-fuzz} == gcc ]]; then
-        run_tree "ASan+UBSan (build-asan, gcc)" "${ASAN_BUILD_DIR:-$top/build-asan}" "$asan_labels" "$asan_exclude" \
-          -DSONOSERVO_SANITIZE=address,undefined -DSONOSERVO_WITH_DDS=OFF -- "${asan_targets[@]}"
-      else
-        run_tree "ASan+UBSan (build-fuzz, clang)" "${FUZZ_BUILD_DIR:-$top/build-fuzz}" "$asan_labels" "$asan_exclude" \
-          --fuzz-tree -- "${asan_targets[@]}"
-      fi ;;
+    asan) run_tree "ASan+UBSan (build-asan)" "${ASAN_BUILD_DIR:-$top/build-asan}" "$asan_labels" "$asan_exclude" \
+            -DSONOSERVO_SANITIZE=address,undefined -DSONOSERVO_WITH_DDS=OFF -- "${asan_targets[@]}" ;;
     tsan) run_tree "TSan (build-tsan)" "${TSAN_BUILD_DIR:-$top/build-tsan}" "$tsan_labels" "$tsan_exclude" \
             -DSONOSERVO_SANITIZE=thread -- "${tsan_targets[@]}" ;;
     *) echo "unknown sanitizer tree '$tree' (asan, tsan)" >&2; exit 2 ;;
