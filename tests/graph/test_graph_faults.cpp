@@ -62,6 +62,20 @@ void expectConverged(const fs::path& dir, int status, const std::string& log) {
   EXPECT_TRUE(s["targets"][0]["converged"].get<bool>());
 }
 
+/// Waits until the probe moves (the graph is up and servoing), lets it move 0.5 s more, then
+/// SIGKILLs the named container; returns the time of the kill.
+Clock::time_point killWhileMoving(const GraphObserver& observer, const LaunchedGraph& graph, const std::string& name) {
+  if (!test::waitFor([&] { return observer.movedAfter(Clock::now() - 50ms); }, 40s))
+    throw std::runtime_error("the probe never moved\n" + graph.log());
+  std::this_thread::sleep_for(500ms);
+  const pid_t pid = containerPid(graph.pid(), name);
+  if (pid <= 0) throw std::runtime_error("no container '" + name + "' under the launcher");
+  if (!observer.movedAfter(Clock::now() - 30ms)) throw std::runtime_error("the probe was not moving before the kill");
+  const auto killedAt = Clock::now();
+  if (kill(pid, SIGKILL) != 0) throw std::runtime_error("kill failed");
+  return killedAt;
+}
+
 TEST(GraphFaults, ImageLossAndLateJitteredPosesStillConverge) {
   const fs::path dir = freshDir("faults_loss");
   const int domain = graphDomain(20);
@@ -121,13 +135,7 @@ TEST_P(GraphKill, TheRobotRestsAndTheLauncherNamesTheDeadContainer) {
   const int domain = graphDomain(victim == "perception" ? 22 : 23);
   GraphObserver observer(domain);
   LaunchedGraph graph(kExe, writeLaunch(dir, kScenarios + "/ellipsoid_slow.yaml", {}), domain, dir);
-  ASSERT_TRUE(test::waitFor([&] { return observer.movedAfter(Clock::now() - 50ms); }, 40s)) << graph.log();
-  std::this_thread::sleep_for(500ms);
-  const pid_t pid = containerPid(graph.pid(), victim);
-  ASSERT_GT(pid, 0);
-  ASSERT_TRUE(observer.movedAfter(Clock::now() - 30ms)) << "the probe was not moving before the kill";
-  const auto killedAt = Clock::now();
-  ASSERT_EQ(kill(pid, SIGKILL), 0);
+  const auto killedAt = killWhileMoving(observer, graph, victim);
   std::this_thread::sleep_for(600ms);
   if (victim == "perception") {
     // The robot kept publishing after its last move: it was seen at rest, not merely no longer sent.
@@ -157,12 +165,7 @@ TEST(GraphFaults, ARespawnedPerceptionContainerLetsTheServoFinish) {
   const auto file = writeLaunch(dir, kScenarios + "/ellipsoid_slow.yaml",
                                 {{"", "", "perception", "respawn: true\n    respawn_delay: 0.2"}});
   LaunchedGraph graph(kExe, file, domain, dir);
-  ASSERT_TRUE(test::waitFor([&] { return observer.movedAfter(Clock::now() - 50ms); }, 40s)) << graph.log();
-  std::this_thread::sleep_for(500ms);
-  const pid_t pid = containerPid(graph.pid(), "perception");
-  ASSERT_GT(pid, 0);
-  const auto killedAt = Clock::now();
-  ASSERT_EQ(kill(pid, SIGKILL), 0);
+  const auto killedAt = killWhileMoving(observer, graph, "perception");
   ASSERT_TRUE(test::waitFor([&] { return observer.firstStatusWith("no frames").has_value(); }, 5s)) << observer.statusLog();
   // The new perception process images again and the probe moves again.
   ASSERT_TRUE(test::waitFor([&] { return observer.movedAfter(killedAt + 300ms); }, 20s)) << graph.log();
