@@ -204,6 +204,33 @@ def table_graph_streams():
     return "\n".join(lines) + "\n"
 
 
+def group(n):
+    """1234567 -> '1 234 567' (the docs' thousands separator)."""
+    return f"{n:,}".replace(",", " ")
+
+
+def table_fuzz():
+    """One row per fuzz target (fuzz/fuzz_<target>.cpp), from bench/results/fuzz/<target>.json
+    (bench/fuzz/run-fuzz-campaign.sh); a target without a record is listed as not run."""
+    targets = [f.stem[len("fuzz_"):] for f in (ROOT / "fuzz").glob("fuzz_*.cpp")]
+    lines = ["| target | executions | exec/s | seconds | peak RSS (MB) | crashes | status | run (UTC), commit |",
+             "|---|---:|---:|---:|---:|---:|---|---|"]
+    total, reached = 0, 0
+    for t in sorted(targets):
+        path = RESULTS / "fuzz" / f"{t}.json"
+        if not path.exists():
+            lines.append(f"| `fuzz_{t}` | – | – | – | – | – | not run yet | |")
+            continue
+        r = json.loads(path.read_text())
+        total += r["executions"]
+        reached += r["executions"] >= r["runs_requested"] and r["status"] == "ok"
+        lines.append(f"| `fuzz_{t}` | {group(r['executions'])} | {group(r['exec_per_s'])} | {r['seconds']:.0f} | "
+                     f"{r['peak_rss_mb']} | {r['crashes']} | {r['status']} | {r['started'][:16].replace('T', ' ')}, {r['commit']} |")
+    summary = (f"{reached} of {len(targets)} targets ran their 10 M executions to the end with no crash, leak or "
+               f"timeout (status ok); {group(total)} executions in all.")
+    return "\n".join(lines) + "\n\n" + summary + "\n"
+
+
 TABLES = {
     "micro": table_micro,
     "dds": table_dds,
@@ -211,6 +238,7 @@ TABLES = {
     "graph_raw": table_graph_raw,
     "graph_target": table_graph_target,
     "graph_streams": table_graph_streams,
+    "fuzz": table_fuzz,
 }
 
 

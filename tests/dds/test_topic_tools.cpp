@@ -6,6 +6,8 @@
 #include <sonoservo/runtime/topic_tools.hpp>
 
 #include <gtest/gtest.h>
+#include <cstdlib>
+#include <fstream>
 #include <yaml-cpp/yaml.h>
 
 namespace sonoservo::test {
@@ -64,6 +66,27 @@ TEST(TopicTools, FormatsSamplesAsYamlThatReadsBackToTheFields) {
 
   runtime::MessageType unknown{"no::such::Type_", {}};
   EXPECT_THROW(runtime::formatMessage(unknown, &twist), std::invalid_argument);
+}
+
+TEST(TopicTools, EveryMessageTypeFormatsAsOneYamlMapping) {
+  // Every IDL type: the text is one YAML mapping whose top-level keys are the IDL's fields, and
+  // the same sample always gives the same text (SONOSERVO_FORMAT_DUMP=<dir> writes them out).
+  std::apply(
+      [](auto... messages) {
+        auto check = [](auto message) {
+          using T = decltype(message);
+          const T sample = makeSample<T>(3);
+          const std::string text = runtime::formatMessage(runtime::messageType<T>(), &sample);
+          const YAML::Node parsed = YAML::Load(text);
+          EXPECT_TRUE(parsed.IsMap()) << runtime::messageType<T>().ddsTypeName << ":\n" << text;
+          EXPECT_EQ(runtime::formatMessage(runtime::messageType<T>(), &sample), text);
+          if (const char* dir = std::getenv("SONOSERVO_FORMAT_DUMP")) {
+            std::ofstream(std::string(dir) + "/" + runtime::messageType<T>().ddsTypeName + ".yaml") << text;
+          }
+        };
+        (check(messages), ...);
+      },
+      runtime::AllMessages{});
 }
 
 TEST(TopicTools, EchoPrintsWhatAnotherVendorPublishes) {
