@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """The README's benchmark tables, generated from the committed JSON in bench/results/.
 
-    tools/bench_tables.py --write    rewrite every table between its markers in README.md
+    tools/bench_tables.py --write    rewrite every table between its markers in docs/benchmarks.md
+                                     and docs/fuzzing.md (or the markdown files named)
     tools/bench_tables.py --check    exit 1 (with a diff) when a table differs from the JSON
 
 A table sits between `<!-- bench:NAME -->` and `<!-- /bench -->` in the markdown; NAME is a key
@@ -48,7 +49,7 @@ def median(results, name):
             continue
         if b.get("run_type") == "aggregate" and b.get("aggregate_name") == "median":
             return b
-        if b.get("run_type", "iteration") == "iteration":
+        if b.get("run_type", "iteration") == "iteration" and not b.get("error_occurred"):
             single = b
     if single is None:
         raise Missing(f"{name} is not in {results.get('_file', 'the results')}")
@@ -137,7 +138,9 @@ def table_dds():
         lines.append(f"| {label}, two participants in one process | " +
                      " | ".join(cell(f"BM_DdsOneWay<{payload}>/{a}/{b}") for a, b in pairs) + " |")
     hop = lambda c, v: median(dds, f"BM_ComponentHop/{c}/{v}")
-    pv = lambda b: f"{fmt(b['p50_us'])} / {fmt(b['p99_us'])}"
+    def pv(b):  # a single repetition when the others failed (error_occurred): say so
+        partial = "" if b.get("run_type") == "aggregate" else f" (1 of {b.get('repetitions', 1)} repetitions)"
+        return f"{fmt(b['p50_us'])} / {fmt(b['p99_us'])}{partial}"
     lines.append("")
     lines.append("640×480 image from one component to another (p50 / p99 µs): in one container (shared pointer, no "
                  f"serialisation) Fast {pv(hop(1, 0))}, Cyclone {pv(hop(1, 1))}; two containers of one process over DDS "
@@ -257,7 +260,7 @@ def main():
     mode = parser.add_mutually_exclusive_group(required=True)
     mode.add_argument("--write", action="store_true", help="rewrite the tables in the markdown files")
     mode.add_argument("--check", action="store_true", help="fail when a table differs from the JSON")
-    parser.add_argument("files", nargs="*", default=["README.md"], help="markdown files (relative to the top)")
+    parser.add_argument("files", nargs="*", default=["docs/benchmarks.md", "docs/fuzzing.md"], help="markdown files (relative to the top)")
     args = parser.parse_args()
     status = 0
     for f in args.files:

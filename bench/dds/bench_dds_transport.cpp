@@ -160,7 +160,11 @@ void BM_ComponentHop(benchmark::State& state) {
   const auto vendor = static_cast<Vendor>(state.range(1));
   ContainerOptions options;
   options.transport.vendor = vendor;
-  options.transport.domain = 190 + static_cast<int>(state.range(0) * 2 + state.range(1));
+  // A fresh domain for every run (repetitions included): a second pair of Fast DDS containers
+  // on the domain of the pair just destroyed, in the same process, did not match within the wait
+  // (2026-12-17, repetitions 2 and 3 of BM_ComponentHop/0/0).
+  static int runs = 0;
+  options.transport.domain = 150 + runs++ % 28;  // 150..177: below the other benchmarks' domains
   Container first(options);
   Container second(options);
   Arrivals arrivals;
