@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Runs every bench_* of a build tree into bench/results/<bench>.json, then regenerates the README's
+# Runs every bench_* of a build tree into bench/results/<bench>.json, then regenerates the
 # benchmark tables of docs/benchmarks.md from them (tools/bench_tables.py --write). Commit the JSON with the docs.
 #
 #   bench/run-benchmarks.sh [bench_core bench_slicer ...]   (default: all; bench_graph_latency

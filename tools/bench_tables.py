@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""The README's benchmark tables, generated from the committed JSON in bench/results/.
+"""The benchmark tables of docs/benchmarks.md (and docs/fuzzing.md), generated from the committed JSON
+in bench/results/.
 
     tools/bench_tables.py --write    rewrite every table between its markers in docs/benchmarks.md
                                      and docs/fuzzing.md (or the markdown files named)

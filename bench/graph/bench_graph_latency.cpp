@@ -572,7 +572,7 @@ std::string percentilesJson(const Percentiles& p) {
          ", \"n\": " + std::to_string(p.n) + "}";
 }
 
-/// Everything the run measured, for bench/results and tools/bench_tables.py (README tables).
+/// Everything the run measured, for bench/results and tools/bench_tables.py (tables of docs/benchmarks.md).
 void writeJson(std::ostream& json, const Options& options, const std::vector<RunResult>& runs,
                const std::vector<RawHop>& hops, const std::vector<Verdict>& verdicts) {
   // When and under what load: the figures depend on what else runs on the machine.

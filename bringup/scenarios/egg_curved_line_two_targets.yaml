@@ -26,4 +26,4 @@ imaging: bmode
 capture: image
 probe_image: {width: 0.05, depth: 0.04, pixels: [500, 400], origin: [-0.025, 0.005], seed_point: [0.0, 0.025]}
 # 20 + 940 + 100 + 940 = 2000 frames, the thesis's horizon. |s - s*| mixes m and rad: its floor
-# (about 1e-2) is alpha's segmentation noise; the centroid settles to a few 1e-5 m (README).
+# (about 1e-2) is alpha's segmentation noise; the centroid settles to a few 1e-5 m (docs/results.md).

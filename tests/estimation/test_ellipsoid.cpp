@@ -73,7 +73,7 @@ TEST(EllipsoidCrossing, NoiseFreeAllMethodsConvergeCurveBest) {
   report("quadric clean", quadric);
   report("kalman clean", kalman);
   for (const RunResult* r : {&curve, &line, &quadric, &kalman}) EXPECT_TRUE(r->all_usable_after_warmup);
-  // README "Kalman estimator" table, measured 2026-12-16 (median / p90): curve 0.010 / 0.191, line
+  // docs/results.md "Kalman estimator" table, measured 2026-12-16 (median / p90): curve 0.010 / 0.191, line
   // 0.810 / 3.174, quadric 0.691 / 3.319, Kalman 0.061 / 0.442 deg; bounds 1.25x (fixed seed).
   EXPECT_LT(curve.median_deg, 0.013);
   EXPECT_LT(curve.p90_deg, 0.24);
@@ -105,7 +105,7 @@ TEST(EllipsoidCrossing, NoisyContoursStayWithinBounds) {
   report("quadric noisy", quadric);
   report("kalman noisy", kalman);
   for (const RunResult* r : {&curve, &line, &quadric, &kalman}) EXPECT_TRUE(r->all_usable_after_warmup);
-  // README table, 0.4 mm noise, measured 2026-12-16 (median / p90): curve 5.241 / 12.659, line
+  // docs/results.md table, 0.4 mm noise, measured 2026-12-16 (median / p90): curve 5.241 / 12.659, line
   // 3.080 / 6.079, quadric 8.087 / 15.740, Kalman 4.183 / 7.680 deg; bounds 1.25x (fixed seed).
   EXPECT_LT(curve.median_deg, 6.6);
   EXPECT_LT(curve.p90_deg, 15.8);

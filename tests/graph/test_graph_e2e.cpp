@@ -287,7 +287,7 @@ TEST(GraphEndToEnd, RatesAndSigkillOfTheControlProcessStopsTheRobot) {
   const auto imageRate = runtime::rateOf(within(images));
   std::cerr << "independent reader: rt/robot/cmd_twist " << commandRate.rateHz << " Hz (max gap "
             << commandRate.maxPeriod * 1e3 << " ms), rt/probe/image " << imageRate.rateHz << " Hz\n";
-  // Measured 499.96-500.04 Hz and 24.99-25.00 Hz (README "Rates and stop"); 3 % / 4 % of margin
+  // Measured 499.96-500.04 Hz and 24.99-25.00 Hz (docs/graph.md "Rates and stop"); 3 % / 4 % of margin
   // for a loaded 2-core machine (the test holds the realtime_graph lock: no other graph runs).
   EXPECT_NEAR(commandRate.rateHz, 500.0, 15.0);
   EXPECT_NEAR(imageRate.rateHz, 25.0, 1.0);

@@ -1,5 +1,5 @@
 // Segmentation accuracy against the exact section (METHOD 7.1) for several speckle / contrast
-// levels, printed as the README table (issue 5 acceptance). Each level asserts its own bounds.
+// levels, printed as the table of docs/results.md (issue 5 acceptance). Each level asserts its own bounds.
 #include <gtest/gtest.h>
 
 #include <cstdio>

@@ -1,6 +1,6 @@
 # Every shipped scenario (bringup/scenarios/*.yaml) run through `sonoservo sim` as a user runs it,
-# with its key figures (iterations, final errors, recovered pose) asserted against the values the
-# README states (expectations in scenario_expectations.cpp, one CTest entry per file).
+# with its key figures (iterations, final errors, recovered pose) asserted against the values
+# docs/results.md states (expectations in scenario_expectations.cpp, one CTest entry per file).
 # Labels: scenarios, plus long for runs over ~30 s on the 2-core VM (cost in scenario_expectations.cpp).
 if(TARGET sonoservo)
   find_package(nlohmann_json REQUIRED)

@@ -1,7 +1,7 @@
-// Expected figures of every shipped scenario, as the README states them ("Results", "Imaging in the
-// loop"). `sonoservo sim` is deterministic (seeded noise), so the bounds are tight: iteration counts
+// Expected figures of every shipped scenario, as docs/results.md states them (its results
+// table, "Imaging in the loop"). `sonoservo sim` is deterministic (seeded noise), so the bounds are tight: iteration counts
 // within max(3, 1 %) of the measured count, final errors and floors within 1.15x of the measured
-// value where the README quotes it, pose errors at the floating-point floor (1e-12..1e-10 m) within
+// value where docs/results.md quotes it, pose errors at the floating-point floor (1e-12..1e-10 m) within
 // 3x. Measured 2026-12-16 with `sonoservo sim --no-plots` of the ASan+UBSan tree and checked
 // again with the Release tree (all 22 pass; the figures agree to every printed digit).
 #include "scenario_expectations.hpp"
@@ -121,7 +121,7 @@ std::vector<ScenarioExpectation> build() {
                  {"sqrt_a", 1.15 * 1.19e-5}, {"l1", 1.15 * 1.96e-5}};
     t2.floors = {{"xg", 1.15 * 3.91e-5}, {"yg", 1.15 * 2.17e-5}, {"alpha", 1.15 * 9.61e-3},
                  {"sqrt_a", 1.15 * 3.11e-5}, {"l1", 1.15 * 2.09e-5}};
-    all.push_back({"egg_curved_line_two_targets", true, {t1, t2}, {}, "U1: floors as in the README"});
+    all.push_back({"egg_curved_line_two_targets", true, {t1, t2}, {}, "U1: floors as in docs/results.md"});
   }
   {
     // U2: straight line, noisier than U1 (target 2's alpha floor 1.7e-2 rad, its final |e| 1.8e-2
@@ -132,12 +132,12 @@ std::vector<ScenarioExpectation> build() {
                  {"sqrt_a", 1.15 * 6.8e-5}, {"l1", 1.15 * 1.06e-4}};
     t2.floors = {{"xg", 1.15 * 1.04e-4}, {"yg", 1.15 * 3.77e-5}, {"alpha", 1.15 * 1.71e-2},
                  {"sqrt_a", 1.15 * 7.4e-5}, {"l1", 1.15 * 1.6e-4}};
-    all.push_back({"egg_straight_line_two_targets", true, {t1, t2}, {}, "U2: floors as in the README"});
+    all.push_back({"egg_straight_line_two_targets", true, {t1, t2}, {}, "U2: floors as in docs/results.md"});
   }
   {
     // V1 on binary images, 3500 servo frames per target to the horizon: the pose is recovered to the
     // pixel grid's floor: measured 6.03e-5 m / 1.25e-4 rad and 2.49e-5 m / 3.44e-4 rad, 699 + 210
-    // frames to 5e-2 (as in the README); bounds 1.5x (pixel quantisation: a small change of the path
+    // frames to 5e-2 (as in docs/results.md); bounds 1.5x (pixel quantisation: a small change of the path
     // can move the reached pose by a fraction of a pixel). ASan: 334 s CPU, the longest scenario.
     TargetBounds t1 = near(699, 5e-2), t2 = near(210, 5e-2);
     t1.maxPositionError = 1.5 * 6.0e-5;

@@ -1,4 +1,4 @@
-// What each shipped scenario must reproduce when run through `sonoservo sim`: the figures the README
+// What each shipped scenario must reproduce when run through `sonoservo sim`: the figures docs/results.md
 // states, with bounds derived from the measured values (stated per entry).
 #pragma once
 

@@ -83,7 +83,7 @@ void checkRandomPoses(const Case& c, int poses, double tolerance, unsigned seed,
     ++checked;
   }
   EXPECT_EQ(checked, poses) << c.name << ": not enough usable random poses";
-  // The figure the README quotes (Notes: "measured worst relative error").
+  // The figure docs/method.md quotes (Notes on the spec and the thesis: "measured worst relative error").
   std::cout << c.name << (fixed_centre ? " (fixed centre)" : " (as inspect)") << ": worst relative error " << worst
             << " (bound " << tolerance << ")\n";
 }
@@ -118,7 +118,7 @@ Phantom asymmetricUnion() {
 
 class InteractionFiniteDifferences : public ::testing::TestWithParam<bool> {};
 
-// Bounds: 2x the worst relative error measured over the seeded poses (README "Notes": ellipsoid
+// Bounds: 2x the worst relative error measured over the seeded poses (docs/method.md "Notes": ellipsoid
 // 5.84e-4, sphere 1.35e-7, cylinder 8.43e-5 in both samplings, measured 2026-12-16).
 TEST_P(InteractionFiniteDifferences, Ellipsoid) {
   checkRandomPoses({"ellipsoid", ellipsoid, kSymmetric}, 4, 1.2e-3, 1, GetParam());

@@ -1,4 +1,4 @@
-// Thesis 5.3 (U1, U2) and 5.4 (V1) on images, model-free (README, "Imaging in the loop"). The
+// Thesis 5.3 (U1, U2) and 5.4 (V1) on images, model-free (docs/results.md, "Imaging in the loop"). The
 // 5.3 runs are shortened to 300 servo frames per target (they settle within about 250).
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 #pragma once
-// The files `sonoservo sim` writes: summary.json, trace.csv (formats in the README).
+// The files `sonoservo sim` writes: summary.json, trace.csv (formats in docs/formats.md).
 #include <filesystem>
 #include <string>
 

@@ -1,5 +1,5 @@
 #pragma once
-// A simulation scenario (the YAML format documented in the README, "Scenario files").
+// A simulation scenario (the YAML format documented in docs/formats.md, "Scenario file").
 #include <yaml-cpp/yaml.h>
 
 #include <optional>

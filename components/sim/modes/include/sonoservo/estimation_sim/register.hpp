@@ -10,7 +10,7 @@ namespace sonoservo::estimation_sim {
 void registerNormalSources();
 
 /// The estimator configuration a scenario asks for: the thesis tuning of the method, overridden
-/// by any key of the `estimator:` map (keys and units in the README). Throws sim::ConfigError.
+/// by any key of the `estimator:` map (keys and units in docs/formats.md). Throws sim::ConfigError.
 estimation::ModelFreeConfig configFromYaml(const std::string& method, const YAML::Node& estimator, int points);
 
 }  // namespace sonoservo::estimation_sim
