@@ -30,6 +30,7 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(cmake/SonoservoSubdirs.cmake)
 include(cmake/SonoservoFuzzing.cmake)
 include(cmake/SonoservoTargetFlags.cmake)
+include(cmake/SonoservoInstall.cmake)
 
 # The DDS-free core first, then what builds on it. Each folder owns its CMakeLists.
 sonoservo_add_subdirectory_if_present(components/core)
@@ -71,5 +72,5 @@ if(SONOSERVO_BUILD_FUZZERS)
   sonoservo_add_subdirectory_if_present(fuzz)
 endif()
 
-install(DIRECTORY idl/ DESTINATION share/sonoservo/idl FILES_MATCHING PATTERN "*.idl")
-install(DIRECTORY bringup/ DESTINATION share/sonoservo/bringup)
+# `cmake --install`: bin/sonoservo, lib/ (component libraries), share/sonoservo/{bringup,idl}.
+sonoservo_install()

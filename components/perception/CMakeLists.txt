@@ -1,6 +1,5 @@
 # The perception side of the component graph: imaging, segmentation, estimation (see README.md),
 # plus the message conversions every graph component shares.
-include(GNUInstallDirs)
 
 # Core types <-> message classes, stamps and the frame-sequence convention.
 add_library(sonoservo_message_conversions STATIC conversions/src/message_conversions.cpp)
@@ -22,7 +21,6 @@ target_link_libraries(sonoservo_perception_components
   PUBLIC sonoservo_runtime sonoservo_core sonoservo_imaging sonoservo_probe_sim sonoservo_sim
   PRIVATE sonoservo_message_conversions sonoservo_imaging_sim sonoservo_estimation_sim
           sonoservo_estimation sonoservo_phantom)
-install(TARGETS sonoservo_perception_components LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 # Nothing references a component library's symbols directly (components are created by name), so
 # a linker with --as-needed would drop it: keep it on the link line of whoever links it.
 target_link_options(sonoservo_perception_components INTERFACE "LINKER:--no-as-needed")

@@ -1,12 +1,10 @@
 # The robot in the component graph: `sim_robot` (RobotDriverComponent over the simulated robot).
-include(GNUInstallDirs)
 # SHARED so that the SONOSERVO_REGISTER_COMPONENT registration is kept (runtime README).
 add_library(sonoservo_robot_component SHARED src/robot_driver_component.cpp src/sim_robot_component.cpp)
 target_include_directories(sonoservo_robot_component PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(sonoservo_robot_component
   PUBLIC sonoservo_runtime sonoservo_robot_sim
   PRIVATE sonoservo_message_conversions sonoservo_sim)
-install(TARGETS sonoservo_robot_component LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 # Nothing references a component library's symbols directly (components are created by name), so
 # a linker with --as-needed would drop it: keep it on the link line of whoever links it.
 target_link_options(sonoservo_robot_component INTERFACE "LINKER:--no-as-needed")

@@ -16,7 +16,6 @@ foreach(optional sonoservo_estimation_sim sonoservo_imaging_sim)
     target_compile_definitions(sonoservo PRIVATE HAVE_${flag}=1)
   endif()
 endforeach()
-install(TARGETS sonoservo RUNTIME DESTINATION bin)
 
 # The DDS component graph: launch / container / topic, when the runtime is in the build. The
 # component libraries are SHARED, so their registrations survive linking.
