@@ -91,6 +91,10 @@ TEST(Cli, SimWritesSummaryTraceAndPlots) {
   EXPECT_TRUE(j["ok"].get<bool>());
   EXPECT_TRUE(j["targets"][0]["converged"].get<bool>());
   EXPECT_LT(j["targets"][0]["feature_error_norm"].get<double>(), 1e-6);
+  // Five features on the ellipsoid fix 5 DOF: the report must not call the pose distance an error.
+  EXPECT_EQ(j["targets"][0]["constrained_dofs"].get<int>(), 5);
+  EXPECT_NE(r.out.find("these features fix 5 of the 6 DOF, so the pose is free along the other 1"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("pose error"), std::string::npos) << r.out;
   for (const char* png : {"feature_errors.png", "velocities.png", "trajectory.png", "contours.png"})
     EXPECT_GT(std::filesystem::file_size(out / png), 1000u) << png;
   EXPECT_GT(std::filesystem::file_size(out / "trace.csv"), 10000u);

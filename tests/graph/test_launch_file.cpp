@@ -141,7 +141,8 @@ TEST(MissionRecorder, SendsTheNextTargetAfterConvergenceAndReportsLikeTheSim) {
   EXPECT_EQ(m.currentTarget(), 0);
   EXPECT_EQ(m.target(0).s_star.size(), 5);
   m.onPose({1.0, m.scenario().start_pose});
-  m.onFeatures({1.0, 0, Eigen::VectorXd::Ones(5), m.target(0).s_star, Eigen::VectorXd::Constant(5, 1e-4)});
+  m.onFeatures({1.0, 0, Eigen::VectorXd::Ones(5), m.target(0).s_star, Eigen::VectorXd::Constant(5, 1e-4),
+                Eigen::MatrixXd::Identity(5, 6)});
   m.onCommand({1.0, Twist::Constant(0.01)});
   EXPECT_EQ(m.onStatus({ServoState::Servoing, 0, 0, 1.0, ""}), MissionAction::None);
   EXPECT_EQ(m.onStatus({ServoState::Fault, 0, 3, 1.0, "stale frame"}), MissionAction::None);  // transient
@@ -157,6 +158,7 @@ TEST(MissionRecorder, SendsTheNextTargetAfterConvergenceAndReportsLikeTheSim) {
   EXPECT_EQ(r.targets[0].iterations, 40);
   EXPECT_DOUBLE_EQ(r.targets[0].time, 40 * 0.04);
   EXPECT_NEAR(r.targets[0].feature_error_norm, std::sqrt(5) * 1e-4, 1e-15);
+  EXPECT_EQ(r.targets[0].constrained_dofs, 5);  // rank of the last frame's L: five features
   ASSERT_EQ(r.trace.size(), 1u);
   EXPECT_EQ(r.trace[0].velocity, Twist::Constant(0.01));  // matched by stamp
   EXPECT_EQ(r.labels.size(), 5u);

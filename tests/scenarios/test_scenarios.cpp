@@ -1,5 +1,5 @@
 // Runs every shipped scenario through the `sonoservo` executable (`sim`, DDS-free, faster than real
-// time) and asserts the figures the README states for it (scenario_expectations.cpp).
+// time) and asserts the figures docs/results.md states for it (scenario_expectations.cpp).
 #include "scenario_expectations.hpp"
 
 #include <gtest/gtest.h>
@@ -149,6 +149,10 @@ TEST_P(ScenarioRun, ReproducesItsFigures) {
               << t.value("rotation_error", nlohmann::json()) << " rad, normals mean "
               << t.value("normal_error_mean_deg", nlohmann::json()) << " deg\n";
     EXPECT_EQ(t.at("converged").get<bool>(), b.converged);
+    // Every shipped section is asymmetric enough that L has full row rank: 5 features fix 5 DOF, 6 fix 6.
+    if (t.contains("constrained_dofs")) {
+      EXPECT_EQ(t.at("constrained_dofs").get<int>(), std::min<int>(6, static_cast<int>(summary.at("features").size())));
+    }
     EXPECT_GE(iterations, b.minIterations);
     EXPECT_LE(iterations, b.maxIterations);
     EXPECT_LE(t.at("feature_error_norm").get<double>(), b.maxFeatureErrorNorm);

@@ -1,17 +1,36 @@
 #include "run_report.hpp"
 
+#include <algorithm>
 #include <iomanip>
 #include <iostream>
 
 namespace sonoservo::cli {
+
+namespace {
+
+/// A feature set that fixes fewer than 6 DOF (five features; a symmetric section) leaves the pose
+/// free along the rest: the distance to the capture pose is then not an error of the servo, and
+/// the line says so instead of printing it as "pose error".
+void printPoseDistance(const sim::TargetResult& t, std::size_t feature_rows) {
+  const int dofs = t.constrained_dofs >= 0 ? t.constrained_dofs : static_cast<int>(std::min<std::size_t>(feature_rows, 6));
+  if (dofs >= 6) {
+    std::cout << ", pose error " << t.position_error << " m / " << t.rotation_error << " rad";
+    return;
+  }
+  std::cout << "; these features fix " << dofs << " of the 6 DOF, so the pose is free along the other " << 6 - dofs
+            << " (distance to the capture pose " << t.position_error << " m / " << t.rotation_error
+            << " rad, not an error)";
+}
+
+}  // namespace
 
 void printRunReport(const sim::SimulationResult& r, const std::filesystem::path& out, const std::string& command) {
   if (!r.error.empty()) std::cerr << command << ": " << r.error << "\n";
   for (std::size_t i = 0; i < r.targets.size(); ++i) {
     const auto& t = r.targets[i];
     std::cout << "target " << i + 1 << ": " << (t.converged ? "reached" : "NOT reached") << " after " << t.iterations
-              << " iterations (" << t.time << " s), |s - s*| = " << std::setprecision(3) << t.feature_error_norm
-              << ", pose error " << t.position_error << " m / " << t.rotation_error << " rad";
+              << " iterations (" << t.time << " s), |s - s*| = " << std::setprecision(3) << t.feature_error_norm;
+    printPoseDistance(t, r.labels.size());
     if (!t.fault.empty()) std::cout << ", fault: " << t.fault;
     std::cout << "\n";
   }

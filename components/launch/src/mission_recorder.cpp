@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "sonoservo/core/pose_observability.hpp"
 #include "sonoservo/phantom/slicer.hpp"
 
 namespace sonoservo::launch {
@@ -115,6 +116,8 @@ void MissionRecorder::closeTarget(bool converged, int iterations, const std::str
   if (last_servo_row_) {
     r.feature_error = rows_[*last_servo_row_].sample.error;
     r.feature_error_norm = r.feature_error.norm();
+    const Eigen::MatrixXd& L = rows_[*last_servo_row_].sample.interaction;
+    if (L.size() > 0) r.constrained_dofs = constrainedDofs(L);
   } else {
     r.feature_error = Eigen::VectorXd::Constant(set_.rows(), std::nan(""));
     r.feature_error_norm = std::nan("");

@@ -26,6 +26,7 @@ nlohmann::json targetJson(const TargetResult& t) {
   j["feature_error_norm"] = finiteOrNull(t.feature_error_norm);
   j["position_error"] = t.position_error;
   j["rotation_error"] = t.rotation_error;
+  if (t.constrained_dofs >= 0) j["constrained_dofs"] = t.constrained_dofs;
   j["target_pose"] = vectorJson(t.target_pose.toVector());
   j["reached_pose"] = vectorJson(t.reached_pose.toVector());
   j["desired_features"] = vectorJson(t.desired_features);

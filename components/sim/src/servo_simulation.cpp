@@ -5,6 +5,7 @@
 #include <numbers>
 #include <tuple>
 
+#include "sonoservo/core/pose_observability.hpp"
 #include "sonoservo/phantom/slicer.hpp"
 
 namespace sonoservo::sim {
@@ -233,7 +234,9 @@ class Loop {
           break;
         }
         try {
-          command = law_.compute(set_.interaction(last.features), r.error);
+          const Eigen::MatrixXd L = set_.interaction(last.features);
+          out.constrained_dofs = constrainedDofs(L);
+          command = law_.compute(L, r.error);
         } catch (const std::exception& e) {
           command = holdStill(e.what());
         }

@@ -21,6 +21,7 @@ struct FeatureSample {
   double stamp = 0;
   int target_id = 0;
   Eigen::VectorXd s, s_star, error;
+  Eigen::MatrixXd interaction;  ///< L of the frame (rows x 6); empty when the message's sizes disagree
 };
 struct StatusSample {
   control::ServoState state = control::ServoState::Idle;

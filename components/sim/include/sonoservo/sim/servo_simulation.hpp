@@ -39,6 +39,9 @@ struct TargetResult {
   double feature_error_norm = 0;
   double position_error = 0;  ///< m, reached pose vs the pose the target was captured at
   double rotation_error = 0;  ///< rad
+  /// DOF the feature set fixes at the last servoed frame (rank of L, constrainedDofs); -1 when no
+  /// L was computed. Below 6, position_error / rotation_error include motion s does not see.
+  int constrained_dofs = -1;
   Pose target_pose, reached_pose;
   std::string fault;  ///< why the target was abandoned, if it was
   std::vector<Contour> desired_sections, reached_sections;
