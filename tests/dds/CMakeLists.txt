@@ -5,7 +5,7 @@ sonoservo_add_gtest(test_dds_transport
   LIBS sonoservo_runtime
   LABELS dds)
 sonoservo_add_gtest(test_dds_runtime
-  SOURCES test_parameters.cpp test_executor.cpp test_components.cpp test_topic_tools.cpp test_fault_injection.cpp
+  SOURCES test_parameters.cpp test_executor.cpp test_components.cpp test_topic_tools.cpp test_fault_injection.cpp test_logger.cpp
   LIBS sonoservo_runtime
   LABELS dds)
 

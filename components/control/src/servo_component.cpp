@@ -94,7 +94,7 @@ class Servo : public runtime::Component {
       }
       machine_.setTarget(spec);
     } catch (const std::exception& e) {
-      std::cerr << "servo '" << name() << "': rejected target: " << e.what() << "\n";
+      logger().warn(std::string("rejected target: ") + e.what());
       ServoStep rejected;
       rejected.state = ServoState::Fault;
       rejected.target_id = spec.id;

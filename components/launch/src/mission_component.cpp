@@ -26,6 +26,15 @@ Eigen::VectorXd vector(const std::vector<double>& v) {
   return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
 }
 
+/// L of a servo/features message (row-major rows x cols), or empty unless cols is 6 and the
+/// sizes agree (the message comes from outside: its sizes are checked, not trusted).
+Eigen::MatrixXd interactionOf(const msgs::ServoFeatures_& m) {
+  const auto& data = m.interaction_matrix();
+  if (m.cols() != 6 || m.rows() == 0 || data.size() != static_cast<std::size_t>(m.rows()) * 6 || m.rows() != m.s().size())
+    return {};
+  return Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 6, Eigen::RowMajor>>(data.data(), m.rows(), 6);
+}
+
 
 sim::Scenario scenarioParameter(runtime::Parameters& parameters) {
   const std::string path = parameters.declare<std::string>("scenario", "", runtime::check::notEmpty());
@@ -136,7 +145,7 @@ MissionComponent::MissionComponent(const runtime::ComponentOptions& options)
         std::lock_guard lock(impl->mutex);
         impl->recorder.onFeatures(
             FeatureSample{seconds(m->header().stamp()), static_cast<int>(m->target_id()), vector(m->s()), vector(m->s_star()),
-                          vector(m->error())});
+                          vector(m->error()), interactionOf(*m)});
       });
   impl->commands = ctx.createSubscription<geometry::TwistStamped_>(
       "servo/cmd_twist", runtime::qos::stream(), [impl](const std::shared_ptr<const geometry::TwistStamped_>& m) {
@@ -145,12 +154,14 @@ MissionComponent::MissionComponent(const runtime::ComponentOptions& options)
         impl->recorder.onCommand(CommandSample{seconds(m->header().stamp()), v});
       });
   impl->poses = ctx.createSubscription<geometry::PoseStamped_>(
-      "robot/probe_pose", runtime::qos::robotState(), [impl](const std::shared_ptr<const geometry::PoseStamped_>& m) {
+      "robot/probe_pose", runtime::qos::robotState(), [impl, log = &ctx.logger()](const std::shared_ptr<const geometry::PoseStamped_>& m) {
         Pose pose;
         try {
           pose = graph::fromPoseMsg(m->pose());
         } catch (const std::invalid_argument& e) {  // not recorded: the trace keeps the last good pose
-          if (impl->bad_poses.fetch_add(1) == 0) std::cerr << "mission: ignoring a bad robot/probe_pose: " << e.what() << "\n";
+          log->throttled(runtime::LogLevel::Warn, "bad pose",
+                         std::string("ignoring a bad robot/probe_pose: ") + e.what() + " (" +
+                             std::to_string(impl->bad_poses.fetch_add(1) + 1) + " so far)");
           return;
         }
         std::lock_guard lock(impl->mutex);

@@ -2,7 +2,6 @@
 
 #include <sonoservo/runtime/component_registry.hpp>
 
-#include "component_log.hpp"
 #include "scenario_source.hpp"
 #include "sonoservo/estimation/model_free_normals.hpp"
 #include "sonoservo/estimation_sim/register.hpp"
@@ -54,7 +53,7 @@ void EstimationComponent::onConfigure() {
     }
   }
   pipelines_.clear();
-  logLine(name(), "normals: " + method_);
+  logger().info("normals: " + method_);
 }
 
 estimation::ModelFreeNormals& EstimationComponent::pipelineFor(std::uint32_t section_id) {
@@ -69,7 +68,7 @@ void EstimationComponent::onPose(const gm::PoseStamped_& msg) {
   try {
     poses_.push_back({msg.header().stamp(), graph::fromPoseMsg(msg.pose())});
   } catch (const std::invalid_argument& e) {
-    logLine(name(), std::string("ignoring a bad probe/pose: ") + e.what());
+    logger().warn(std::string("ignoring a bad probe/pose: ") + e.what());
     return;
   }
   while (static_cast<int>(poses_.size()) > pose_history_) poses_.pop_front();
@@ -81,7 +80,8 @@ void EstimationComponent::onContour(const ContourPtr& contour) {
   pending_.push_back(contour);
   if (pending_.size() > kMaxPendingContours) {
     pending_.pop_front();
-    logCounted(name(), ++unmatched_, "contour dropped: no probe/pose with its stamp arrived");
+    logger().throttled(runtime::LogLevel::Warn, "contour dropped",
+                      std::string("contour dropped: no probe/pose with its stamp arrived (") + std::to_string(++unmatched_) + " so far)");
   }
 }
 
@@ -97,8 +97,9 @@ bool EstimationComponent::tryProcess(const ContourPtr& contour) {
 
 void EstimationComponent::process(const so::Contour_& msg, const Pose& world_T_probe) {
   if (msg.section_id() > kMaxSectionId) {
-    logCounted(name(), ++rejected_, "contour rejected: section_id " + std::to_string(msg.section_id()) + " > " +
-                                        std::to_string(kMaxSectionId));
+    logger().throttled(runtime::LogLevel::Warn, "contour rejected",
+                      "contour rejected: section_id " + std::to_string(msg.section_id()) + " > " +
+                                        std::to_string(kMaxSectionId) + " (" + std::to_string(++rejected_) + " so far)");
     return;
   }
   Contour contour;
@@ -108,7 +109,8 @@ void EstimationComponent::process(const so::Contour_& msg, const Pose& world_T_p
     validateContour(contour);
     contour = counterClockwise(std::move(contour));
   } catch (const InvalidContour& e) {
-    logCounted(name(), ++rejected_, std::string("contour rejected, no normals: ") + e.what());
+    logger().throttled(runtime::LogLevel::Warn, "contour rejected",
+                      std::string("contour rejected, no normals: ") + e.what() + " (" + std::to_string(++rejected_) + " so far)");
     return;
   }
   so::NormalField_ field;
@@ -126,7 +128,8 @@ void EstimationComponent::process(const so::Contour_& msg, const Pose& world_T_p
       return;
     }
     if (!r.status.usable()) {
-      logCounted(name(), ++faults_, "normal estimation fault, no normals: " + r.status.reason);
+      logger().throttled(runtime::LogLevel::Warn, "normal estimation fault",
+                      "normal estimation fault, no normals: " + r.status.reason + " (" + std::to_string(++faults_) + " so far)");
       return;
     }
     field.points(graph::toPointMsgs(r.points));

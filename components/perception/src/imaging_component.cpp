@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstring>
 
-#include "component_log.hpp"
 #include "scenario_source.hpp"
 #include "sonoservo/graph/message_conversions.hpp"
 #include "sonoservo/hardware/probe_driver.hpp"
@@ -45,7 +44,7 @@ void ImagingComponent::onConfigure() {
   }
   publishGeometry();
   const ImageGeometry g = probe_->geometry();
-  logLine(name(), probe_->name() + " probe, " + std::to_string(g.width_px) + "x" + std::to_string(g.height_px) +
+  logger().info(probe_->name() + " probe, " + std::to_string(g.width_px) + "x" + std::to_string(g.height_px) +
                       " pixels of " + std::to_string(g.spacing_x * 1e3) + " mm at " + std::to_string(rate_) + " Hz");
 }
 
@@ -93,17 +92,18 @@ void ImagingComponent::tick() {
                                     : std::optional<std::string>("no probe pose yet on robot/probe_pose");
   if (problem) {
     ++stale_frames_;
-    if (!reporting_stale_) logLine(name(), "probe pose unusable: " + *problem + ": no image until a fresh one");
+    if (!reporting_stale_) logger().warn("probe pose unusable: " + *problem + ": no image until a fresh one");
     reporting_stale_ = true;
     return;
   }
-  if (reporting_stale_) logLine(name(), "fresh probe pose: imaging again");
+  if (reporting_stale_) logger().info("fresh probe pose: imaging again");
   reporting_stale_ = false;
   Pose world_T_probe;
   try {
     world_T_probe = graph::fromPoseMsg(latest_pose_->pose());
   } catch (const std::invalid_argument& e) {
-    logCounted(name(), ++failed_frames_, std::string("bad probe pose, frame skipped: ") + e.what());
+    logger().throttled(runtime::LogLevel::Warn, "bad probe pose",
+                      std::string("bad probe pose, frame skipped: ") + e.what() + " (" + std::to_string(++failed_frames_) + " so far)");
     return;
   }
   const auto stamp = graph::nowMsg();
@@ -112,7 +112,8 @@ void ImagingComponent::tick() {
   try {
     pixels = probe_->acquire(world_T_probe, sequence);
   } catch (const std::exception& e) {
-    logCounted(name(), ++failed_frames_, std::string("probe failed, frame skipped: ") + e.what());
+    logger().throttled(runtime::LogLevel::Warn, "probe failed",
+                      std::string("probe failed, frame skipped: ") + e.what() + " (" + std::to_string(++failed_frames_) + " so far)");
     return;
   }
   auto image = std::make_shared<sm::Image_>();

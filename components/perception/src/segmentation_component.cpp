@@ -2,7 +2,6 @@
 
 #include <sonoservo/runtime/component_registry.hpp>
 
-#include "component_log.hpp"
 #include "scenario_source.hpp"
 #include "sonoservo/graph/message_conversions.hpp"
 #include "sonoservo/imaging/errors.hpp"
@@ -83,7 +82,7 @@ void SegmentationComponent::onGeometry(const so::ImageGeometry_& m) {
   try {
     g.validate();
   } catch (const std::invalid_argument& e) {
-    logLine(name(), std::string("ignoring a bad probe/geometry: ") + e.what());
+    logger().warn(std::string("ignoring a bad probe/geometry: ") + e.what());
     return;
   }
   if (segmenter_ && segmenter_->geometry().width_px == g.width_px && segmenter_->geometry().height_px == g.height_px &&
@@ -104,7 +103,8 @@ void SegmentationComponent::onPose(const gm::PoseStamped_& msg) {
 }
 
 void SegmentationComponent::reject(const std::string& why) {
-  logCounted(name(), ++rejected_images_, "image rejected, no contour: " + why);
+  logger().throttled(runtime::LogLevel::Warn, "image rejected",
+                      "image rejected, no contour: " + why + " (" + std::to_string(++rejected_images_) + " so far)");
 }
 
 void SegmentationComponent::onImage(const sm::Image_& image) {
@@ -133,7 +133,8 @@ void SegmentationComponent::onImage(const sm::Image_& image) {
   }
   ++frames_segmented_;
   if (found.empty()) {
-    logCounted(name(), ++frames_without_object_, segmenter_->lastProblem() + ": no contour", 25);
+    logger().throttled(runtime::LogLevel::Warn, "no object",
+                      segmenter_->lastProblem() + ": no contour" + " (" + std::to_string(++frames_without_object_) + " so far)");
     return;
   }
   if (!segmenter_->needsPoseToStart()) poses_.clear();

@@ -23,10 +23,6 @@ uint8_t modeConstant(hardware::RobotMode mode) {
   return MODE_INACTIVE;
 }
 
-void logLine(const std::string& component, const std::string& message) {
-  std::cerr << "[" << component << "] " << message << std::endl;
-}
-
 }  // namespace
 
 RobotDriverComponent::RobotDriverComponent(const runtime::ComponentOptions& options, RobotDriverSetup setup)
@@ -58,13 +54,13 @@ void RobotDriverComponent::onConfigure() {
 
 void RobotDriverComponent::onActivate() {
   driver_->enable();
-  logLine(name(), driver_->name() + " robot enabled: following robot/cmd_twist");
+  logger().info(driver_->name() + " robot enabled: following robot/cmd_twist");
 }
 
 void RobotDriverComponent::onDeactivate() {
   driver_->disable();
   publishState();
-  logLine(name(), driver_->name() + " robot disabled: motion refused");
+  logger().info(driver_->name() + " robot disabled: motion refused");
 }
 
 void RobotDriverComponent::onCleanup() { stopStateTimer(); }
@@ -82,13 +78,14 @@ void RobotDriverComponent::stopStateTimer() {
 void RobotDriverComponent::onCommand(const gm::TwistStamped_& command) {
   const Twist twist = graph::fromTwistMsg(command.twist());  // converted once per command (500 Hz - 1 kHz)
   if (!twist.allFinite()) {
-    if (++invalid_ == 1 || invalid_ % 500 == 0) logLine(name(), "rejected a non-finite twist command (" + std::to_string(invalid_) + " so far)");
+    logger().throttled(runtime::LogLevel::Warn, "non-finite command",
+                       "rejected a non-finite twist command (" + std::to_string(++invalid_) + " so far)");
     return;
   }
   // A command may be neither older nor further ahead than the watchdog's timeout.
   if (const auto problem = graph::stampProblem(command.header().stamp(), settings_.command_timeout, settings_.command_timeout)) {
-    if (++stale_ == 1 || stale_ % 500 == 0)
-      logLine(name(), "rejected a command: " + *problem + " (" + std::to_string(stale_) + " so far)");
+    logger().throttled(runtime::LogLevel::Warn, "rejected command",
+                       "rejected a command: " + *problem + " (" + std::to_string(++stale_) + " so far)");
     return;
   }
   if (!driver_->writeCommand(twist)) {

@@ -1,6 +1,5 @@
 #include <sonoservo/runtime/component_context.hpp>
 
-#include <iostream>
 #include <thread>
 
 namespace sonoservo::runtime {
@@ -14,13 +13,15 @@ std::string ddsTopicName(const std::string& rosName) {
 
 ComponentContext::ComponentContext(std::string componentName, Transport& transport, IntraProcessBus& bus, bool realtime,
                                    FaultPlan faults)
-    : componentName_(std::move(componentName)), transport_(transport), bus_(bus), faults_(std::move(faults)) {
+    : componentName_(std::move(componentName)),
+      transport_(transport),
+      bus_(bus),
+      logger_(componentName_),
+      faults_(std::move(faults)) {
   SerialExecutor::Options options;
   options.name = componentName_;
   options.realtime = realtime;
-  options.onError = [name = componentName_](const std::string& what) {
-    std::cerr << "sonoservo: component '" << name << "': callback failed: " << what << '\n';
-  };
+  options.onError = [this](const std::string& what) { logger_.error("callback failed: " + what); };
   executor_ = std::make_unique<SerialExecutor>(std::move(options));
 }
 
@@ -40,8 +41,8 @@ void ComponentContext::setActive(bool active) {
   for (auto& entry : subscriptions_) entry.reschedule();  // deliver what arrived while inactive
   for (const StallFault& stall : faults_.stalls)  // injected: the whole component stops responding
     executor_->postAfter(std::chrono::nanoseconds(static_cast<std::int64_t>(stall.at * 1e9)),
-                         [name = componentName_, duration = stall.duration] {
-                           std::cerr << "sonoservo: component '" << name << "': injected stall of " << duration << " s\n";
+                         [this, duration = stall.duration] {
+                           logger_.warn("injected stall of " + std::to_string(duration) + " s");
                            std::this_thread::sleep_for(std::chrono::duration<double>(duration));
                          });
 }

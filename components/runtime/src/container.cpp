@@ -1,5 +1,6 @@
 #include <sonoservo/runtime/container.hpp>
 #include <sonoservo/runtime/component_registry.hpp>
+#include <sonoservo/runtime/logger.hpp>
 #include <sonoservo/runtime/steady_allocator.hpp>
 
 #include <algorithm>
@@ -10,7 +11,7 @@ namespace sonoservo::runtime {
 
 Container::Container(ContainerOptions options) : options_(std::move(options)) {
   // A container is a component process: its frame-rate buffers must not page-fault every frame.
-  if (!useSteadyAllocator()) std::fprintf(stderr, "[container %s] warning: glibc refused the malloc thresholds\n", options_.name.c_str());
+  if (!useSteadyAllocator()) runtimeLogger().warn("container " + options_.name + ": glibc refused the malloc thresholds");
   transport_ = makeTransport(options_.transport);
 }
 
@@ -33,7 +34,7 @@ Component& Container::load(const ComponentSpec& spec) {
     throw std::invalid_argument("container '" + options_.name + "': component name '" + name + "' is used twice");
   Loaded loaded;
   FaultPlan faults = faultPlanFromYaml(spec.faults, "component '" + name + "': faults");
-  if (!faults.empty()) std::fprintf(stderr, "[container %s] component '%s' runs with injected faults\n", options_.name.c_str(), name.c_str());
+  if (!faults.empty()) runtimeLogger().warn("container " + options_.name + ": component '" + name + "' runs with injected faults");
   loaded.context = std::make_unique<ComponentContext>(name, *transport_, bus_, spec.realtime, std::move(faults));
   Parameters parameters(name, spec.parameters);
   loaded.component = ComponentRegistry::instance().create(spec.type, ComponentOptions{name, parameters, *loaded.context});

@@ -4,6 +4,8 @@
 #include "cyclone_descriptors.hpp"
 #include "cyclone_sertype_probe.hpp"
 
+#include <sonoservo/runtime/logger.hpp>
+
 extern "C" {
 #include <dds/ddsi/ddsi_serdata.h>
 }
@@ -180,8 +182,9 @@ class CycloneReader final : public RawReader {
   void deliver(ddsi_serdata& serdata, const dds_sample_info_t& info) {
     const uint32_t size = ddsi_serdata_size(&serdata);
     if (size > maxPayloadBytes_) {  // bounded before the buffer is sized for it (message_type.hpp)
-      std::fprintf(stderr, "sonoservo: dropped a sample of %u bytes on '%s' (limit %zu)\n", size, sink_.topic.c_str(),
-                   maxPayloadBytes_);
+      runtimeLogger().throttled(LogLevel::Warn, "oversized " + sink_.topic,
+                                "dropped a sample of " + std::to_string(size) + " bytes on '" + sink_.topic + "' (limit " +
+                                    std::to_string(maxPayloadBytes_) + ")");
       return;
     }
     if (payload_.max_size < size) payload_.reserve(size);
@@ -189,7 +192,8 @@ class CycloneReader final : public RawReader {
     payload_.length = size;
     payload_.pos = 0;
     if (!typeSupport_->deserialize(&payload_, scratch_)) {
-      std::fprintf(stderr, "sonoservo: dropped an undecodable sample on '%s' (%u bytes)\n", sink_.topic.c_str(), size);
+      runtimeLogger().throttled(LogLevel::Warn, "undecodable " + sink_.topic,
+                                "dropped an undecodable sample on '" + sink_.topic + "' (" + std::to_string(size) + " bytes)");
       return;
     }
     SampleMeta meta;

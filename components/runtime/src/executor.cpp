@@ -5,7 +5,7 @@
 
 #include <exception>
 #include <future>
-#include <iostream>
+#include <sonoservo/runtime/logger.hpp>
 #include <memory>
 #include <stdexcept>
 
@@ -106,7 +106,7 @@ void SerialExecutor::runGuarded(const std::function<void()>& task) {
     task();
   } catch (const std::exception& error) {
     if (options_.onError) options_.onError(error.what());
-    else std::cerr << "sonoservo: [" << options_.name << "] callback threw: " << error.what() << '\n';
+    else runtimeLogger().error("[" + options_.name + "] callback threw: " + error.what());
   }
 }
 

@@ -7,7 +7,7 @@
 
 #include <algorithm>
 #include <cctype>
-#include <iostream>
+#include <sonoservo/runtime/logger.hpp>
 #include <stdexcept>
 
 namespace sonoservo::runtime {
@@ -78,10 +78,10 @@ std::string qosPolicyName(int policyId) {
 }
 
 void reportIncompatibleQos(Vendor vendor, const TransportEvent& event) {
-  std::cerr << "\n*** sonoservo: INCOMPATIBLE QoS on topic '" << event.topic << "' (" << vendorName(vendor) << ' '
-            << (event.onReader ? "reader" : "writer") << "): policy " << event.policy << ", " << event.count
-            << " incompatible peer(s) - this endpoint will NOT receive/deliver data from/to them ***\n"
-            << std::flush;
+  runtimeLogger().error("*** INCOMPATIBLE QoS on topic '" + event.topic + "' (" + std::string(vendorName(vendor)) + " " +
+                        (event.onReader ? "reader" : "writer") + "): policy " + event.policy + ", " +
+                        std::to_string(event.count) +
+                        " incompatible peer(s) - this endpoint will NOT receive/deliver data from/to them ***");
 }
 
 std::unique_ptr<Transport> makeTransport(const TransportOptions& options) {

@@ -55,6 +55,7 @@ class Component {
   virtual void onShutdown() {}
 
   ComponentContext& context() { return context_; }
+  Logger& logger() { return context_.logger(); }
   bool isActive() const { return state_ == LifecycleState::Active; }
 
  private:

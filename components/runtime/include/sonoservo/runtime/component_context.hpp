@@ -10,6 +10,7 @@
 #include <sonoservo/runtime/executor.hpp>
 #include <sonoservo/runtime/fault_injection.hpp>
 #include <sonoservo/runtime/intra_process_bus.hpp>
+#include <sonoservo/runtime/logger.hpp>
 #include <sonoservo/runtime/message_type.hpp>
 #include <sonoservo/runtime/qos.hpp>
 #include <sonoservo/runtime/transport.hpp>
@@ -229,6 +230,8 @@ class ComponentContext {
   bool isActive() const { return active_.load(); }
   Vendor vendor() const { return transport_.vendor(); }
   SerialExecutor& executor() { return *executor_; }
+  /// "[level] [component] message" lines; `throttled` for problems that repeat at stream rate.
+  Logger& logger() { return logger_; }
 
   // Used by Component / Container.
   void setActive(bool active);
@@ -246,6 +249,7 @@ class ComponentContext {
   std::string componentName_;
   Transport& transport_;
   IntraProcessBus& bus_;
+  Logger logger_;  // before executor_: callbacks may log until the executor has stopped
   std::atomic<bool> active_{false};
   std::unique_ptr<SerialExecutor> executor_;
   std::vector<SubscriptionEntry> subscriptions_;
