@@ -3,6 +3,7 @@
 // non-trivial sample values for every message type (so a field dropped or misaligned on the wire
 // shows up as an inequality).
 #include <sonoservo/runtime/messages.hpp>
+#include <sonoservo/test/test_domain.hpp>
 #include <sonoservo/runtime/transport.hpp>
 
 #include <chrono>
@@ -19,12 +20,7 @@ namespace sm = sensor_msgs::msg::dds_;
 namespace so = sonoservo_msgs::msg::dds_;
 namespace stdm = std_msgs::msg::dds_;
 
-/// Each test uses its own domain so parallel ctest runs never see each other. Base 150 (ports
-/// 44900+) can be moved with SONOSERVO_TEST_DOMAIN_BASE.
-inline int testDomain(int index) {
-  const char* base = std::getenv("SONOSERVO_TEST_DOMAIN_BASE");
-  return (base ? std::atoi(base) : 150) + index;
-}
+// Each test uses its own domain: testDomain(0..39) (sonoservo/test/test_domain.hpp).
 
 /// Polls until `done` or the timeout (generous: discovery on a loaded 2-core VM can take seconds).
 inline bool waitFor(const std::function<bool()>& done, std::chrono::milliseconds timeout = std::chrono::seconds(15)) {

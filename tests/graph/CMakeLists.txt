@@ -1,6 +1,6 @@
 # The component graph (issue #4): the DDS-free control core and launch files, the servo and
 # streamer components in containers (both vendors), and end-to-end runs of the launch files.
-# DDS tests use domains 200-224 (+ SONOSERVO_TEST_DOMAIN_BASE - 150 when set; see graph_test_support.hpp).
+# DDS tests use domains 200-224: offsets 50-74 of tests/support/sonoservo/test/test_domain.hpp.
 find_package(nlohmann_json REQUIRED)
 set(graph_defs SONOSERVO_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/bringup/scenarios"
                SONOSERVO_BRINGUP_DIR="${PROJECT_SOURCE_DIR}/bringup"

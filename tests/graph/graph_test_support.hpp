@@ -1,13 +1,9 @@
 #pragma once
-// Domains of the graph tests: 200-215 by default; SONOSERVO_TEST_DOMAIN_BASE (the tests/dds base,
-// 150 by default) moves them by the same amount.
-#include <cstdlib>
+// Domains of the graph tests: offsets 50-74 of sonoservo/test/test_domain.hpp (200-224 by default).
+#include <sonoservo/test/test_domain.hpp>
 
 namespace sonoservo::graph_test {
 
-inline int graphDomain(int index) {
-  const char* base = std::getenv("SONOSERVO_TEST_DOMAIN_BASE");
-  return (base ? std::atoi(base) + 50 : 200) + index;
-}
+inline int graphDomain(int index) { return test::testDomain(50 + index); }
 
 }  // namespace sonoservo::graph_test

@@ -4,6 +4,7 @@
 // participant left at the default (loopback only) must not see anything across the link.
 // Needs root (CAP_NET_ADMIN) and `ip` (iproute2). Skips only when not root; as root, a namespace
 // or link that cannot be made is a failure (a broken setup must not pass as "skipped").
+#include <sonoservo/test/test_domain.hpp>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <spawn.h>
@@ -87,10 +88,7 @@ class NamespacedProcess {
   pid_t pid_ = -1;
 };
 
-int testDomain(int index) {
-  const char* base = std::getenv("SONOSERVO_TEST_DOMAIN_BASE");
-  return (base ? std::atoi(base) : 150) + index;
-}
+using sonoservo::test::testDomain;  // offsets 76-79 (test_domain.hpp)
 
 class TwoHosts : public ::testing::Test {
  protected:
@@ -134,7 +132,7 @@ class TwoHostsVendors : public TwoHosts, public ::testing::WithParamInterface<Ve
 
 TEST_P(TwoHostsVendors, PosesAndImagesCrossTheLinkThroughUnicastPeers) {
   const auto [publisherVendor, readerVendor] = GetParam();
-  const std::string domain = std::to_string(testDomain(40));
+  const std::string domain = std::to_string(testDomain(76));
   NamespacedProcess publisher(hostA_, {SONOSERVO_NETNS_PEER, "publish", publisherVendor, domain, addressA_, addressB_});
   ASSERT_TRUE(publisher.started());
   NamespacedProcess reader(hostB_, {SONOSERVO_NETNS_PEER, "expect", readerVendor, domain, addressB_, addressA_, "20", "30"});
@@ -152,7 +150,7 @@ INSTANTIATE_TEST_SUITE_P(AllVendorPairs, TwoHostsVendors,
                          });
 
 TEST_F(TwoHosts, DefaultLoopbackParticipantSeesNothingFromTheOtherHost) {
-  const std::string domain = std::to_string(testDomain(41));
+  const std::string domain = std::to_string(testDomain(77));
   NamespacedProcess publisher(hostA_, {SONOSERVO_NETNS_PEER, "publish", "fastdds", domain, addressA_, addressB_});
   NamespacedProcess reader(hostB_, {SONOSERVO_NETNS_PEER, "expect", "fastdds", domain, "loopback", "-", "1", "4"});
   ASSERT_TRUE(publisher.started() && reader.started());
@@ -164,7 +162,7 @@ TEST_F(TwoHosts, DefaultLoopbackParticipantSeesNothingFromTheOtherHost) {
 // (Fast DDS) and the mission on B. Images never cross (they stay in the perception container); the
 // pose, normals and commands do. The target must be reached as on one host.
 TEST_F(TwoHosts, ServoGraphSplitOverTwoHostsReachesItsTarget) {
-  const std::string domain = std::to_string(testDomain(42));
+  const std::string domain = std::to_string(testDomain(78));
   const std::string out = ::testing::TempDir() + "sonoservo_netns_" + std::to_string(getpid());
   NamespacedProcess perception(hostA_, {SONOSERVO_EXECUTABLE, "container", SONOSERVO_NETNS_DIR "/host_a.launch.yaml",
                                         "--name", "perception", "--domain", domain, "--interface", addressA_,

@@ -2,6 +2,7 @@
 // Helpers for the graph component tests (perception and robot): domains 190-199 (base 150 + 40..49,
 // moved by SONOSERVO_TEST_DOMAIN_BASE like tests/dds), vendors, bounded waits, a thread-safe
 // sample collector and a periodic publisher thread.
+#include <sonoservo/test/test_domain.hpp>
 #include <sonoservo/runtime/container.hpp>
 #include <sonoservo/runtime/messages.hpp>
 #include <sonoservo/runtime/transport.hpp>
@@ -19,11 +20,8 @@
 
 namespace sonoservo::test {
 
-/// index 0..9 -> domain 190..199 with the default base.
-inline int graphTestDomain(int index) {
-  const char* base = std::getenv("SONOSERVO_TEST_DOMAIN_BASE");
-  return (base ? std::atoi(base) : 150) + 40 + index;
-}
+/// index 0..9 -> offsets 40..49 of test_domain.hpp (190..199 with the default base).
+inline int graphTestDomain(int index) { return testDomain(40 + index); }
 
 inline std::string vendorLabel(runtime::Vendor vendor) {
   return vendor == runtime::Vendor::FastDds ? "fastdds" : "cyclonedds";
