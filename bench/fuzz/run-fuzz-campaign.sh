@@ -21,8 +21,8 @@ core=${FUZZ_CORE:-1}
 export ASAN_OPTIONS=${ASAN_OPTIONS:-malloc_context_size=4:max_malloc_fill_size=0:quarantine_size_mb=32}
 mkdir -p "$work/crashes" "$results"
 targets=${FUZZ_TARGETS:-$(cd "$build/bin" && ls fuzz_* | sed 's/^fuzz_//')}
-commit=$(git -C "$top" rev-parse --short HEAD 2>/dev/null || echo unknown)
-git -C "$top" diff --quiet HEAD -- fuzz components hardware 2>/dev/null || commit="$commit+local changes"
+# The commit the fuzzers were built from (tools/setup/build-fuzz.sh writes it), not the checkout's.
+commit=$(cat "$build/source_commit" 2>/dev/null || echo "unknown (build-fuzz predates source_commit)")
 status_all=0
 for target in $targets; do
   bin="$build/bin/fuzz_$target"

@@ -11,3 +11,7 @@ CC=clang CXX=clang++ cmake -S "$top" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Rel
   -DSONOSERVO_BUILD_FUZZERS=ON -DSONOSERVO_BUILD_TESTS=OFF -DSONOSERVO_BUILD_BENCHMARKS=OFF "$@" \
   > "$build/configure.log" 2>&1 || { cat "$build/configure.log"; exit 1; }
 cmake --build "$build" -j "$jobs" --target fuzzers
+# The commit the fuzzers were built from, for the campaign's records (bench/fuzz/run-fuzz-campaign.sh).
+commit=$(git -C "$top" rev-parse --short HEAD 2>/dev/null || echo unknown)
+git -C "$top" diff --quiet HEAD -- fuzz components hardware idl 2>/dev/null || commit="$commit+local changes"
+echo "$commit" > "$build/source_commit"
