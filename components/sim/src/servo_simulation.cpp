@@ -211,6 +211,7 @@ class Loop {
     current_desired_ = out.desired_sections;
     int faults = 0;
     int first_within = -1;
+    Eigen::MatrixXd last_interaction;  // L of the last servoed frame: its rank is taken once, at the end
     Observation last;
     for (int k = 0;; ++k) {
       TraceRow r = row(index, k, Phase::Servo);
@@ -234,9 +235,8 @@ class Loop {
           break;
         }
         try {
-          const Eigen::MatrixXd L = set_.interaction(last.features);
-          out.constrained_dofs = constrainedDofs(L);
-          command = law_.compute(L, r.error);
+          last_interaction = set_.interaction(last.features);
+          command = law_.compute(last_interaction, r.error);
         } catch (const std::exception& e) {
           command = holdStill(e.what());
         }
@@ -259,6 +259,7 @@ class Loop {
     }
     out.time = out.iterations * scenario_.control.period;
     out.reached_pose = pose_;
+    if (last_interaction.size() > 0) out.constrained_dofs = constrainedDofs(last_interaction);
     out.position_error = positionDistance(pose_, out.target_pose);
     out.rotation_error = rotationDistance(pose_, out.target_pose);
     return out;
