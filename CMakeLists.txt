@@ -48,7 +48,8 @@ if(SONOSERVO_WITH_DDS)
   sonoservo_add_subdirectory_if_present(components/control)
   sonoservo_add_subdirectory_if_present(components/launch)
 else()
-  # Without DDS only the control core (DDS-free, guarded there), e.g. for the ASan tree.
+  # Without DDS only the DDS-free cores (guarded there), e.g. for the ASan tree.
+  sonoservo_add_subdirectory_if_present(components/robot)
   sonoservo_add_subdirectory_if_present(components/control)
 endif()
 sonoservo_add_subdirectory_if_present(tools)

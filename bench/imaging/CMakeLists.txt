@@ -1,5 +1,5 @@
 add_executable(bench_imaging bench_imaging.cpp)
-target_link_libraries(bench_imaging PRIVATE sonoservo_probe_sim sonoservo_imaging benchmark::benchmark)
+target_link_libraries(bench_imaging PRIVATE sonoservo_hardware_simulated sonoservo_imaging benchmark::benchmark)
 target_include_directories(bench_imaging PRIVATE ${PROJECT_SOURCE_DIR}/tests/imaging)
 if(TARGET sonoservo_steady_allocator)  # as in the processes that render and segment every frame
   target_link_libraries(bench_imaging PRIVATE sonoservo_steady_allocator)

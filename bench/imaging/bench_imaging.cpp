@@ -2,9 +2,9 @@
 #include <benchmark/benchmark.h>
 
 #include "snake_scenes.hpp"
-#include "sonoservo/hardware/binary_probe.hpp"
-#include "sonoservo/hardware/bmode_probe.hpp"
-#include "sonoservo/hardware/volume_probe.hpp"
+#include "sonoservo/hardware/simulated/binary_imager.hpp"
+#include "sonoservo/hardware/simulated/bmode_imager.hpp"
+#include "sonoservo/hardware/simulated/volume_imager.hpp"
 #include "sonoservo/imaging/binary_segmentation.hpp"
 #include "sonoservo/imaging/polar_snake.hpp"
 #include "sonoservo/imaging/volume_generators.hpp"
@@ -26,10 +26,10 @@ ImageGeometry geometryOf(const benchmark::State& state) {
 }
 
 void BM_RenderBMode(benchmark::State& state) {
-  hardware::BModeProbe probe(testing::sceneEllipsoid().field(), geometryOf(state));
+  hardware::simulated::BModeImager probe(testing::sceneEllipsoid().field(), geometryOf(state));
   std::uint64_t frame = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(probe.acquire(testing::sceneProbe(static_cast<int>(frame % 20)), frame));
+    benchmark::DoNotOptimize(probe.image(testing::sceneProbe(static_cast<int>(frame % 20)), frame));
     ++frame;
   }
 }
@@ -38,20 +38,20 @@ BENCHMARK(BM_RenderBMode)->Name("BM_RenderBMode/640x480")->Args({640, 480})->Uni
 void BM_RenderBModeFrameNoise(benchmark::State& state) {
   BModeParameters p;
   p.frame_noise = 0.3;
-  hardware::BModeProbe probe(testing::sceneEllipsoid().field(), geometryOf(state), p);
+  hardware::simulated::BModeImager probe(testing::sceneEllipsoid().field(), geometryOf(state), p);
   std::uint64_t frame = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(probe.acquire(testing::sceneProbe(static_cast<int>(frame % 20)), frame));
+    benchmark::DoNotOptimize(probe.image(testing::sceneProbe(static_cast<int>(frame % 20)), frame));
     ++frame;
   }
 }
 BENCHMARK(BM_RenderBModeFrameNoise)->Name("BM_RenderBModeFrameNoise/640x480")->Args({640, 480})->Unit(benchmark::kMillisecond);
 
 void BM_RenderBinary(benchmark::State& state) {
-  hardware::BinaryProbe probe(testing::sceneEllipsoid().field(), geometryOf(state));
+  hardware::simulated::BinaryImager probe(testing::sceneEllipsoid().field(), geometryOf(state));
   std::uint64_t frame = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(probe.acquire(testing::sceneProbe(static_cast<int>(frame % 20)), frame));
+    benchmark::DoNotOptimize(probe.image(testing::sceneProbe(static_cast<int>(frame % 20)), frame));
     ++frame;
   }
 }
@@ -59,12 +59,12 @@ BENCHMARK(BM_RenderBinary)->Name("BM_RenderBinary/640x480")->Args({640, 480})->U
 
 // The same with 3 px edge ramps (the graph's probe for exact-contour scenarios).
 void BM_RenderBinaryEdgeRamp(benchmark::State& state) {
-  hardware::BinaryProbeOptions options;
+  hardware::simulated::BinaryImagerOptions options;
   options.edge_px = 3.0;
-  hardware::BinaryProbe probe(testing::sceneEllipsoid().field(), geometryOf(state), options);
+  hardware::simulated::BinaryImager probe(testing::sceneEllipsoid().field(), geometryOf(state), options);
   std::uint64_t frame = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(probe.acquire(testing::sceneProbe(static_cast<int>(frame % 20)), frame));
+    benchmark::DoNotOptimize(probe.image(testing::sceneProbe(static_cast<int>(frame % 20)), frame));
     ++frame;
   }
 }
@@ -72,9 +72,9 @@ BENCHMARK(BM_RenderBinaryEdgeRamp)->Name("BM_RenderBinaryEdgeRamp/640x480")->Arg
 
 void BM_SnakeTrack(benchmark::State& state) {
   const ImageGeometry g = geometryOf(state);
-  hardware::BModeProbe probe(testing::sceneEllipsoid().field(), g);
+  hardware::simulated::BModeImager probe(testing::sceneEllipsoid().field(), g);
   std::vector<cv::Mat> frames;
-  for (int i = 0; i < 20; ++i) frames.push_back(probe.acquire(testing::sceneProbe(i), i));
+  for (int i = 0; i < 20; ++i) frames.push_back(probe.image(testing::sceneProbe(i), i));
   PolarSnake snake(g);
   snake.initialiseFromSeed(frames[0], testing::sectionOf(testing::sceneEllipsoid(), testing::sceneProbe(0)).centre);
   std::size_t i = 1, lost = 0;
@@ -91,8 +91,8 @@ BENCHMARK(BM_SnakeTrack)->Name("BM_SnakeTrack/640x480")->Args({640, 480})->Unit(
 
 void BM_SegmentBinary(benchmark::State& state) {
   const ImageGeometry g = geometryOf(state);
-  hardware::BinaryProbe probe(testing::sceneEllipsoid().field(), g);
-  const cv::Mat image = probe.acquire(testing::sceneProbe(0), 0);
+  hardware::simulated::BinaryImager probe(testing::sceneEllipsoid().field(), g);
+  const cv::Mat image = probe.image(testing::sceneProbe(0), 0);
   for (auto _ : state) benchmark::DoNotOptimize(segmentBinaryImage(image, g));
 }
 BENCHMARK(BM_SegmentBinary)->Name("BM_SegmentBinary/640x480")->Args({640, 480})->Unit(benchmark::kMillisecond);
@@ -101,12 +101,12 @@ void BM_ResliceVolume(benchmark::State& state) {
   VolumeBox box;
   box.spacing = 0.4e-3;
   auto labels = std::make_shared<Volume>(makeLabelVolume(*makeAsymmetricField(), box));
-  hardware::VolumeProbeOptions options;
-  options.rendering = hardware::VolumeRendering::LabelsBinary;
-  hardware::VolumeProbe probe(labels, geometryOf(state), options);
+  hardware::simulated::VolumeImagerOptions options;
+  options.rendering = hardware::simulated::VolumeRendering::LabelsBinary;
+  hardware::simulated::VolumeImager probe(labels, geometryOf(state), options);
   std::uint64_t frame = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(probe.acquire(testing::sceneProbe(static_cast<int>(frame % 20)), frame));
+    benchmark::DoNotOptimize(probe.image(testing::sceneProbe(static_cast<int>(frame % 20)), frame));
     ++frame;
   }
 }

@@ -18,7 +18,7 @@ target_include_directories(sonoservo_perception_components PUBLIC ${CMAKE_CURREN
 # The simulator's scenario probe factory (imaging_settings.hpp) lives with the sim imaging modes.
 target_include_directories(sonoservo_perception_components PRIVATE ${PROJECT_SOURCE_DIR}/components/sim/modes/src)
 target_link_libraries(sonoservo_perception_components
-  PUBLIC sonoservo_runtime sonoservo_core sonoservo_imaging sonoservo_probe_sim sonoservo_sim
+  PUBLIC sonoservo_runtime sonoservo_core sonoservo_imaging sonoservo_hardware_simulated sonoservo_sim
   PRIVATE sonoservo_message_conversions sonoservo_imaging_sim sonoservo_estimation_sim
           sonoservo_estimation sonoservo_phantom)
 # Nothing references a component library's symbols directly (components are created by name), so

@@ -20,9 +20,9 @@ if(TARGET sonoservo_estimation)
 endif()
 
 # `imaging: bmode` for the simulator, when the imaging and probe libraries are in the build.
-if(TARGET sonoservo_imaging AND TARGET sonoservo_probe_sim)
+if(TARGET sonoservo_imaging AND TARGET sonoservo_hardware_simulated)
   add_library(sonoservo_imaging_sim modes/src/imaging_modes.cpp modes/src/imaging_settings.cpp
                                     modes/src/bmode_sensor.cpp modes/src/binary_sensor.cpp)
   target_include_directories(sonoservo_imaging_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/modes/include)
-  target_link_libraries(sonoservo_imaging_sim PUBLIC sonoservo_sim sonoservo_imaging sonoservo_probe_sim)
+  target_link_libraries(sonoservo_imaging_sim PUBLIC sonoservo_sim sonoservo_imaging sonoservo_hardware_simulated)
 endif()

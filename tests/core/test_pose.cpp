@@ -71,5 +71,18 @@ TEST(Pose, ComposeAndInverse) {
   EXPECT_LT((id.rotation - Eigen::Matrix3d::Identity()).norm(), 1e-15);
 }
 
+// A frame {Ra} rigidly attached to a moving frame {Rb}: moving b by exp(xi_b) moves a by
+// exp(Ad(a_T_b) xi_b), for a finite displacement and not only to first order.
+TEST(Pose, AttachedFrameTwistConjugatesTheExponential) {
+  const Pose a_T_b = Pose::fromVector(Vector6d((Vector6d() << 0.05, -0.12, 0.30, 0.4, -1.1, 0.7).finished()));
+  const Twist xi_b = (Twist() << 0.2, -0.1, 0.05, 0.9, 0.3, -0.6).finished();
+  const Pose moved_a = a_T_b * expSE3(xi_b) * a_T_b.inverse();
+  const Pose expected = expSE3(transformBodyTwist(a_T_b, xi_b));
+  EXPECT_LT(positionDistance(moved_a, expected), 1e-15);
+  EXPECT_LT(rotationDistance(moved_a, expected), 1e-14);
+  const Twist same = transformBodyTwist(Pose::identity(), xi_b);
+  EXPECT_EQ(same, xi_b) << "identity must leave the twist bit for bit";
+}
+
 }  // namespace
 }  // namespace sonoservo

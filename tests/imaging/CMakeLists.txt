@@ -13,5 +13,5 @@ sonoservo_add_gtest(test_imaging
     test_overlay.cpp
     test_volume_generators.cpp
     test_phantom_field.cpp
-  LIBS sonoservo_probe_sim sonoservo_imaging opencv_imgcodecs z
+  LIBS sonoservo_hardware_simulated sonoservo_imaging opencv_imgcodecs z
   LABELS imaging)

@@ -1,7 +1,7 @@
 #pragma once
 // Shared scenes for the snake tests: an ellipsoid imaged by the B-mode simulator, with its truth.
 #include "ellipsoid_truth.hpp"
-#include "sonoservo/hardware/bmode_probe.hpp"
+#include "sonoservo/hardware/simulated/bmode_imager.hpp"
 
 namespace sonoservo::imaging::testing {
 

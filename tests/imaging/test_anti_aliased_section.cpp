@@ -5,7 +5,7 @@
 
 #include "ellipsoid_truth.hpp"
 #include "sonoservo/imaging/polar_resampling.hpp"
-#include "sonoservo/hardware/binary_probe.hpp"
+#include "sonoservo/hardware/simulated/binary_imager.hpp"
 #include "sonoservo/imaging/anti_aliased_section.hpp"
 #include "sonoservo/imaging/binary_segmentation.hpp"
 
@@ -17,14 +17,14 @@ using testing::Ellipsoid;
 const Ellipsoid kEgg{Eigen::Vector3d(0.012, 0.007, 0.009),
                      Pose::fromVector(Vector6d((Vector6d() << 0.002, 0.024, 0.0, 0.2, -0.3, 0.5).finished()))};
 
-hardware::BinaryProbe probeWithEdges(double edge_px) {
-  hardware::BinaryProbeOptions options;
+hardware::simulated::BinaryImager probeWithEdges(double edge_px) {
+  hardware::simulated::BinaryImagerOptions options;
   options.edge_px = edge_px;
-  return hardware::BinaryProbe(kEgg.field(), ImageGeometry{}, options);
+  return hardware::simulated::BinaryImager(kEgg.field(), ImageGeometry{}, options);
 }
 
-testing::ContourError segmentationError(hardware::BinaryProbe& probe, const Pose& pose) {
-  const auto sections = segmentBinaryImage(probe.acquire(pose, 0), probe.geometry());
+testing::ContourError segmentationError(hardware::simulated::BinaryImager& probe, const Pose& pose) {
+  const auto sections = segmentBinaryImage(probe.image(pose, 0), probe.geometry());
   if (sections.size() != 1) ADD_FAILURE() << sections.size() << " sections";
   return sections.empty() ? testing::ContourError{1.0, 1.0, 1.0}
                           : testing::compare(sections[0].contour.points, testing::sectionOf(kEgg, pose));
@@ -53,7 +53,7 @@ TEST(AntiAliasedSection, TheCentroidMovesSmoothlyWithTheProbe) {
   for (int k = 0; k <= 20; ++k) {
     const Pose pose = testing::probeLookingAt(Eigen::Vector3d(0.002 + k * pixel / 20, 0.024, 0.002), 0.024,
                                               Eigen::Vector3d(0.1, -0.1, 0.2));
-    const auto sections = segmentBinaryImage(ramped.acquire(pose, 0), ramped.geometry());
+    const auto sections = segmentBinaryImage(ramped.image(pose, 0), ramped.geometry());
     ASSERT_EQ(sections.size(), 1U);
     const Eigen::Vector2d measured = polygonCentroid(sections[0].contour.points);
     worst = std::max(worst, (measured - testing::sectionOf(kEgg, pose).centre).norm());
@@ -81,9 +81,9 @@ TEST(AntiAliasedSection, BadOptionsAreRejected) {
   const ImageGeometry g;
   EXPECT_THROW(antiAliasedSection(*kEgg.field(), Pose::identity(), g, {0.0, {}}), std::invalid_argument);
   EXPECT_THROW(antiAliasedSection(*kEgg.field(), Pose::identity(), g, {std::nan(""), {}}), std::invalid_argument);
-  hardware::BinaryProbeOptions options;
+  hardware::simulated::BinaryImagerOptions options;
   options.edge_px = -1.0;
-  EXPECT_THROW(hardware::BinaryProbe(kEgg.field(), g, options), std::invalid_argument);
+  EXPECT_THROW(hardware::simulated::BinaryImager(kEgg.field(), g, options), std::invalid_argument);
 }
 
 }  // namespace

@@ -1,8 +1,8 @@
-// Binary segmentation against the exact ellipse sections of ellipsoids rendered by BinaryProbe.
+// Binary segmentation against the exact ellipse sections of ellipsoids rendered by BinaryImager.
 #include <gtest/gtest.h>
 
 #include "ellipsoid_truth.hpp"
-#include "sonoservo/hardware/binary_probe.hpp"
+#include "sonoservo/hardware/simulated/binary_imager.hpp"
 #include "sonoservo/imaging/binary_segmentation.hpp"
 #include "sonoservo/imaging/errors.hpp"
 #include "sonoservo/imaging/section_mask.hpp"
@@ -28,10 +28,10 @@ TEST(SectionMask, CoarseToFineMatchesPerPixelEvaluation) {
 
 TEST(BinarySegmentation, SubPixelContourMatchesTheAnalyticSection) {
   const ImageGeometry g;  // 640 x 480 at 0.1 mm
-  hardware::BinaryProbe probe(kEgg.field(), g);
+  hardware::simulated::BinaryImager probe(kEgg.field(), g);
   for (const Eigen::Vector3d& tilt : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.3, -0.2, 0.1), Eigen::Vector3d(-0.4, 0.3, 0.6)}) {
     const Pose pose = testing::probeLookingAt(Eigen::Vector3d(0.002, 0.024, 0.002), 0.024, tilt);
-    const auto sections = segmentBinaryImage(probe.acquire(pose, 0), g);
+    const auto sections = segmentBinaryImage(probe.image(pose, 0), g);
     ASSERT_EQ(sections.size(), 1U);
     const auto& s = sections[0];
     const auto truth = testing::sectionOf(kEgg, pose);
@@ -54,11 +54,11 @@ TEST(BinarySegmentation, BothPolaritiesAndSeveralSections) {
     return std::min(ellipsoidField(p, small.semi_axes, small.world_T_object), ellipsoidField(p, big.semi_axes, big.world_T_object));
   });
   for (bool dark : {true, false}) {
-    hardware::BinaryProbeOptions options;
+    hardware::simulated::BinaryImagerOptions options;
     options.object_level = dark ? 0 : 255;
     options.background_level = dark ? 255 : 0;
-    hardware::BinaryProbe probe(both, g, options);
-    const auto sections = segmentBinaryImage(probe.acquire(Pose::identity(), 0), g);
+    hardware::simulated::BinaryImager probe(both, g, options);
+    const auto sections = segmentBinaryImage(probe.image(Pose::identity(), 0), g);
     ASSERT_EQ(sections.size(), 2U) << "dark " << dark;
     EXPECT_LT(testing::compare(sections[0].contour.points, testing::sectionOf(big, Pose::identity())).max, 1e-4);
     EXPECT_LT(testing::compare(sections[1].contour.points, testing::sectionOf(small, Pose::identity())).max, 1e-4);
@@ -67,11 +67,11 @@ TEST(BinarySegmentation, BothPolaritiesAndSeveralSections) {
 
 TEST(BinarySegmentation, PolarResamplingGivesTheRequestedPoints) {
   const ImageGeometry g;
-  hardware::BinaryProbe probe(kEgg.field(), g);
+  hardware::simulated::BinaryImager probe(kEgg.field(), g);
   BinarySegmentationOptions options;
   options.resample_points = 400;
   const Pose pose = testing::probeLookingAt(Eigen::Vector3d(0.002, 0.024, 0.0), 0.024, Eigen::Vector3d::Zero());
-  const auto sections = segmentBinaryImage(probe.acquire(pose, 0), g, options);
+  const auto sections = segmentBinaryImage(probe.image(pose, 0), g, options);
   ASSERT_EQ(sections.size(), 1U);
   EXPECT_EQ(sections[0].contour.size(), 400U);
   EXPECT_LT(testing::compare(sections[0].contour.points, testing::sectionOf(kEgg, pose)).max, 1e-4);

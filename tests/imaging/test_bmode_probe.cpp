@@ -5,7 +5,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "ellipsoid_truth.hpp"
-#include "sonoservo/hardware/bmode_probe.hpp"
+#include "sonoservo/hardware/simulated/bmode_imager.hpp"
 #include "sonoservo/imaging/errors.hpp"
 #include "sonoservo/imaging/scatterer_field.hpp"
 #include "sonoservo/imaging/section_mask.hpp"
@@ -35,40 +35,40 @@ BModeParameters noRim() {
   return p;
 }
 
-TEST(BModeProbe, IsDeterministicForASeed) {
+TEST(BModeImager, IsDeterministicForASeed) {
   const ImageGeometry g;
-  hardware::BModeProbe a(kBlob.field(), g), b(kBlob.field(), g);
+  hardware::simulated::BModeImager a(kBlob.field(), g), b(kBlob.field(), g);
   BModeParameters other;
   other.seed = 2;
-  hardware::BModeProbe c(kBlob.field(), g, other);
+  hardware::simulated::BModeImager c(kBlob.field(), g, other);
   const Pose pose = Pose::identity();
-  const cv::Mat ia = a.acquire(pose, 0);
+  const cv::Mat ia = a.image(pose, 0);
   EXPECT_EQ(ia.type(), CV_8UC1);
   EXPECT_EQ(ia.cols, 640);
   EXPECT_EQ(ia.rows, 480);
-  EXPECT_EQ(cv::countNonZero(ia != b.acquire(pose, 5)), 0);  // no frame noise: frame index is irrelevant
-  EXPECT_LT(correlation(ia, c.acquire(pose, 0)), 0.5);     // another seed, other speckle
+  EXPECT_EQ(cv::countNonZero(ia != b.image(pose, 5)), 0);  // no frame noise: frame index is irrelevant
+  EXPECT_LT(correlation(ia, c.image(pose, 0)), 0.5);     // another seed, other speckle
 }
 
-TEST(BModeProbe, FrameNoiseChangesFramesButNotTheSpeckle) {
+TEST(BModeImager, FrameNoiseChangesFramesButNotTheSpeckle) {
   const ImageGeometry g;
   BModeParameters p = noRim();
   p.frame_noise = 0.3;
-  hardware::BModeProbe probe(nothing(), g, p);
-  const cv::Mat f0 = probe.acquire(Pose::identity(), 0), f0_again = probe.acquire(Pose::identity(), 0);
-  const cv::Mat f1 = probe.acquire(Pose::identity(), 1);
+  hardware::simulated::BModeImager probe(nothing(), g, p);
+  const cv::Mat f0 = probe.image(Pose::identity(), 0), f0_again = probe.image(Pose::identity(), 0);
+  const cv::Mat f1 = probe.image(Pose::identity(), 1);
   EXPECT_EQ(cv::countNonZero(f0 != f0_again), 0);
   EXPECT_GT(cv::countNonZero(f0 != f1), 1000);
   EXPECT_GT(correlation(f0, f1), 0.6);  // same tissue, different electronic noise
 }
 
-TEST(BModeProbe, InPlaneTranslationShiftsTheSpeckle) {
+TEST(BModeImager, InPlaneTranslationShiftsTheSpeckle) {
   const ImageGeometry g;
-  hardware::BModeProbe probe(nothing(), g, noRim());
+  hardware::simulated::BModeImager probe(nothing(), g, noRim());
   const int shift_cols = 13, shift_rows = 7;
   Pose moved;
   moved.translation = Eigen::Vector3d(shift_cols * g.spacing_x, shift_rows * g.spacing_y, 0.0);
-  const cv::Mat a = probe.acquire(Pose::identity(), 0), b = probe.acquire(moved, 0);
+  const cv::Mat a = probe.image(Pose::identity(), 0), b = probe.image(moved, 0);
   // Pixel (c, r) of the moved probe sees the tissue at pixel (c + 13, r + 7) of the first image.
   const cv::Rect in_a(shift_cols + 20, shift_rows + 20, 500, 400), in_b(20, 20, 500, 400);
   // Same scatterers; what is lost comes from the lateral interpolation of decimated columns.
@@ -76,13 +76,13 @@ TEST(BModeProbe, InPlaneTranslationShiftsTheSpeckle) {
   EXPECT_LT(correlation(a(in_b), b(in_b)), 0.3);  // unshifted comparison: uncorrelated
 }
 
-TEST(BModeProbe, RotationAboutTheImageNormalRotatesTheSpeckle) {
+TEST(BModeImager, RotationAboutTheImageNormalRotatesTheSpeckle) {
   const ImageGeometry g;
-  hardware::BModeProbe probe(nothing(), g, noRim());
+  hardware::simulated::BModeImager probe(nothing(), g, noRim());
   const double angle = 0.05;
   Pose rotated;
   rotated.rotation = rotationFromVector(Eigen::Vector3d(0, 0, angle));
-  const cv::Mat a = probe.acquire(Pose::identity(), 0), b = probe.acquire(rotated, 0);
+  const cv::Mat a = probe.image(Pose::identity(), 0), b = probe.image(rotated, 0);
   // Resample the first image where each pixel of the rotated probe looks, then correlate.
   cv::Mat map_x(g.height_px, g.width_px, CV_32F), map_y(g.height_px, g.width_px, CV_32F);
   for (int r = 0; r < g.height_px; ++r)
@@ -100,14 +100,14 @@ TEST(BModeProbe, RotationAboutTheImageNormalRotatesTheSpeckle) {
   EXPECT_LT(correlation(a(centre), b(centre)), 0.5);
 }
 
-TEST(BModeProbe, OutOfPlaneMotionDecorrelatesGradually) {
+TEST(BModeImager, OutOfPlaneMotionDecorrelatesGradually) {
   const ImageGeometry g;
-  hardware::BModeProbe probe(nothing(), g, noRim());
-  const cv::Mat a = probe.acquire(Pose::identity(), 0);
+  hardware::simulated::BModeImager probe(nothing(), g, noRim());
+  const cv::Mat a = probe.image(Pose::identity(), 0);
   auto correlationAt = [&](double dz) {
     Pose moved;
     moved.translation.z() = dz;
-    return correlation(a, probe.acquire(moved, 0));
+    return correlation(a, probe.image(moved, 0));
   };
   const double near = correlationAt(0.02e-3), mid = correlationAt(0.06e-3), far = correlationAt(1.0e-3);
   EXPECT_GT(near, 0.9);  // 0.02 mm: the same scatterers
@@ -116,13 +116,13 @@ TEST(BModeProbe, OutOfPlaneMotionDecorrelatesGradually) {
   EXPECT_LT(far, 0.15);  // 1 mm: new scatterers
 }
 
-TEST(BModeProbe, ObjectIsDarkerByItsEchogenicityAndDepthAttenuates) {
+TEST(BModeImager, ObjectIsDarkerByItsEchogenicityAndDepthAttenuates) {
   const ImageGeometry g;
   BModeParameters p = noRim();
   p.inside_echogenicity = 0.1;  // -20 dB
   p.attenuation_db_per_m = 0.0;
-  hardware::BModeProbe probe(kBlob.field(), g, p);
-  const cv::Mat image = probe.acquire(Pose::identity(), 0);
+  hardware::simulated::BModeImager probe(kBlob.field(), g, p);
+  const cv::Mat image = probe.image(Pose::identity(), 0);
   SectionMaskOptions exact;
   exact.block_px = 1;
   cv::Mat inside = sectionMask(*kBlob.field(), Pose::identity(), g, exact), core, outside;
@@ -135,32 +135,32 @@ TEST(BModeProbe, ObjectIsDarkerByItsEchogenicityAndDepthAttenuates) {
 
   BModeParameters attenuating = noRim();
   attenuating.attenuation_db_per_m = 200.0;  // 2 dB/cm: 9.6 dB over the 48 mm depth
-  hardware::BModeProbe deep(nothing(), g, attenuating);
-  const cv::Mat d = deep.acquire(Pose::identity(), 0);
+  hardware::simulated::BModeImager deep(nothing(), g, attenuating);
+  const cv::Mat d = deep.image(Pose::identity(), 0);
   const double top = cv::mean(d(cv::Rect(0, 20, 640, 60)))[0], bottom = cv::mean(d(cv::Rect(0, 400, 640, 60)))[0];
   const double expected_db = 200.0 * (430 - 50) * g.spacing_y;  // centres of the two bands
   EXPECT_NEAR((top - bottom) / grey_per_db, expected_db, 1.0);
 }
 
-TEST(BModeProbe, RejectsBadParameters) {
+TEST(BModeImager, RejectsBadParameters) {
   const ImageGeometry g;
   BModeParameters p;
   p.psf_sigma_axial = 0.0;
-  EXPECT_THROW(hardware::BModeProbe(kBlob.field(), g, p), std::invalid_argument);
+  EXPECT_THROW(hardware::simulated::BModeImager(kBlob.field(), g, p), std::invalid_argument);
   p = {};
   p.scatterer_spacing = std::nan("");
-  EXPECT_THROW(hardware::BModeProbe(kBlob.field(), g, p), std::invalid_argument);
+  EXPECT_THROW(hardware::simulated::BModeImager(kBlob.field(), g, p), std::invalid_argument);
   p = {};
   p.inside_echogenicity = -1;
-  EXPECT_THROW(hardware::BModeProbe(kBlob.field(), g, p), std::invalid_argument);
-  EXPECT_THROW(hardware::BModeProbe(nullptr, g), std::invalid_argument);
+  EXPECT_THROW(hardware::simulated::BModeImager(kBlob.field(), g, p), std::invalid_argument);
+  EXPECT_THROW(hardware::simulated::BModeImager(nullptr, g), std::invalid_argument);
   ImageGeometry bad = g;
   bad.spacing_y = -1;
-  EXPECT_THROW(hardware::BModeProbe(kBlob.field(), bad), std::invalid_argument);
-  hardware::BModeProbe probe(kBlob.field(), g);
+  EXPECT_THROW(hardware::simulated::BModeImager(kBlob.field(), bad), std::invalid_argument);
+  hardware::simulated::BModeImager probe(kBlob.field(), g);
   Pose nan_pose;
   nan_pose.rotation(0, 0) = std::nan("");
-  EXPECT_THROW(probe.acquire(nan_pose, 0), std::invalid_argument);
+  EXPECT_THROW(probe.image(nan_pose, 0), std::invalid_argument);
 }
 
 }  // namespace

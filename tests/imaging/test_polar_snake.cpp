@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "snake_scenes.hpp"
-#include "sonoservo/hardware/binary_probe.hpp"
+#include "sonoservo/hardware/simulated/binary_imager.hpp"
 #include "sonoservo/imaging/errors.hpp"
 #include "sonoservo/imaging/polar_snake.hpp"
 
@@ -16,14 +16,14 @@ using testing::sectionOf;
 
 TEST(PolarSnake, TracksAMovingSectionWithAnalyticTangents) {
   const ImageGeometry g;
-  hardware::BModeProbe probe(sceneEllipsoid().field(), g);
+  hardware::simulated::BModeImager probe(sceneEllipsoid().field(), g);
   PolarSnake snake(g);
   const auto truth0 = sectionOf(sceneEllipsoid(), sceneProbe(0));
-  auto result = snake.initialiseFromSeed(probe.acquire(sceneProbe(0), 0), truth0.centre + Eigen::Vector2d(0.002, -0.001));
+  auto result = snake.initialiseFromSeed(probe.image(sceneProbe(0), 0), truth0.centre + Eigen::Vector2d(0.002, -0.001));
   ASSERT_TRUE(result.tracking());
   EXPECT_EQ(snake.polarity(), ObjectPolarity::Dark);
   for (int frame = 1; frame <= 15; ++frame) {
-    result = snake.track(probe.acquire(sceneProbe(frame), frame));
+    result = snake.track(probe.image(sceneProbe(frame), frame));
     ASSERT_TRUE(result.tracking()) << "frame " << frame << ": " << result.reason;
     const auto err = compare(result.contour.points, sectionOf(sceneEllipsoid(), sceneProbe(frame)));
     EXPECT_LT(err.mean, 0.3e-3) << "frame " << frame;
@@ -45,15 +45,15 @@ TEST(PolarSnake, TracksAMovingSectionWithAnalyticTangents) {
 
 TEST(PolarSnake, ReportsLossWhenTheSectionLeavesTheImage) {
   const ImageGeometry g;
-  hardware::BModeProbe probe(sceneEllipsoid().field(), g);
+  hardware::simulated::BModeImager probe(sceneEllipsoid().field(), g);
   PolarSnake snake(g);
   auto pose = [](int frame) {  // slide the probe so the object exits through the left edge
     return testing::probeLookingAt(Eigen::Vector3d(0.001 + 1.5e-3 * frame, 0.024, 0.001), 0.024, Eigen::Vector3d::Zero());
   };
-  ASSERT_TRUE(snake.initialiseFromSeed(probe.acquire(pose(0), 0), sectionOf(sceneEllipsoid(), pose(0)).centre).tracking());
+  ASSERT_TRUE(snake.initialiseFromSeed(probe.image(pose(0), 0), sectionOf(sceneEllipsoid(), pose(0)).centre).tracking());
   int lost_at = -1;
   for (int frame = 1; frame < 40 && lost_at < 0; ++frame) {
-    const auto result = snake.track(probe.acquire(pose(frame), frame));
+    const auto result = snake.track(probe.image(pose(frame), frame));
     if (!result.tracking()) {
       lost_at = frame;
       EXPECT_TRUE(result.contour.points.empty());
@@ -71,23 +71,23 @@ TEST(PolarSnake, ReportsLossWhenTheSectionLeavesTheImage) {
 
 TEST(PolarSnake, ReportsLossWhenContrastCollapses) {
   const ImageGeometry g;
-  hardware::BModeProbe probe(sceneEllipsoid().field(), g);
+  hardware::simulated::BModeImager probe(sceneEllipsoid().field(), g);
   BModeParameters flat;
   flat.inside_echogenicity = flat.outside_echogenicity;
   flat.boundary_echogenicity.reset();
-  hardware::BModeProbe invisible(sceneEllipsoid().field(), g, flat);
+  hardware::simulated::BModeImager invisible(sceneEllipsoid().field(), g, flat);
   PolarSnake snake(g);
-  ASSERT_TRUE(snake.initialiseFromSeed(probe.acquire(sceneProbe(0), 0), sectionOf(sceneEllipsoid(), sceneProbe(0)).centre).tracking());
-  const auto result = snake.track(invisible.acquire(sceneProbe(1), 1));
+  ASSERT_TRUE(snake.initialiseFromSeed(probe.image(sceneProbe(0), 0), sectionOf(sceneEllipsoid(), sceneProbe(0)).centre).tracking());
+  const auto result = snake.track(invisible.image(sceneProbe(1), 1));
   EXPECT_FALSE(result.tracking());
   EXPECT_NE(result.reason.find("contrast"), std::string::npos) << result.reason;
   // The last good state is kept: the object is found again once visible.
-  EXPECT_TRUE(snake.track(probe.acquire(sceneProbe(2), 2)).tracking());
+  EXPECT_TRUE(snake.track(probe.image(sceneProbe(2), 2)).tracking());
 }
 
 TEST(PolarSnake, StartsFromARoughContour) {
   const ImageGeometry g;
-  hardware::BModeProbe probe(sceneEllipsoid().field(), g);
+  hardware::simulated::BModeImager probe(sceneEllipsoid().field(), g);
   const auto truth = sectionOf(sceneEllipsoid(), sceneProbe(0));
   Contour rough;
   for (int i = 0; i < 60; ++i) {  // the true ellipse shrunk by 15 %
@@ -95,17 +95,17 @@ TEST(PolarSnake, StartsFromARoughContour) {
     rough.points.push_back(truth.centre + 0.85 * (p - truth.centre));
   }
   PolarSnake snake(g);
-  const auto result = snake.initialiseFromContour(probe.acquire(sceneProbe(0), 0), rough);
+  const auto result = snake.initialiseFromContour(probe.image(sceneProbe(0), 0), rough);
   ASSERT_TRUE(result.tracking());
   EXPECT_LT(compare(result.contour.points, truth).mean, 0.3e-3);
 }
 
 TEST(PolarSnake, SegmentsBinaryImagesToo) {
   const ImageGeometry g;
-  hardware::BinaryProbe probe(sceneEllipsoid().field(), g);
+  hardware::simulated::BinaryImager probe(sceneEllipsoid().field(), g);
   PolarSnake snake(g);
   const auto truth = sectionOf(sceneEllipsoid(), sceneProbe(0));
-  const auto result = snake.initialiseFromSeed(probe.acquire(sceneProbe(0), 0), truth.centre);
+  const auto result = snake.initialiseFromSeed(probe.image(sceneProbe(0), 0), truth.centre);
   ASSERT_TRUE(result.tracking());
   const auto err = compare(result.contour.points, truth);
   EXPECT_LT(err.mean, 0.1e-3);
@@ -114,8 +114,8 @@ TEST(PolarSnake, SegmentsBinaryImagesToo) {
 
 TEST(PolarSnake, BadInputGivesClearErrors) {
   const ImageGeometry g;
-  hardware::BModeProbe probe(sceneEllipsoid().field(), g);
-  const cv::Mat image = probe.acquire(sceneProbe(0), 0);
+  hardware::simulated::BModeImager probe(sceneEllipsoid().field(), g);
+  const cv::Mat image = probe.image(sceneProbe(0), 0);
   PolarSnake snake(g);
   EXPECT_THROW(snake.track(image), std::logic_error);
   EXPECT_THROW(snake.initialiseFromSeed(image, Eigen::Vector2d(0.05, 0.02)), SegmentationError);  // outside the image

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "ellipsoid_truth.hpp"
-#include "sonoservo/hardware/volume_probe.hpp"
+#include "sonoservo/hardware/simulated/volume_imager.hpp"
 #include "sonoservo/imaging/binary_segmentation.hpp"
 #include "sonoservo/imaging/image_plane.hpp"
 #include "sonoservo/imaging/reslice.hpp"
@@ -61,16 +61,16 @@ TEST(Reslice, LabelVolumeOfASphereGivesTheAnalyticCircle) {
   box.max_corner = Eigen::Vector3d(0.014, 0.032, 0.01);
   box.spacing = 2e-4;
   auto labels = std::make_shared<Volume>(makeLabelVolume(*sphere.field(), box));
-  hardware::VolumeProbeOptions options;
-  options.rendering = hardware::VolumeRendering::LabelsBinary;
+  hardware::simulated::VolumeImagerOptions options;
+  options.rendering = hardware::simulated::VolumeRendering::LabelsBinary;
   ImageGeometry g = smallGeometry();
   g.spacing_x = g.spacing_y = 1e-4;
   g.width_px = 320;
   g.height_px = 240;
-  hardware::VolumeProbe probe(labels, g, options);
+  hardware::simulated::VolumeImager probe(labels, g, options);
   for (double offset : {0.0, 0.003, 0.006}) {  // planes at several distances from the centre
     const Pose pose = testing::probeLookingAt(centre + Eigen::Vector3d(0, 0, offset), 0.012, Eigen::Vector3d::Zero());
-    const auto sections = segmentBinaryImage(probe.acquire(pose, 0), g);
+    const auto sections = segmentBinaryImage(probe.image(pose, 0), g);
     ASSERT_EQ(sections.size(), 1U);
     const auto truth = testing::sectionOf(sphere, pose);
     const auto err = testing::compare(sections[0].contour.points, truth);
@@ -90,19 +90,19 @@ TEST(Reslice, RejectsBadInput) {
   ImageGeometry bad = g;
   bad.width_px = 0;
   EXPECT_THROW(resliceVolume(v, Pose::identity(), bad), std::invalid_argument);
-  EXPECT_THROW(hardware::VolumeProbe(nullptr, g), std::invalid_argument);
-  hardware::VolumeProbeOptions window;
+  EXPECT_THROW(hardware::simulated::VolumeImager(nullptr, g), std::invalid_argument);
+  hardware::simulated::VolumeImagerOptions window;
   window.window_high = window.window_low;
-  EXPECT_THROW(hardware::VolumeProbe(std::make_shared<Volume>(v), g, window), std::invalid_argument);
+  EXPECT_THROW(hardware::simulated::VolumeImager(std::make_shared<Volume>(v), g, window), std::invalid_argument);
 }
 
 TEST(Reslice, IntensityWindowMapsToGreyLevels) {
   auto v = std::make_shared<Volume>(Eigen::Vector3i(4, 4, 4), Eigen::Vector3d::Constant(0.02), Pose{Eigen::Matrix3d::Identity(), Eigen::Vector3d(-0.04, -0.01, -0.03)}, 150.0F);
-  hardware::VolumeProbeOptions options;
+  hardware::simulated::VolumeImagerOptions options;
   options.window_low = 100.0F;
   options.window_high = 200.0F;
-  hardware::VolumeProbe probe(v, smallGeometry(), options);
-  const cv::Mat image = probe.acquire(Pose::identity(), 0);
+  hardware::simulated::VolumeImager probe(v, smallGeometry(), options);
+  const cv::Mat image = probe.image(Pose::identity(), 0);
   EXPECT_EQ(image.type(), CV_8UC1);
   EXPECT_NEAR(image.at<unsigned char>(60, 80), 127.5, 0.6);  // (150 - 100) / 100 * 255
 }

@@ -5,7 +5,7 @@
 #include <cstdio>
 
 #include "snake_scenes.hpp"
-#include "sonoservo/hardware/binary_probe.hpp"
+#include "sonoservo/hardware/simulated/binary_imager.hpp"
 #include "sonoservo/imaging/binary_segmentation.hpp"
 #include "sonoservo/imaging/polar_snake.hpp"
 
@@ -40,14 +40,14 @@ constexpr int kFrames = 12;
 
 /// Snake initialised from a seed 2 mm off the centre, then tracked over a slow probe motion; every
 /// tracked frame is scored against the exact section at its pose.
-Score trackAndScore(hardware::ProbeDriver& probe) {
+Score trackAndScore(hardware::simulated::Imager& probe) {
   const ImageGeometry g = probe.geometry();
   PolarSnake snake(g);
   Score score;
   const auto truth0 = sectionOf(sceneEllipsoid(), sceneProbe(0));
-  auto result = snake.initialiseFromSeed(probe.acquire(sceneProbe(0), 0), truth0.centre + Eigen::Vector2d(0.002, 0.001));
+  auto result = snake.initialiseFromSeed(probe.image(sceneProbe(0), 0), truth0.centre + Eigen::Vector2d(0.002, 0.001));
   for (int frame = 0; frame < kFrames; ++frame) {
-    if (frame > 0) result = snake.track(probe.acquire(sceneProbe(frame), frame));
+    if (frame > 0) result = snake.track(probe.image(sceneProbe(frame), frame));
     EXPECT_TRUE(result.tracking()) << "frame " << frame << ": " << result.reason;
     if (!result.tracking()) continue;
     score.add(compare(result.contour.points, sectionOf(sceneEllipsoid(), sceneProbe(frame))));
@@ -82,7 +82,7 @@ TEST(SegmentationAccuracy, TableOverSpeckleAndContrastLevels) {
     p.inside_echogenicity = level.inside_echogenicity;
     p.boundary_echogenicity = level.rim;
     p.frame_noise = level.frame_noise;
-    hardware::BModeProbe probe(sceneEllipsoid().field(), g, p);
+    hardware::simulated::BModeImager probe(sceneEllipsoid().field(), g, p);
     const Score s = trackAndScore(probe);
     printRow("polar snake", level.name, s);
     SCOPED_TRACE(level.name);
@@ -91,14 +91,14 @@ TEST(SegmentationAccuracy, TableOverSpeckleAndContrastLevels) {
     EXPECT_LT(s.max_mm, level.bound_max_mm);
     EXPECT_LT(s.area_percent, level.bound_area_percent);
   }
-  hardware::BinaryProbe binary(sceneEllipsoid().field(), g);
+  hardware::simulated::BinaryImager binary(sceneEllipsoid().field(), g);
   const Score snake_binary = trackAndScore(binary);
   printRow("polar snake", "binary (black on white)", snake_binary);
   EXPECT_LT(snake_binary.mean_mm, 0.05);
   EXPECT_LT(snake_binary.max_mm, 0.3);
   Score contours;
   for (int frame = 0; frame < kFrames; ++frame) {
-    const auto sections = segmentBinaryImage(binary.acquire(sceneProbe(frame), frame), g);
+    const auto sections = segmentBinaryImage(binary.image(sceneProbe(frame), frame), g);
     ASSERT_EQ(sections.size(), 1U);
     contours.add(compare(sections[0].contour.points, sectionOf(sceneEllipsoid(), sceneProbe(frame))));
   }

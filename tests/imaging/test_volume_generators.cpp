@@ -4,7 +4,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "sonoservo/hardware/volume_probe.hpp"
+#include "sonoservo/hardware/simulated/volume_imager.hpp"
 #include "sonoservo/imaging/section_mask.hpp"
 #include "sonoservo/imaging/volume_generators.hpp"
 
@@ -26,8 +26,8 @@ TEST(VolumeGenerators, EggVolumeIsDarkerInsideTheEgg) {
   g.height_px = 160;
   g.spacing_x = g.spacing_y = 2.5e-4;
   g.origin = Eigen::Vector2d(-0.025, 0.005);
-  hardware::VolumeProbe probe(volume, g);
-  const cv::Mat image = probe.acquire(Pose::identity(), 0);  // the plane z = 0 through the egg's centre
+  hardware::simulated::VolumeImager probe(volume, g);
+  const cv::Mat image = probe.image(Pose::identity(), 0);  // the plane z = 0 through the egg's centre
   SectionMaskOptions exact;
   exact.block_px = 1;
   const cv::Mat inside = sectionMask(*makeEggField(egg), Pose::identity(), g, exact);

@@ -5,7 +5,7 @@ if(TARGET sonoservo_perception_components)
   add_executable(test_perception_components test_perception_components.cpp)
   target_link_libraries(test_perception_components PRIVATE
     sonoservo_perception_components sonoservo_robot_component sonoservo_message_conversions
-    sonoservo_sim sonoservo_imaging_sim sonoservo_estimation_sim sonoservo_probe_sim sonoservo_imaging sonoservo_phantom GTest::gtest GTest::gtest_main)
+    sonoservo_sim sonoservo_imaging_sim sonoservo_estimation_sim sonoservo_hardware_simulated sonoservo_imaging sonoservo_phantom GTest::gtest GTest::gtest_main)
   target_compile_definitions(test_perception_components PRIVATE
     SONOSERVO_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/bringup/scenarios")
   gtest_discover_tests(test_perception_components DISCOVERY_TIMEOUT 60

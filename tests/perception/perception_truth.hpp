@@ -7,7 +7,7 @@
 
 #include "sonoservo/core/contour.hpp"
 #include "sonoservo/graph/message_conversions.hpp"
-#include "sonoservo/hardware/binary_probe.hpp"
+#include "sonoservo/hardware/simulated/binary_imager.hpp"
 #include "sonoservo/imaging/phantom_field.hpp"
 #include "sonoservo/phantom/slicer.hpp"
 #include "sonoservo/sim/scenario.hpp"
@@ -57,7 +57,7 @@ struct PhantomTruth {
 
   sensor_msgs::msg::dds_::Image_ imageMessage(const Pose& pose, std::uint32_t sequence,
                                               const builtin_interfaces::msg::dds_::Time_& stamp) {
-    const cv::Mat pixels = probe.acquire(pose, sequence);
+    const cv::Mat pixels = probe.image(pose, sequence);
     sensor_msgs::msg::dds_::Image_ m;
     m.header().stamp(stamp);
     m.header().frame_id(graph::frameIdWithSequence(sequence));
@@ -85,7 +85,7 @@ struct PhantomTruth {
 
   std::shared_ptr<sim::Scenario> scenario;
   std::shared_ptr<imaging::PhantomField> field;
-  hardware::BinaryProbe probe;
+  hardware::simulated::BinaryImager probe;
 };
 
 }  // namespace sonoservo::test

@@ -424,12 +424,12 @@ TEST_P(PerceptionComponents, SnakeSegmentationTracksTheSectionInBModeImages) {
 // The DDS-free probe + segmenter the components run (and the mission uses to capture s*).
 TEST(GraphPerceptionCore, ProbeAndSegmenterGiveTheExactSectionAtATargetPose) {
   PhantomTruth truth(kModelScenario);
-  const auto probe = perception::makeGraphProbe(*truth.scenario);
+  const auto probe = perception::makeGraphImager(*truth.scenario);
   EXPECT_EQ(probe->name(), "binary");
   EXPECT_DOUBLE_EQ(probe->geometry().spacing_x, 1.6e-4) << "the geometry fitted to the ellipsoid sections";
   perception::ImageSegmenter segmenter(probe->geometry(), perception::segmenterSettingsFor(*truth.scenario), nullptr);
   const Pose target = truth.scenario->targets.front().pose;
-  const auto sections = segmenter.segment(probe->acquire(target, 0));
+  const auto sections = segmenter.segment(probe->image(target, 0));
   ASSERT_EQ(sections.size(), 1u);
   const Contour exact = truth.exactSection(target);
   double sum = 0;
@@ -447,11 +447,11 @@ TEST(GraphPerceptionCore, BinaryContoursAreTheSimulatorsOnAnImagingScenario) {
   estimation_sim::registerNormalSources();  // the scenario is model-free
   const sim::Scenario scenario = sim::loadScenarioFile(SONOSERVO_SCENARIOS_DIR "/binary_curved_line_6features.yaml");
   sim::Perception sim_perception = sim::makeDefaultPerception(scenario);
-  const auto probe = perception::makeGraphProbe(scenario);
+  const auto probe = perception::makeGraphImager(scenario);
   perception::ImageSegmenter segmenter(probe->geometry(), perception::segmenterSettingsFor(scenario), &scenario.phantom);
   for (const Pose& pose : {scenario.start_pose, scenario.targets.front().pose}) {
     const std::vector<Contour> expected = sim_perception.sensor->capture(pose, std::nullopt);
-    const auto got = segmenter.segment(probe->acquire(pose, 0), pose);
+    const auto got = segmenter.segment(probe->image(pose, 0), pose);
     ASSERT_EQ(got.size(), std::min<std::size_t>(expected.size(), scenario.sections));
     for (std::size_t i = 0; i < got.size(); ++i) {
       ASSERT_EQ(got[i].contour.points.size(), expected[i].points.size());

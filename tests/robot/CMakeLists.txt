@@ -1,7 +1,8 @@
-# Robot tests: the simulated robot (DDS-free) and, with DDS, the sim_robot component in containers.
+# Robot tests: the robot loop over the simulated robot (DDS-free) and, with DDS, the sim_robot
+# component in containers.
 sonoservo_add_gtest(test_robot_sim
-  SOURCES test_simulated_robot.cpp
-  LIBS sonoservo_robot_sim
+  SOURCES test_robot_loop.cpp
+  LIBS sonoservo_robot_core sonoservo_hardware_simulated
   LABELS robot)
 
 if(TARGET sonoservo_robot_component)

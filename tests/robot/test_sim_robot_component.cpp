@@ -125,7 +125,11 @@ TEST_P(SimRobotComponent, SimRobotFollowsTheTwistAndItsWatchdogStopsIt) {
   const double stop_delay = std::chrono::duration<double>(last_change - last_write).count();
   std::printf("sim_robot: speed %.5f m/s, turn %.4f rad/s, pose at rest %.1f ms after the last command\n", speed,
               turn, stop_delay * 1e3);
-  EXPECT_LT(stop_delay, 0.100) << "pose still moving " << stop_delay * 1e3 << " ms after the last command";
+  // Measured 21.0-21.7 ms (components/robot/README.md): timeout 20 ms + 2 ms deceleration, within a
+  // 2 ms period. Bounds: not before the timeout (less the writer's last period), and with 38 ms of
+  // margin for delivery under load (the budget is 100 ms).
+  EXPECT_GT(stop_delay, 0.018) << "the watchdog stopped the probe before its timeout";
+  EXPECT_LT(stop_delay, 0.060) << "pose still moving " << stop_delay * 1e3 << " ms after the last command";
   EXPECT_GT(positionDistance(final_pose, kStart), 0.01) << "did it move at all?";
   EXPECT_EQ(rig.lastMode(), sonoservo_msgs::msg::RobotState_Constants::MODE_WATCHDOG_STOP);
 }
@@ -193,6 +197,7 @@ TEST_P(SimRobotComponent, SimRobotParameters) {
   };
   expectError("{max_linear_velocity: -1}", "max_linear_velocity");
   expectError("{start_pose: [0, 0, 0, 0, 0]}", "start_pose");
+  expectError("{flange_T_probe: [0, 0, 0.1]}", "flange_T_probe");
   expectError("{scenario: /no/such/file.yaml}", "scenario");
   expectError("{command_timeout: 0}", "command_timeout");
 }

@@ -75,6 +75,13 @@ Pose applyBodyTwist(const Pose& world_T_probe, const Twist& twist, double period
   return world_T_probe * expSE3(twist * period);
 }
 
+Twist transformBodyTwist(const Pose& a_T_b, const Twist& xi_b) {
+  Twist xi_a;
+  xi_a.tail<3>() = a_T_b.rotation * xi_b.tail<3>();
+  xi_a.head<3>() = a_T_b.rotation * xi_b.head<3>() + a_T_b.translation.cross(xi_a.tail<3>());
+  return xi_a;
+}
+
 double positionDistance(const Pose& a, const Pose& b) { return (a.translation - b.translation).norm(); }
 
 double rotationDistance(const Pose& a, const Pose& b) {

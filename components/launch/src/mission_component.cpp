@@ -52,9 +52,9 @@ SectionCapture captureFor(const std::string& mode) {
   if (mode == "scenario") return {};
 #ifdef SONOSERVO_HAVE_GRAPH_CAPTURE
   return [](const sim::Scenario& scenario, const Pose& pose, int index) {
-    auto probe = perception::makeGraphProbe(scenario);
-    perception::ImageSegmenter segmenter(probe->geometry(), perception::segmenterSettingsFor(scenario), &scenario.phantom);
-    const cv::Mat image = probe->acquire(pose, 1000000u + static_cast<std::uint64_t>(index));
+    auto imager = perception::makeGraphImager(scenario);
+    perception::ImageSegmenter segmenter(imager->geometry(), perception::segmenterSettingsFor(scenario), &scenario.phantom);
+    const cv::Mat image = imager->image(pose, 1000000u + static_cast<std::uint64_t>(index));
     std::vector<Contour> sections;
     for (auto& s : segmenter.segment(image, pose)) sections.push_back(std::move(s.contour));
     if (sections.empty()) throw std::runtime_error("no section segmented at the target pose: " + segmenter.lastProblem());

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "imaging_settings.hpp"  // components/sim/modes: the simulator's probe from a scenario
-#include "sonoservo/hardware/binary_probe.hpp"
+#include "sonoservo/hardware/simulated/binary_imager.hpp"
 #include "sonoservo/imaging/anti_aliased_section.hpp"
 #include "sonoservo/imaging/phantom_field.hpp"
 #include "sonoservo/phantom/slicer.hpp"
@@ -33,17 +33,17 @@ ImageGeometry geometryFittingTheSections(const sim::Scenario& s) {
   return g;
 }
 
-std::unique_ptr<hardware::ProbeDriver> makeGraphProbe(const sim::Scenario& s) {
+std::unique_ptr<hardware::simulated::Imager> makeGraphImager(const sim::Scenario& s) {
   if (s.imaging == "contour") {  // no volume and no probe_image (the scenario parser rejects them)
     auto field = std::make_shared<imaging::PhantomField>(
         std::shared_ptr<const phantom::Phantom>(&s.phantom, [](const phantom::Phantom*) {}));
     // The scenario means exact contours: edges ramped so that segmentation recovers them to ~0.01 px.
-    hardware::BinaryProbeOptions options;
+    hardware::simulated::BinaryImagerOptions options;
     options.edge_px = imaging::EdgeRampOptions{}.edge_px;
-    return std::make_unique<hardware::BinaryProbe>(field, geometryFittingTheSections(s), options);
+    return std::make_unique<hardware::simulated::BinaryImager>(field, geometryFittingTheSections(s), options);
   }
   const imaging_sim::ImagingSettings settings = imaging_sim::imagingSettingsFromYaml(s);
-  return imaging_sim::makeScenarioProbe(s, settings, imaging_sim::volumeSourceFromYaml(s));
+  return imaging_sim::makeScenarioImager(s, settings, imaging_sim::volumeSourceFromYaml(s));
 }
 
 }  // namespace sonoservo::perception

@@ -7,7 +7,7 @@
 
 #include "scenario_source.hpp"
 #include "sonoservo/graph/message_conversions.hpp"
-#include "sonoservo/hardware/probe_driver.hpp"
+#include "sonoservo/hardware/simulated/simulated_probe.hpp"
 #include "sonoservo/perception/graph_probe.hpp"
 
 namespace sonoservo::perception {
@@ -36,12 +36,13 @@ ImagingComponent::~ImagingComponent() = default;
 std::string ImagingComponent::probeName() const { return probe_ ? probe_->name() : "none"; }
 
 void ImagingComponent::onConfigure() {
-  scenario_ = loadScenarioParameter(name(), scenario_path_);  // kept: the probe points to its phantom
+  scenario_ = loadScenarioParameter(name(), scenario_path_);  // kept: the imager points to its phantom
   try {
-    probe_ = makeGraphProbe(*scenario_);
+    probe_ = std::make_unique<hardware::simulated::SimulatedProbe>(makeGraphImager(*scenario_), [this] { return latestPose(); });
   } catch (const std::exception& e) {
     throw runtime::ParameterError("component '" + name() + "': parameter 'scenario': " + e.what());
   }
+  if (const hardware::Status s = probe_->configure(); !s.ok()) throw std::runtime_error("component '" + name() + "': " + s.error);
   publishGeometry();
   const ImageGeometry g = probe_->geometry();
   logger().info(probe_->name() + " probe, " + std::to_string(g.width_px) + "x" + std::to_string(g.height_px) +
@@ -71,6 +72,7 @@ void ImagingComponent::publishGeometry() {
 // look stale only because it was never delivered. So the timer only queues the frame behind the
 // deliveries already waiting (at most one frame queued).
 void ImagingComponent::onActivate() {
+  if (const hardware::Status s = probe_->activate(); !s.ok()) throw std::runtime_error("component '" + name() + "': " + s.error);
   timer_ = context().createTimer(std::chrono::nanoseconds(static_cast<std::int64_t>(1e9 / rate_)), [this] {
     if (frame_queued_) return;
     frame_queued_ = true;
@@ -81,44 +83,57 @@ void ImagingComponent::onActivate() {
   });
 }
 
-void ImagingComponent::onDeactivate() { timer_.cancel(); }
+void ImagingComponent::onDeactivate() {
+  timer_.cancel();
+  probe_->deactivate();
+}
+
+void ImagingComponent::onCleanup() {
+  probe_->cleanup();
+  probe_.reset();
+}
 
 void ImagingComponent::onProbePose(const gm::PoseStamped_& pose) { latest_pose_ = pose; }
 
-// One frame: image and pose share the acquisition stamp; the pose goes first so that a consumer
-// matching contours to poses by stamp normally has the pose already.
+hardware::simulated::PoseLookup ImagingComponent::latestPose() const {
+  if (!latest_pose_) return {std::nullopt, "no probe pose yet on robot/probe_pose"};
+  if (const auto problem = graph::stampProblem(latest_pose_->header().stamp(), pose_timeout_, max_future_stamp_))
+    return {std::nullopt, *problem};
+  try {
+    return {graph::fromPoseMsg(latest_pose_->pose()), {}};
+  } catch (const std::invalid_argument& e) {
+    return {std::nullopt, std::string("bad probe pose: ") + e.what()};
+  }
+}
+
+// One frame from the driver. A probe without a usable pose has none (stale, reported once until
+// it has one again); a failing probe skips the frame (counted, throttled).
 void ImagingComponent::tick() {
-  const auto problem = latest_pose_ ? graph::stampProblem(latest_pose_->header().stamp(), pose_timeout_, max_future_stamp_)
-                                    : std::optional<std::string>("no probe pose yet on robot/probe_pose");
-  if (problem) {
+  hardware::Acquisition a = probe_->acquire();
+  if (a.outcome == hardware::Acquisition::Outcome::NotReady) {
     ++stale_frames_;
-    if (!reporting_stale_) logger().warn("probe pose unusable: " + *problem + ": no image until a fresh one");
+    if (!reporting_stale_) logger().warn("probe pose unusable: " + a.problem + ": no image until a fresh one");
     reporting_stale_ = true;
     return;
   }
   if (reporting_stale_) logger().info("fresh probe pose: imaging again");
   reporting_stale_ = false;
-  Pose world_T_probe;
-  try {
-    world_T_probe = graph::fromPoseMsg(latest_pose_->pose());
-  } catch (const std::invalid_argument& e) {
-    logger().throttled(runtime::LogLevel::Warn, "bad probe pose",
-                      std::string("bad probe pose, frame skipped: ") + e.what() + " (" + std::to_string(++failed_frames_) + " so far)");
-    return;
-  }
-  const auto stamp = graph::nowMsg();
-  const std::uint32_t sequence = next_sequence_++;
-  cv::Mat pixels;
-  try {
-    pixels = probe_->acquire(world_T_probe, sequence);
-  } catch (const std::exception& e) {
+  if (a.outcome == hardware::Acquisition::Outcome::Failed) {
     logger().throttled(runtime::LogLevel::Warn, "probe failed",
-                      std::string("probe failed, frame skipped: ") + e.what() + " (" + std::to_string(++failed_frames_) + " so far)");
+                       "probe failed, frame skipped: " + a.problem + " (" + std::to_string(++failed_frames_) + " so far)");
     return;
   }
+  publish(a.frame);
+}
+
+// Image and pose share the acquisition stamp; the pose goes first so that a consumer matching
+// contours to poses by stamp normally has the pose already.
+void ImagingComponent::publish(const hardware::ProbeFrame& frame) {
+  const auto stamp = graph::toTimeMsg(graph::WallClock::time_point(std::chrono::nanoseconds(frame.stamp_ns)));
+  const cv::Mat& pixels = frame.image;
   auto image = std::make_shared<sm::Image_>();
   image->header().stamp(stamp);
-  image->header().frame_id(graph::frameIdWithSequence(sequence));
+  image->header().frame_id(graph::frameIdWithSequence(static_cast<std::uint32_t>(frame.sequence)));
   image->height(static_cast<uint32_t>(pixels.rows));
   image->width(static_cast<uint32_t>(pixels.cols));
   image->encoding("mono8");
@@ -128,12 +143,13 @@ void ImagingComponent::tick() {
   for (int row = 0; row < pixels.rows; ++row)
     std::memcpy(image->data().data() + static_cast<std::size_t>(row) * pixels.cols, pixels.ptr(row),
                 static_cast<std::size_t>(pixels.cols));
-
-  gm::PoseStamped_ pose;
-  pose.header().stamp(stamp);
-  pose.header().frame_id("world");
-  pose.pose(latest_pose_->pose());
-  pose_.publish(pose);
+  if (frame.world_T_probe) {
+    gm::PoseStamped_ pose;
+    pose.header().stamp(stamp);
+    pose.header().frame_id("world");
+    pose.pose(graph::toPoseMsg(*frame.world_T_probe));
+    pose_.publish(pose);
+  }
   image_.publish(std::shared_ptr<const sm::Image_>(std::move(image)));
   ++frames_published_;
 }

@@ -1,6 +1,6 @@
 #include "sonoservo/robot/robot_driver_component.hpp"
 
-#include <iostream>
+#include <chrono>
 
 #include "sonoservo/graph/message_conversions.hpp"
 
@@ -9,18 +9,31 @@ namespace sonoservo::robot {
 namespace gm = geometry_msgs::msg::dds_;
 namespace so = sonoservo_msgs::msg::dds_;
 using sonoservo_msgs::msg::RobotState_Constants::MODE_ACTIVE;
+using sonoservo_msgs::msg::RobotState_Constants::MODE_FAULT;
 using sonoservo_msgs::msg::RobotState_Constants::MODE_INACTIVE;
 using sonoservo_msgs::msg::RobotState_Constants::MODE_WATCHDOG_STOP;
 
 namespace {
 
-uint8_t modeConstant(hardware::RobotMode mode) {
+uint8_t modeConstant(RobotMode mode) {
   switch (mode) {
-    case hardware::RobotMode::Disabled: return MODE_INACTIVE;
-    case hardware::RobotMode::Active: return MODE_ACTIVE;
-    case hardware::RobotMode::WatchdogStop: return MODE_WATCHDOG_STOP;
+    case RobotMode::Disabled: return MODE_INACTIVE;
+    case RobotMode::Active: return MODE_ACTIVE;
+    case RobotMode::WatchdogStop: return MODE_WATCHDOG_STOP;
+    case RobotMode::Fault: return MODE_FAULT;
   }
-  return MODE_INACTIVE;
+  return MODE_FAULT;
+}
+
+/// The loop's clock: seconds on std::chrono::steady_clock.
+double steadySeconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+RobotLoop makeLoop(RobotDriverSetup& setup) {
+  RobotLoopSettings loop;
+  loop.command_timeout = setup.settings.command_timeout;
+  return RobotLoop(std::move(setup.driver), loop);
 }
 
 }  // namespace
@@ -28,7 +41,7 @@ uint8_t modeConstant(hardware::RobotMode mode) {
 RobotDriverComponent::RobotDriverComponent(const runtime::ComponentOptions& options, RobotDriverSetup setup)
     : Component(options),
       settings_(setup.settings),
-      driver_(std::move(setup.driver)),
+      loop_(makeLoop(setup)),
       state_(context().createPublisher<so::RobotState_>("robot/state", runtime::qos::robotState(),
                                                         runtime::PublishWhen::Always)),
       probe_pose_(context().createPublisher<gm::PoseStamped_>("robot/probe_pose", runtime::qos::robotState(),
@@ -38,35 +51,42 @@ RobotDriverComponent::RobotDriverComponent(const runtime::ComponentOptions& opti
           [this](const std::shared_ptr<const gm::TwistStamped_>& c) { onCommand(*c); },
           [this](const runtime::TransportEvent& event) {
             if (event.kind == runtime::TransportEvent::Kind::DeadlineMissed) ++deadline_misses_;
-          })) {
-  if (!driver_) throw std::invalid_argument("component '" + name() + "': no robot driver");
-}
+          })) {}
 
 RobotDriverComponent::~RobotDriverComponent() = default;
 
+void RobotDriverComponent::require(const hardware::Status& status, const char* transition) {
+  if (!status.ok()) throw std::runtime_error("component '" + name() + "': robot " + transition + " failed: " + status.error);
+}
+
 void RobotDriverComponent::onConfigure() {
-  driver_->disable();
+  require(loop_.configure(), "configure");
+  last_cycle_ = 0.0;
   const auto period = std::chrono::nanoseconds(static_cast<std::int64_t>(1e9 / settings_.state_rate));
-  // The executor's own timer, not context().createTimer(): the state is published while inactive too.
-  state_timer_ = context().executor().addTimer(period, [this] { publishState(); });
-  publishState();
+  // The executor's own timer, not context().createTimer(): the loop runs while inactive too (an
+  // inactive robot is brought to rest and its state published).
+  state_timer_ = context().executor().addTimer(period, [this] { controlCycle(); });
+  controlCycle();
 }
 
 void RobotDriverComponent::onActivate() {
-  driver_->enable();
-  logger().info(driver_->name() + " robot enabled: following robot/cmd_twist");
+  require(loop_.activate(), "activate");
+  logger().info(loop_.driver().name() + " robot enabled: following robot/cmd_twist");
 }
 
 void RobotDriverComponent::onDeactivate() {
-  driver_->disable();
-  publishState();
-  logger().info(driver_->name() + " robot disabled: motion refused");
+  require(loop_.deactivate(), "deactivate");
+  controlCycle();
+  logger().info(loop_.driver().name() + " robot disabled: motion refused");
 }
 
-void RobotDriverComponent::onCleanup() { stopStateTimer(); }
+void RobotDriverComponent::onCleanup() {
+  stopStateTimer();
+  loop_.cleanup();
+}
 
 void RobotDriverComponent::onShutdown() {
-  driver_->disable();
+  if (loop_.driver().active()) loop_.deactivate();
   stopStateTimer();
 }
 
@@ -88,7 +108,7 @@ void RobotDriverComponent::onCommand(const gm::TwistStamped_& command) {
                        "rejected a command: " + *problem + " (" + std::to_string(++stale_) + " so far)");
     return;
   }
-  if (!driver_->writeCommand(twist)) {
+  if (!loop_.submit(twist, steadySeconds())) {
     ++refused_;
     return;
   }
@@ -96,15 +116,27 @@ void RobotDriverComponent::onCommand(const gm::TwistStamped_& command) {
   ++accepted_;
 }
 
-void RobotDriverComponent::publishState() {
-  const hardware::RobotState s = driver_->read();
+void RobotDriverComponent::controlCycle() {
+  const double now = steadySeconds();
+  const double period = last_cycle_ > 0.0 ? now - last_cycle_ : 1.0 / settings_.state_rate;
+  last_cycle_ = now;
+  const bool faulted_before = loop_.state().mode == RobotMode::Fault;
+  const RobotLoopState& s = loop_.cycle(now, period);
+  if (s.mode == RobotMode::Fault && !faulted_before) {
+    ++faults_;
+    logger().error(s.fault + ": robot at rest until configured again");
+  }
+  publishState(s);
+}
+
+void RobotDriverComponent::publishState(const RobotLoopState& s) {
   const auto stamp = graph::nowMsg();
   so::RobotState_ state;
   state.header().stamp(stamp);
   state.header().frame_id("world");
   state.mode(modeConstant(s.mode));
-  state.probe_pose(graph::toPoseMsg(s.world_T_probe));
-  state.probe_twist(graph::toTwistMsg(s.twist));
+  state.probe_pose(graph::toPoseMsg(s.reading.world_T_probe));
+  state.probe_twist(graph::toTwistMsg(s.reading.twist));
   state.commanded_twist(graph::toTwistMsg(s.commanded));
   state.last_command_stamp(last_command_stamp_);
   state_.publish(state);

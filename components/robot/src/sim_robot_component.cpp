@@ -5,7 +5,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "sonoservo/hardware/simulated_robot.hpp"
+#include "sonoservo/hardware/simulated/simulated_robot.hpp"
 #include "sonoservo/robot/robot_driver_component.hpp"
 #include "sonoservo/sim/scenario.hpp"
 
@@ -15,7 +15,7 @@ namespace {
 
 struct SimRobotParameters {
   RobotComponentSettings settings;
-  hardware::SimulatedRobotOptions robot;
+  hardware::simulated::SimulatedRobotOptions robot;
 };
 
 Pose startPoseFromScenario(const std::string& component, const std::string& path) {
@@ -33,22 +33,27 @@ SimRobotParameters declareParameters(const runtime::ComponentOptions& options) {
   const auto positive = runtime::check::positive<double>();
   SimRobotParameters out;
   const std::string scenario = p.declare<std::string>("scenario", "");
-  const std::vector<double> start = p.declare<std::vector<double>>(
-      "start_pose", {}, [](const std::vector<double>& v) -> std::optional<std::string> {
-        if (v.empty() || v.size() == 6) return std::nullopt;
-        return "expected [x, y, z, tux, tuy, tuz] (m, rad)";
-      });
-  if (start.size() == 6) {
-    for (double v : start)
-      if (!std::isfinite(v)) throw runtime::ParameterError("component '" + options.name + "': parameter 'start_pose': must be finite");
-    out.robot.start_pose = Pose::fromVector(Vector6d(Eigen::Map<const Vector6d>(start.data())));
+  const auto pose_parameter = [&](const char* key) -> std::optional<Pose> {
+    const std::vector<double> v = p.declare<std::vector<double>>(
+        key, {}, [](const std::vector<double>& v) -> std::optional<std::string> {
+          if (v.empty() || v.size() == 6) return std::nullopt;
+          return "expected [x, y, z, tux, tuy, tuz] (m, rad)";
+        });
+    if (v.empty()) return std::nullopt;
+    for (double x : v)
+      if (!std::isfinite(x)) throw runtime::ParameterError("component '" + options.name + "': parameter '" + key + "': must be finite");
+    return Pose::fromVector(Vector6d(Eigen::Map<const Vector6d>(v.data())));
+  };
+  const std::optional<Pose> start = pose_parameter("start_pose");
+  if (const std::optional<Pose> hand_eye = pose_parameter("flange_T_probe")) out.robot.flange_T_probe = *hand_eye;
+  if (start) {
+    out.robot.start_pose = *start;
   } else if (!scenario.empty()) {
     out.robot.start_pose = startPoseFromScenario(options.name, scenario);
   }
   out.settings.command_rate = p.declare<double>("command_rate", 500.0, runtime::check::inRange(1.0, 10000.0));
   out.settings.state_rate = p.declare<double>("state_rate", 500.0, runtime::check::inRange(1.0, 10000.0));
-  out.settings.command_timeout = p.declare<double>("command_timeout", out.robot.command_timeout, positive);
-  out.robot.command_timeout = out.settings.command_timeout;
+  out.settings.command_timeout = p.declare<double>("command_timeout", out.settings.command_timeout, positive);
   out.robot.max_linear_velocity = p.declare<double>("max_linear_velocity", out.robot.max_linear_velocity, positive);
   out.robot.max_angular_velocity = p.declare<double>("max_angular_velocity", out.robot.max_angular_velocity, positive);
   out.robot.max_linear_acceleration =
@@ -65,7 +70,7 @@ SimRobotParameters declareParameters(const runtime::ComponentOptions& options) {
 
 RobotDriverSetup simulatedRobotSetup(const runtime::ComponentOptions& options) {
   const SimRobotParameters p = declareParameters(options);
-  return {p.settings, std::make_unique<hardware::SimulatedRobot>(p.robot)};
+  return {p.settings, std::make_unique<hardware::simulated::SimulatedRobot>(p.robot)};
 }
 
 }  // namespace

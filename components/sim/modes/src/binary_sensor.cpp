@@ -26,7 +26,7 @@ void seedFirst(std::vector<Contour>& sections, const Eigen::Vector2d& seed, cons
 }  // namespace
 
 BinarySensor::BinarySensor(const sim::Scenario& scenario, const ImagingSettings& settings,
-                           std::unique_ptr<hardware::ProbeDriver> probe)
+                           std::unique_ptr<hardware::simulated::Imager> probe)
     : settings_(settings), probe_(std::move(probe)), points_(scenario.contour_points) {
   settings_.binary.resample_points = 0;  // resampled here by arc length
 }
@@ -46,7 +46,7 @@ std::vector<Contour> BinarySensor::segment(const cv::Mat& image) const {
 }
 
 std::vector<Contour> BinarySensor::observe(const Pose& world_T_probe) {
-  last_image_ = probe_->acquire(world_T_probe, 0);
+  last_image_ = probe_->image(world_T_probe, 0);
   last_pose_ = world_T_probe;
   std::vector<Contour> sections = segment(last_image_);
   if (!started_ && settings_.seed_point) seedFirst(sections, *settings_.seed_point, "probe_image.seed_point");
@@ -55,7 +55,7 @@ std::vector<Contour> BinarySensor::observe(const Pose& world_T_probe) {
 }
 
 std::vector<Contour> BinarySensor::capture(const Pose& world_T_probe, const std::optional<Eigen::Vector2d>& seed_point) {
-  std::vector<Contour> sections = segment(probe_->acquire(world_T_probe, 0));
+  std::vector<Contour> sections = segment(probe_->image(world_T_probe, 0));
   if (seed_point) seedFirst(sections, *seed_point, "targets[].seed_point");
   return sections;
 }
@@ -63,7 +63,7 @@ std::vector<Contour> BinarySensor::capture(const Pose& world_T_probe, const std:
 bool BinarySensor::writeSnapshot(const Pose& world_T_probe, const std::vector<Contour>& current,
                                  const std::vector<Contour>& desired, const std::string& png_path) {
   const bool seen = !last_image_.empty() && last_pose_.toVector() == world_T_probe.toVector();
-  imaging::writeContourOverlayPng(png_path, seen ? last_image_ : probe_->acquire(world_T_probe, 0), probe_->geometry(),
+  imaging::writeContourOverlayPng(png_path, seen ? last_image_ : probe_->image(world_T_probe, 0), probe_->geometry(),
                                   current, desired);
   return true;
 }

@@ -20,14 +20,14 @@ constexpr std::uint64_t kCaptureFrameBase = std::uint64_t{1} << 40;
 }  // namespace
 
 SnakeSensor::SnakeSensor(const sim::Scenario& scenario, const ImagingSettings& settings,
-                         std::unique_ptr<hardware::ProbeDriver> probe)
+                         std::unique_ptr<hardware::simulated::Imager> probe)
     : scenario_(scenario), settings_(settings), probe_(std::move(probe)), snake_(probe_->geometry(), settings.snake) {
   if (!settings_.seed_point && !scenario_.hasPhantom())
     throw ConfigError("probe_image.seed_point: required with a volume and no phantom (where the snake starts)");
 }
 
 cv::Mat SnakeSensor::acquire(const Pose& world_T_probe) {
-  last_image_ = probe_->acquire(world_T_probe, frame_++);
+  last_image_ = probe_->image(world_T_probe, frame_++);
   last_pose_ = world_T_probe;
   return last_image_;
 }
@@ -42,7 +42,7 @@ std::vector<Contour> SnakeSensor::observe(const Pose& world_T_probe) {
 }
 
 std::vector<Contour> SnakeSensor::capture(const Pose& world_T_probe, const std::optional<Eigen::Vector2d>& seed_point) {
-  const cv::Mat image = probe_->acquire(world_T_probe, kCaptureFrameBase + captures_++);
+  const cv::Mat image = probe_->image(world_T_probe, kCaptureFrameBase + captures_++);
   imaging::PolarSnake snake(probe_->geometry(), settings_.snake);
   // The user's click on the desired image: the target's seed, else the exact section, else the
   // start image's seed.
@@ -85,7 +85,7 @@ bool SnakeSensor::writeSnapshot(const Pose& world_T_probe, const std::vector<Con
                                 const std::vector<Contour>& desired, const std::string& png_path) {
   // The frame the loop just saw when asked about that pose (animation frames), else a new image.
   const bool seen = !last_image_.empty() && last_pose_.toVector() == world_T_probe.toVector();
-  const cv::Mat image = seen ? last_image_ : probe_->acquire(world_T_probe, frame_);
+  const cv::Mat image = seen ? last_image_ : probe_->image(world_T_probe, frame_);
   imaging::writeContourOverlayPng(png_path, image, probe_->geometry(), current, desired);
   return true;
 }

@@ -1,11 +1,11 @@
 #pragma once
-// The image sensors of the simulator (internal to the imaging modes): a probe driver forms the
+// The image sensors of the simulator (internal to the imaging modes): an imager forms the
 // image at the probe pose, a segmentation turns it into section contours.
 #include <memory>
 #include <opencv2/core.hpp>
 
 #include "imaging_settings.hpp"
-#include "sonoservo/hardware/probe_driver.hpp"
+#include "sonoservo/hardware/simulated/imager.hpp"
 #include "sonoservo/imaging/polar_snake.hpp"
 #include "sonoservo/sim/perception.hpp"
 
@@ -16,7 +16,7 @@ namespace sonoservo::imaging_sim {
 class SnakeSensor : public sim::SectionSensor {
  public:
   /// Throws sim::ConfigError when there is neither a seed point nor a phantom to start from.
-  SnakeSensor(const sim::Scenario& scenario, const ImagingSettings& settings, std::unique_ptr<hardware::ProbeDriver> probe);
+  SnakeSensor(const sim::Scenario& scenario, const ImagingSettings& settings, std::unique_ptr<hardware::simulated::Imager> probe);
   std::vector<Contour> observe(const Pose& world_T_probe) override;
   std::vector<Contour> capture(const Pose& world_T_probe, const std::optional<Eigen::Vector2d>& seed_point) override;
   bool writeSnapshot(const Pose& world_T_probe, const std::vector<Contour>& current,
@@ -29,7 +29,7 @@ class SnakeSensor : public sim::SectionSensor {
 
   const sim::Scenario& scenario_;
   ImagingSettings settings_;
-  std::unique_ptr<hardware::ProbeDriver> probe_;
+  std::unique_ptr<hardware::simulated::Imager> probe_;
   imaging::PolarSnake snake_;
   std::uint64_t frame_ = 0, captures_ = 0;
   cv::Mat last_image_;
@@ -40,7 +40,7 @@ class SnakeSensor : public sim::SectionSensor {
 /// by decreasing area, resampled to contour_points at uniform arc length (METHOD 9.2).
 class BinarySensor : public sim::SectionSensor {
  public:
-  BinarySensor(const sim::Scenario& scenario, const ImagingSettings& settings, std::unique_ptr<hardware::ProbeDriver> probe);
+  BinarySensor(const sim::Scenario& scenario, const ImagingSettings& settings, std::unique_ptr<hardware::simulated::Imager> probe);
   std::vector<Contour> observe(const Pose& world_T_probe) override;
   std::vector<Contour> capture(const Pose& world_T_probe, const std::optional<Eigen::Vector2d>& seed_point) override;
   bool writeSnapshot(const Pose& world_T_probe, const std::vector<Contour>& current,
@@ -50,7 +50,7 @@ class BinarySensor : public sim::SectionSensor {
   std::vector<Contour> segment(const cv::Mat& image) const;
 
   ImagingSettings settings_;
-  std::unique_ptr<hardware::ProbeDriver> probe_;
+  std::unique_ptr<hardware::simulated::Imager> probe_;
   int points_;
   bool started_ = false;
   cv::Mat last_image_;

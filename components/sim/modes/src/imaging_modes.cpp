@@ -9,12 +9,12 @@ void registerImagingModes() {
   sim::registerImagingMode("bmode", [](const sim::Scenario& s) -> std::unique_ptr<sim::SectionSensor> {
     if (s.sections != 1) throw sim::ConfigError("imaging: bmode tracks one section (sections: 1)");
     const ImagingSettings settings = imagingSettingsFromYaml(s);
-    auto probe = makeScenarioProbe(s, settings, volumeSourceFromYaml(s));
+    auto probe = makeScenarioImager(s, settings, volumeSourceFromYaml(s));
     return std::make_unique<SnakeSensor>(s, settings, std::move(probe));
   });
   sim::registerImagingMode("binary", [](const sim::Scenario& s) -> std::unique_ptr<sim::SectionSensor> {
     const ImagingSettings settings = imagingSettingsFromYaml(s);
-    auto probe = makeScenarioProbe(s, settings, volumeSourceFromYaml(s));
+    auto probe = makeScenarioImager(s, settings, volumeSourceFromYaml(s));
     return std::make_unique<BinarySensor>(s, settings, std::move(probe));
   });
 }

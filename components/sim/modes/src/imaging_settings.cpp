@@ -2,9 +2,9 @@
 
 #include <filesystem>
 
-#include "sonoservo/hardware/binary_probe.hpp"
-#include "sonoservo/hardware/bmode_probe.hpp"
-#include "sonoservo/hardware/volume_probe.hpp"
+#include "sonoservo/hardware/simulated/binary_imager.hpp"
+#include "sonoservo/hardware/simulated/bmode_imager.hpp"
+#include "sonoservo/hardware/simulated/volume_imager.hpp"
 #include "sonoservo/imaging/phantom_field.hpp"
 #include "sonoservo/imaging/volume_generators.hpp"
 #include "sonoservo/imaging/volume_io.hpp"
@@ -155,32 +155,32 @@ std::optional<VolumeSource> volumeSourceFromYaml(const sim::Scenario& s) {
   return out;
 }
 
-std::unique_ptr<hardware::ProbeDriver> makeScenarioProbe(const sim::Scenario& s, const ImagingSettings& settings,
+std::unique_ptr<hardware::simulated::Imager> makeScenarioImager(const sim::Scenario& s, const ImagingSettings& settings,
                                                          const std::optional<VolumeSource>& volume) {
   const bool binary = s.imaging == "binary";
   if (!volume) {
     auto field = std::make_shared<imaging::PhantomField>(
         std::shared_ptr<const phantom::Phantom>(&s.phantom, [](const phantom::Phantom*) {}));
     if (binary) {
-      hardware::BinaryProbeOptions options;
+      hardware::simulated::BinaryImagerOptions options;
       options.edge_px = settings.binary_edge_px;
-      return std::make_unique<hardware::BinaryProbe>(field, settings.geometry, options);
+      return std::make_unique<hardware::simulated::BinaryImager>(field, settings.geometry, options);
     }
-    return std::make_unique<hardware::BModeProbe>(field, settings.geometry, settings.bmode);
+    return std::make_unique<hardware::simulated::BModeImager>(field, settings.geometry, settings.bmode);
   }
   if (settings.binary_edge_px > 0.0)
     throw ConfigError("probe_image.edge_px: only for binary images of the phantom, not of a volume");
-  hardware::VolumeProbeOptions options;
+  hardware::simulated::VolumeImagerOptions options;
   options.bmode = settings.bmode;
   if (volume->kind == imaging::VolumeContent::Intensity) {
     if (binary) throw ConfigError("imaging: binary needs a label volume (volume.kind: labels), not an intensity volume");
-    options.rendering = hardware::VolumeRendering::Intensity;
+    options.rendering = hardware::simulated::VolumeRendering::Intensity;
     options.window_low = volume->window_low;
     options.window_high = volume->window_high;
   } else {
-    options.rendering = binary ? hardware::VolumeRendering::LabelsBinary : hardware::VolumeRendering::LabelsBMode;
+    options.rendering = binary ? hardware::simulated::VolumeRendering::LabelsBinary : hardware::simulated::VolumeRendering::LabelsBMode;
   }
-  return std::make_unique<hardware::VolumeProbe>(volume->volume, settings.geometry, options);
+  return std::make_unique<hardware::simulated::VolumeImager>(volume->volume, settings.geometry, options);
 }
 
 }  // namespace sonoservo::imaging_sim

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "sonoservo/core/image_geometry.hpp"
-#include "sonoservo/hardware/probe_driver.hpp"
+#include "sonoservo/hardware/simulated/imager.hpp"
 #include "sonoservo/imaging/binary_segmentation.hpp"
 #include "sonoservo/imaging/bmode_model.hpp"
 #include "sonoservo/imaging/polar_snake.hpp"
@@ -43,9 +43,9 @@ struct VolumeSource {
 };
 std::optional<VolumeSource> volumeSourceFromYaml(const sim::Scenario& scenario);
 
-/// The simulated probe of an imaging scenario: B-mode or binary images of the phantom, or the
+/// The simulated imager of an imaging scenario: B-mode or binary images of the phantom, or the
 /// volume resliced (intensity volume as is, label volume as B-mode or binary).
-std::unique_ptr<hardware::ProbeDriver> makeScenarioProbe(const sim::Scenario& scenario, const ImagingSettings& settings,
+std::unique_ptr<hardware::simulated::Imager> makeScenarioImager(const sim::Scenario& scenario, const ImagingSettings& settings,
                                                          const std::optional<VolumeSource>& volume);
 
 }  // namespace sonoservo::imaging_sim

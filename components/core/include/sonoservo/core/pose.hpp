@@ -47,6 +47,11 @@ Pose expSE3(const Twist& xi);
 /// p <- p + R dp, R <- R dR.
 Pose applyBodyTwist(const Pose& world_T_probe, const Twist& twist, double period);
 
+/// The body twist of frame {Ra} when a rigidly attached frame {Rb} moves with body twist xi_b:
+/// xi_a = Ad(a_T_b) xi_b, i.e. w_a = R w_b, v_a = R v_b + t x (R w_b), so that
+/// a_T_b exp(xi_b) b_T_a = exp(xi_a) (used for the flange when the probe's twist is commanded).
+Twist transformBodyTwist(const Pose& a_T_b, const Twist& xi_b);
+
 /// Position error (m) and rotation error (rad, angle of the relative rotation) between two poses.
 double positionDistance(const Pose& a, const Pose& b);
 double rotationDistance(const Pose& a, const Pose& b);

@@ -1,8 +1,8 @@
 #pragma once
-// The probe the `imaging` component runs for a scenario, DDS-free, so that other code (the mission
-// capturing s* at a target pose) forms the same images as the graph:
-//   imaging: contour | binary -> binary probe (black section on white); bmode -> B-mode probe;
-//   a `volume:` -> volume reslicing (the simulator's makeScenarioProbe).
+// The simulated imager behind the `imaging` component's probe for a scenario, DDS-free, so that
+// other code (the mission capturing s* at a target pose) forms the same images as the graph:
+//   imaging: contour | binary -> binary imager (black section on white); bmode -> B-mode imager;
+//   a `volume:` -> volume reslicing (the simulator's makeScenarioImager).
 // An `imaging: contour` scenario describes no image: 640 x 480 pixels centred on the probe origin
 // with the square pixel (a multiple of 0.01 mm, at least 0.1 mm) that keeps the sections at the
 // start and target poses inside the central 75 % of the image (a section cut by the border would
@@ -10,15 +10,15 @@
 #include <memory>
 
 #include "sonoservo/core/image_geometry.hpp"
-#include "sonoservo/hardware/probe_driver.hpp"
+#include "sonoservo/hardware/simulated/imager.hpp"
 
 namespace sonoservo::sim { struct Scenario; }
 
 namespace sonoservo::perception {
 
-/// The probe keeps a pointer to scenario.phantom: the scenario must outlive it. Throws
+/// The imager keeps a pointer to scenario.phantom: the scenario must outlive it. Throws
 /// sim::ConfigError for a bad probe_image / volume.
-std::unique_ptr<hardware::ProbeDriver> makeGraphProbe(const sim::Scenario& scenario);
+std::unique_ptr<hardware::simulated::Imager> makeGraphImager(const sim::Scenario& scenario);
 
 /// The geometry chosen for an `imaging: contour` scenario (see above).
 ImageGeometry geometryFittingTheSections(const sim::Scenario& scenario);

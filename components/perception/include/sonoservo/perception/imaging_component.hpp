@@ -1,7 +1,8 @@
 #pragma once
-// Component `imaging`: runs a probe driver (hardware/probe) at `rate` and publishes each image with
-// the probe pose it was taken at. The pose is the latest robot/probe_pose sample; when none is
-// newer than `pose_timeout` no image is taken (the frame is counted as stale).
+// Component `imaging`: runs a hardware::ProbeDriver at `rate` and publishes each frame it gives.
+// The driver is the simulated probe of the scenario (hardware/simulated: the scenario's imager
+// fed with the latest robot/probe_pose sample); when no pose is newer than `pose_timeout` the
+// driver has no frame (counted as stale). A frame that knows its pose publishes it on probe/pose.
 //
 // Publishes  probe/image (sensor_msgs Image mono8, qos::image(); header.stamp = acquisition time,
 //            header.frame_id = "probe#<frame sequence>"), probe/pose (PoseStamped, world frame,
@@ -16,7 +17,8 @@
 
 #include "sonoservo/core/pose.hpp"
 
-namespace sonoservo::hardware { class ProbeDriver; }
+namespace sonoservo::hardware { class ProbeDriver; struct ProbeFrame; }
+namespace sonoservo::hardware::simulated { struct PoseLookup; }
 namespace sonoservo::sim { struct Scenario; }
 
 namespace sonoservo::perception {
@@ -35,11 +37,14 @@ class ImagingComponent : public runtime::Component {
   void onConfigure() override;
   void onActivate() override;
   void onDeactivate() override;
+  void onCleanup() override;
 
  private:
   void onProbePose(const geometry_msgs::msg::dds_::PoseStamped_& pose);
   void tick();
+  void publish(const hardware::ProbeFrame& frame);
   void publishGeometry();
+  hardware::simulated::PoseLookup latestPose() const;  ///< the simulated probe's pose source
 
   std::string scenario_path_;
   double rate_;
@@ -48,7 +53,6 @@ class ImagingComponent : public runtime::Component {
   std::shared_ptr<const sim::Scenario> scenario_;
   std::unique_ptr<hardware::ProbeDriver> probe_;
   std::optional<geometry_msgs::msg::dds_::PoseStamped_> latest_pose_;
-  std::uint32_t next_sequence_ = 0;
   bool reporting_stale_ = false;
   bool frame_queued_ = false;  ///< a frame task is waiting on the executor
   std::atomic<std::uint64_t> frames_published_{0}, stale_frames_{0}, failed_frames_{0};

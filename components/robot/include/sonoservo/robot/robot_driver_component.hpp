@@ -1,14 +1,17 @@
 #pragma once
-// The robot in the graph: a thin wrapper that moves data between DDS and a hardware::RobotDriver
-// (it only sees the interface). Registered as `sim_robot` with the simulated robot.
+// The robot in the graph: a thin wrapper that moves data between DDS and a RobotLoop over a
+// hardware::RobotDriver (it only sees the interface). Registered as `sim_robot` with the
+// simulated robot.
 //
 // Subscribes robot/cmd_twist (TwistStamped, probe body frame, qos::command(command_rate)).
 // Publishes  robot/state (RobotState) and robot/probe_pose (PoseStamped, world frame), both
-//            qos::robotState() at state_rate, in every lifecycle state once configured
-//            (PublishWhen::Always): inactive = MODE_INACTIVE, motion refused.
-// A command whose stamp is older than command_timeout (or in the future by more), or with a
-// non-finite field, is rejected and counted. The stop when commands cease comes from the
-// driver's command-freshness watchdog; DDS deadline misses are only counted (diagnostics).
+//            qos::robotState(), once per control period (state_rate), in every lifecycle state
+//            once configured (PublishWhen::Always): inactive = MODE_INACTIVE, motion refused.
+// One fixed-rate loop at state_rate runs the RobotLoop's read -> shape -> write; a command waits
+// for the next period. A command whose stamp is older than command_timeout (or in the future by
+// more), or with a non-finite field, is rejected and counted. The stop when commands cease comes
+// from the loop's watchdog (command_timeout); DDS deadline misses are only counted (diagnostics).
+// A failed read or write faults the robot (MODE_FAULT, at rest) until it is configured again.
 #include <sonoservo/runtime/component.hpp>
 #include <sonoservo/runtime/messages.hpp>
 
@@ -16,13 +19,14 @@
 #include <memory>
 
 #include "sonoservo/hardware/robot_driver.hpp"
+#include "sonoservo/robot/robot_loop.hpp"
 
 namespace sonoservo::robot {
 
 struct RobotComponentSettings {
   double command_rate = 500.0;    ///< Hz, of the command stream (sets its QoS deadline)
-  double state_rate = 500.0;      ///< Hz
-  double command_timeout = 0.02;  ///< s, max command age accepted
+  double state_rate = 500.0;      ///< Hz, of the control loop (read -> shape -> write) and the state
+  double command_timeout = 0.02;  ///< s, max command age accepted, and the watchdog's timeout
 };
 
 /// What a concrete robot component hands to RobotDriverComponent.
@@ -42,6 +46,7 @@ class RobotDriverComponent : public runtime::Component {
   std::uint64_t refusedCommands() const { return refused_.load(); }    ///< driver refused (disabled)
   std::uint64_t deadlineMisses() const { return deadline_misses_.load(); }
   std::uint64_t statesPublished() const { return states_.load(); }
+  std::uint64_t faults() const { return faults_.load(); }              ///< driver read/write failures
 
  protected:
   void onConfigure() override;
@@ -52,22 +57,25 @@ class RobotDriverComponent : public runtime::Component {
 
  private:
   void onCommand(const geometry_msgs::msg::dds_::TwistStamped_& command);
-  void publishState();
+  void controlCycle();  ///< one period: loop cycle, then the state
+  void publishState(const RobotLoopState& s);
   void stopStateTimer();
+  void require(const hardware::Status& status, const char* transition);
 
   RobotComponentSettings settings_;
-  std::unique_ptr<hardware::RobotDriver> driver_;
+  RobotLoop loop_;
+  double last_cycle_ = 0.0;  ///< s, steady clock of the last cycle (0: none yet)
   builtin_interfaces::msg::dds_::Time_ last_command_stamp_;
   std::uint64_t state_timer_ = 0;  ///< executor timer id (0: none); runs in every state
-  std::atomic<std::uint64_t> accepted_{0}, stale_{0}, invalid_{0}, refused_{0}, deadline_misses_{0}, states_{0};
+  std::atomic<std::uint64_t> accepted_{0}, stale_{0}, invalid_{0}, refused_{0}, deadline_misses_{0}, states_{0}, faults_{0};
   runtime::Publisher<sonoservo_msgs::msg::dds_::RobotState_> state_;
   runtime::Publisher<geometry_msgs::msg::dds_::PoseStamped_> probe_pose_;
   runtime::Subscription<geometry_msgs::msg::dds_::TwistStamped_> command_;
 };
 
 /// `sim_robot`: RobotDriverComponent over hardware::SimulatedRobot, parameters: scenario (its
-/// probe.start_pose) or start_pose, command_rate, state_rate, command_timeout, max_linear_velocity,
-/// max_angular_velocity, max_linear_acceleration, max_angular_acceleration.
+/// probe.start_pose) or start_pose, flange_T_probe, command_rate, state_rate, command_timeout,
+/// max_linear_velocity, max_angular_velocity, max_linear_acceleration, max_angular_acceleration.
 class SimRobotComponent : public RobotDriverComponent {
  public:
   explicit SimRobotComponent(const runtime::ComponentOptions& options);

@@ -1,15 +1,15 @@
 #pragma once
-// Noise-free probe: the section of the object as a flat object on a flat background (the thesis's
+// Noise-free imaging: the section of the object as a flat object on a flat background (the thesis's
 // binary simulations, METHOD 10.2: black section on white).
 #include <memory>
 
-#include "sonoservo/hardware/probe_driver.hpp"
+#include "sonoservo/hardware/simulated/imager.hpp"
 #include "sonoservo/imaging/object_field.hpp"
 #include "sonoservo/imaging/section_mask.hpp"
 
-namespace sonoservo::hardware {
+namespace sonoservo::hardware::simulated {
 
-struct BinaryProbeOptions {
+struct BinaryImagerOptions {
   unsigned char object_level = 0;        ///< grey level of the section (0: black on white)
   unsigned char background_level = 255;
   imaging::SectionMaskOptions mask;      ///< block_px = 1 for exact per-pixel evaluation
@@ -18,19 +18,19 @@ struct BinaryProbeOptions {
   double edge_px = 0.0;
 };
 
-class BinaryProbe : public ProbeDriver {
+class BinaryImager : public Imager {
  public:
   /// Throws std::invalid_argument for a null object, a bad geometry, equal levels.
-  BinaryProbe(std::shared_ptr<const imaging::ObjectField> object, const ImageGeometry& geometry,
-              const BinaryProbeOptions& options = {});
+  BinaryImager(std::shared_ptr<const imaging::ObjectField> object, const ImageGeometry& geometry,
+              const BinaryImagerOptions& options = {});
   ImageGeometry geometry() const override { return geometry_; }
-  cv::Mat acquire(const Pose& world_T_probe, std::uint64_t frame_index) override;
+  cv::Mat image(const Pose& world_T_probe, std::uint64_t frame_index) override;
   std::string name() const override { return "binary"; }
 
  private:
   std::shared_ptr<const imaging::ObjectField> object_;
   ImageGeometry geometry_;
-  BinaryProbeOptions options_;
+  BinaryImagerOptions options_;
 };
 
-}  // namespace sonoservo::hardware
+}  // namespace sonoservo::hardware::simulated

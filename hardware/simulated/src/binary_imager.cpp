@@ -1,25 +1,25 @@
-#include "sonoservo/hardware/binary_probe.hpp"
+#include "sonoservo/hardware/simulated/binary_imager.hpp"
 
 #include <cmath>
 #include <stdexcept>
 
 #include "sonoservo/imaging/anti_aliased_section.hpp"
 
-namespace sonoservo::hardware {
+namespace sonoservo::hardware::simulated {
 
-BinaryProbe::BinaryProbe(std::shared_ptr<const imaging::ObjectField> object, const ImageGeometry& geometry,
-                         const BinaryProbeOptions& options)
+BinaryImager::BinaryImager(std::shared_ptr<const imaging::ObjectField> object, const ImageGeometry& geometry,
+                         const BinaryImagerOptions& options)
     : object_(std::move(object)), geometry_(geometry), options_(options) {
-  if (!object_) throw std::invalid_argument("binary probe: no object");
+  if (!object_) throw std::invalid_argument("binary imager: no object");
   geometry_.validate();
   if (options_.object_level == options_.background_level)
-    throw std::invalid_argument("binary probe: object_level and background_level must differ");
-  if (options_.mask.block_px < 1) throw std::invalid_argument("binary probe: mask.block_px must be at least 1");
+    throw std::invalid_argument("binary imager: object_level and background_level must differ");
+  if (options_.mask.block_px < 1) throw std::invalid_argument("binary imager: mask.block_px must be at least 1");
   if (!(options_.edge_px >= 0.0) || !std::isfinite(options_.edge_px))
-    throw std::invalid_argument("binary probe: edge_px must be 0 (hard edges) or a positive number of pixels");
+    throw std::invalid_argument("binary imager: edge_px must be 0 (hard edges) or a positive number of pixels");
 }
 
-cv::Mat BinaryProbe::acquire(const Pose& world_T_probe, std::uint64_t /*frame_index: noise-free*/) {
+cv::Mat BinaryImager::image(const Pose& world_T_probe, std::uint64_t /*frame_index: noise-free*/) {
   const cv::Mat coverage = options_.edge_px > 0.0
                                ? imaging::antiAliasedSection(*object_, world_T_probe, geometry_, {options_.edge_px, options_.mask})
                                : imaging::sectionMask(*object_, world_T_probe, geometry_, options_.mask);
@@ -30,4 +30,4 @@ cv::Mat BinaryProbe::acquire(const Pose& world_T_probe, std::uint64_t /*frame_in
   return image;
 }
 
-}  // namespace sonoservo::hardware
+}  // namespace sonoservo::hardware::simulated

@@ -1,20 +1,20 @@
 #pragma once
-// Simulated B-mode probe (issue 5 item 1): speckle fixed in the tissue, echogenicity contrast,
+// Simulated B-mode imaging (issue 5 item 1): speckle fixed in the tissue, echogenicity contrast,
 // boundary rim, attenuation, PSF, envelope and log compression (imaging/bmode_model.hpp).
 #include <memory>
 
-#include "sonoservo/hardware/probe_driver.hpp"
+#include "sonoservo/hardware/simulated/imager.hpp"
 #include "sonoservo/imaging/bmode_model.hpp"
 
-namespace sonoservo::hardware {
+namespace sonoservo::hardware::simulated {
 
-class BModeProbe : public ProbeDriver {
+class BModeImager : public Imager {
  public:
   /// Throws std::invalid_argument for a null object or bad geometry / parameters.
-  BModeProbe(std::shared_ptr<const imaging::ObjectField> object, const ImageGeometry& geometry,
+  BModeImager(std::shared_ptr<const imaging::ObjectField> object, const ImageGeometry& geometry,
              const imaging::BModeParameters& parameters = {});
   ImageGeometry geometry() const override { return renderer_.geometry(); }
-  cv::Mat acquire(const Pose& world_T_probe, std::uint64_t frame_index) override;
+  cv::Mat image(const Pose& world_T_probe, std::uint64_t frame_index) override;
   std::string name() const override { return "bmode"; }
   const imaging::BModeParameters& parameters() const { return renderer_.parameters(); }
 
@@ -23,4 +23,4 @@ class BModeProbe : public ProbeDriver {
   imaging::BModeRenderer renderer_;
 };
 
-}  // namespace sonoservo::hardware
+}  // namespace sonoservo::hardware::simulated

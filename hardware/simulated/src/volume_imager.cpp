@@ -1,4 +1,4 @@
-#include "sonoservo/hardware/volume_probe.hpp"
+#include "sonoservo/hardware/simulated/volume_imager.hpp"
 
 #include <cmath>
 #include <opencv2/imgproc.hpp>
@@ -6,24 +6,24 @@
 
 #include "sonoservo/imaging/reslice.hpp"
 
-namespace sonoservo::hardware {
+namespace sonoservo::hardware::simulated {
 
-VolumeProbe::VolumeProbe(std::shared_ptr<const imaging::Volume> volume, const ImageGeometry& geometry,
-                         const VolumeProbeOptions& options)
+VolumeImager::VolumeImager(std::shared_ptr<const imaging::Volume> volume, const ImageGeometry& geometry,
+                         const VolumeImagerOptions& options)
     : volume_(std::move(volume)), geometry_(geometry), options_(options) {
-  if (!volume_ || volume_->empty()) throw std::invalid_argument("volume probe: no volume (null or empty)");
+  if (!volume_ || volume_->empty()) throw std::invalid_argument("volume imager: no volume (null or empty)");
   geometry_.validate();
   if (!std::isfinite(options_.window_low) || !std::isfinite(options_.window_high) ||
       !(options_.window_high > options_.window_low))
-    throw std::invalid_argument("volume probe: window_high must exceed window_low (both finite)");
-  if (!std::isfinite(options_.label_threshold)) throw std::invalid_argument("volume probe: label_threshold is not finite");
+    throw std::invalid_argument("volume imager: window_high must exceed window_low (both finite)");
+  if (!std::isfinite(options_.label_threshold)) throw std::invalid_argument("volume imager: label_threshold is not finite");
   if (options_.binary.object_level == options_.binary.background_level)
-    throw std::invalid_argument("volume probe: binary object_level and background_level must differ");
+    throw std::invalid_argument("volume imager: binary object_level and background_level must differ");
   if (options_.rendering == VolumeRendering::LabelsBMode)
     bmode_ = std::make_unique<imaging::BModeRenderer>(geometry_, options_.bmode);
 }
 
-cv::Mat VolumeProbe::acquire(const Pose& world_T_probe, std::uint64_t frame_index) {
+cv::Mat VolumeImager::image(const Pose& world_T_probe, std::uint64_t frame_index) {
   const cv::Mat values = imaging::resliceVolume(*volume_, world_T_probe, geometry_, options_.outside_value);
   if (options_.rendering == VolumeRendering::Intensity) {
     cv::Mat image;
@@ -39,4 +39,4 @@ cv::Mat VolumeProbe::acquire(const Pose& world_T_probe, std::uint64_t frame_inde
   return image;
 }
 
-}  // namespace sonoservo::hardware
+}  // namespace sonoservo::hardware::simulated

@@ -1,0 +1,71 @@
+#pragma once
+// The robot component's DDS-free core: one fixed-rate loop that owns a RobotDriver and runs, every
+// control period, read -> shape -> write (like a ros2_control controller manager's update). Shaping
+// here is what protects the patient whatever the robot: only an active, healthy robot with a fresh
+// command moves; a command older than command_timeout (the stream stopped: servo, network or a
+// process gone) is replaced by rest (WatchdogStop). A failed read or write faults the driver
+// (Device::fail brings it to rest) and the loop reports Fault until it is configured again.
+// Times are seconds on one monotonic clock, the caller's.
+#include <memory>
+#include <string>
+
+#include "sonoservo/hardware/robot_driver.hpp"
+
+namespace sonoservo::robot {
+
+enum class RobotMode {
+  Disabled,      ///< not active: motion refused, a moving probe is brought to rest
+  Active,        ///< following the command (rest until the first one)
+  WatchdogStop,  ///< the command went stale: brought to rest until a fresh one arrives
+  Fault,         ///< the driver failed: at rest, configure again to recover
+};
+std::string robotModeName(RobotMode mode);
+
+struct RobotLoopSettings {
+  double command_timeout = 0.02;  ///< s without a command before the watchdog stops the robot
+  /// Throws std::invalid_argument naming the bad setting.
+  void validate() const;
+};
+
+/// What one cycle left: the reading, the mode and what was sent.
+struct RobotLoopState {
+  hardware::RobotReading reading;
+  RobotMode mode = RobotMode::Disabled;
+  Twist commanded = Twist::Zero();  ///< twist written this cycle (zero unless moving on a fresh command)
+  std::string fault;                ///< the driver's error, in Fault
+};
+
+class RobotLoop {
+ public:
+  /// Throws std::invalid_argument for a null driver or bad settings.
+  RobotLoop(std::unique_ptr<hardware::RobotDriver> driver, RobotLoopSettings settings);
+
+  /// Lifecycle of the driver (its hooks bring it to rest on deactivate). Activation forgets any
+  /// command from before, so an old command never resumes motion.
+  hardware::Status configure();
+  hardware::Status activate();
+  hardware::Status deactivate();
+  hardware::Status cleanup();
+
+  /// A new probe body-frame twist command received at `now`. Refused (false) when the robot is not
+  /// active or the twist is not finite.
+  bool submit(const Twist& body_twist, double now);
+  /// One control period ending at `time`: read, shape, write.
+  const RobotLoopState& cycle(double time, double period);
+
+  const RobotLoopState& state() const { return state_; }
+  const hardware::RobotDriver& driver() const { return *driver_; }
+
+ private:
+  Twist shape(double time);
+  void fault(const std::string& why);
+
+  std::unique_ptr<hardware::RobotDriver> driver_;
+  RobotLoopSettings settings_;
+  Twist command_ = Twist::Zero();
+  bool has_command_ = false;
+  double command_time_ = 0.0;
+  RobotLoopState state_;
+};
+
+}  // namespace sonoservo::robot

@@ -1,0 +1,104 @@
+#include "sonoservo/robot/robot_loop.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace sonoservo::robot {
+
+std::string robotModeName(RobotMode mode) {
+  switch (mode) {
+    case RobotMode::Disabled: return "disabled";
+    case RobotMode::Active: return "active";
+    case RobotMode::WatchdogStop: return "watchdog_stop";
+    case RobotMode::Fault: return "fault";
+  }
+  return "unknown";
+}
+
+void RobotLoopSettings::validate() const {
+  if (!(std::isfinite(command_timeout) && command_timeout > 0))
+    throw std::invalid_argument("command_timeout must be a finite number > 0");
+}
+
+RobotLoop::RobotLoop(std::unique_ptr<hardware::RobotDriver> driver, RobotLoopSettings settings)
+    : driver_(std::move(driver)), settings_(settings) {
+  if (!driver_) throw std::invalid_argument("robot loop: no robot driver");
+  settings_.validate();
+  state_.reading = driver_->reading();
+}
+
+hardware::Status RobotLoop::configure() {
+  const hardware::Status s = driver_->configure();
+  if (s.ok()) {
+    state_ = {};
+    state_.reading = driver_->reading();
+  }
+  return s;
+}
+
+hardware::Status RobotLoop::activate() {
+  has_command_ = false;
+  command_ = Twist::Zero();
+  return driver_->activate();
+}
+
+hardware::Status RobotLoop::deactivate() {
+  has_command_ = false;
+  return driver_->deactivate();
+}
+
+hardware::Status RobotLoop::cleanup() { return driver_->cleanup(); }
+
+bool RobotLoop::submit(const Twist& body_twist, double now) {
+  if (!driver_->active() || !body_twist.allFinite()) return false;
+  command_ = body_twist;
+  has_command_ = true;
+  command_time_ = now;
+  return true;
+}
+
+// What may move: the command only while active and fresh; everything else is rest.
+Twist RobotLoop::shape(double time) {
+  if (!driver_->active()) {
+    state_.mode = RobotMode::Disabled;
+    return Twist::Zero();
+  }
+  if (has_command_ && time - command_time_ > settings_.command_timeout) {
+    state_.mode = RobotMode::WatchdogStop;
+    return Twist::Zero();
+  }
+  state_.mode = RobotMode::Active;
+  return has_command_ ? command_ : Twist::Zero();
+}
+
+const RobotLoopState& RobotLoop::cycle(double time, double period) {
+  if (!driver_->configured()) {  // faulted (or never configured): nothing to read or move
+    state_.commanded = Twist::Zero();
+    if (state_.mode != RobotMode::Fault) state_.mode = RobotMode::Disabled;
+    return state_;
+  }
+  if (const hardware::Status r = driver_->read(time, period); !r.ok()) {
+    fault("read failed: " + r.error);
+    return state_;
+  }
+  state_.reading = driver_->reading();
+  const Twist command = shape(time);
+  driver_->setCommand(command);  // finite by construction (submit refuses the rest)
+  if (const hardware::Status w = driver_->write(time, period); !w.ok()) {
+    fault("write failed: " + w.error);
+    return state_;
+  }
+  state_.commanded = command;
+  state_.fault.clear();
+  return state_;
+}
+
+void RobotLoop::fault(const std::string& why) {
+  driver_->fail(why);
+  has_command_ = false;
+  state_.mode = RobotMode::Fault;
+  state_.commanded = Twist::Zero();
+  state_.fault = driver_->name() + " robot: " + why;
+}
+
+}  // namespace sonoservo::robot

@@ -1,0 +1,67 @@
+#pragma once
+// A simulated robot holding the probe. read(time, ...) integrates the flange up to `time` in whole
+// internal steps (METHOD 1.4, exact exponential map per step) under velocity and acceleration
+// limits; write() sets the twist it moves toward from then on. The probe sits on the flange through
+// flange_T_probe: commands and readings are probe-frame, the motion is the flange's (identity:
+// the probe frame is the flange). Deterministic for a given sequence of calls; time comes only
+// from the loop that calls read and write (no clock of its own).
+#include "sonoservo/hardware/robot_driver.hpp"
+
+namespace sonoservo::hardware::simulated {
+
+struct SimulatedRobotOptions {
+  Pose start_pose;                         ///< world_T_probe at configure
+  Pose flange_T_probe;                     ///< hand-eye transform (identity: probe at the flange)
+  double step = 1e-3;                      ///< s, internal integration step (1 kHz)
+  double max_linear_velocity = 0.2;        ///< m/s, norm of the probe's (vx, vy, vz)
+  double max_angular_velocity = 2.0;       ///< rad/s, norm of (wx, wy, wz)
+  double max_linear_acceleration = 10.0;   ///< m/s^2
+  double max_angular_acceleration = 100.0; ///< rad/s^2
+  /// Throws std::invalid_argument naming the bad option (non-positive, non-finite pose, ...).
+  void validate() const;
+};
+
+class SimulatedRobot : public RobotDriver {
+ public:
+  /// Throws std::invalid_argument (validate()).
+  explicit SimulatedRobot(const SimulatedRobotOptions& options);
+
+  /// Integrates to `time` (the first read after configure starts the simulated clock). Moves in
+  /// every state: an inactive robot decelerates to rest at its acceleration limits.
+  Status read(double time, double period) override;
+  const RobotReading& reading() const override { return reading_; }
+  /// Integrates to `time`, then moves toward command() (clamped to the velocity limits) if active,
+  /// toward rest otherwise.
+  Status write(double time, double period) override;
+  RobotDescription description() const override { return {options_.flange_T_probe, false}; }
+  std::string name() const override { return "simulated"; }
+
+  const SimulatedRobotOptions& options() const { return options_; }
+  /// Time at which the probe last came to rest after moving; NaN if never.
+  double lastStopTime() const { return last_stop_time_; }
+
+ protected:
+  Status onConfigure() override;   ///< back to start_pose, at rest
+  Status onActivate() override;    ///< a command from before never resumes motion
+  Status onDeactivate() override;  ///< toward rest
+  void onError() override;         ///< toward rest
+
+ private:
+  void advanceTo(double time);
+  void stepOnce();
+  Twist limitVelocity(const Twist& twist) const;
+  double simulatedTime() const;  ///< a whole number of steps past the start
+  void updateReading();
+
+  SimulatedRobotOptions options_;
+  bool started_ = false;
+  double start_time_ = 0.0;
+  long long steps_ = 0;
+  Pose world_T_flange_;
+  Twist twist_ = Twist::Zero();   ///< probe body-frame twist now
+  Twist target_ = Twist::Zero();  ///< probe body-frame twist it moves toward
+  RobotReading reading_;
+  double last_stop_time_;
+};
+
+}  // namespace sonoservo::hardware::simulated

@@ -1,0 +1,191 @@
+// The simulated robot (DDS-free) behind the RobotDriver interface: exact integration of a constant
+// twist, whole internal steps, velocity and acceleration limits, the hand-eye transform, the
+// lifecycle (only an active robot moves; deactivate and errors bring it to rest), on loop time.
+#include "sonoservo/hardware/simulated/simulated_robot.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace sonoservo::hardware::simulated {
+namespace {
+
+Twist twistOf(double vx, double vy, double vz, double wx, double wy, double wz) {
+  Twist t;
+  t << vx, vy, vz, wx, wy, wz;
+  return t;
+}
+
+SimulatedRobotOptions fastOptions() {
+  SimulatedRobotOptions o;
+  o.start_pose = Pose::fromVector(std::array<double, 6>{0.01, -0.02, 0.03, 0.1, -0.2, 0.3});
+  o.max_linear_acceleration = 1e6;  // reached within the first step: isolates the integration
+  o.max_angular_acceleration = 1e6;
+  return o;
+}
+
+/// An active robot whose clock starts at `t0`, as the robot loop drives it.
+struct Rig {
+  explicit Rig(const SimulatedRobotOptions& o, double t0 = 100.0) : robot(o), now(t0) {
+    EXPECT_TRUE(robot.configure().ok());
+    EXPECT_TRUE(robot.activate().ok());
+    EXPECT_TRUE(robot.read(now, 0.0).ok());
+  }
+  /// read at now; then send `command` (when given)
+  const RobotReading& cycle(std::optional<Twist> command = std::nullopt) {
+    EXPECT_TRUE(robot.read(now, 0.002).ok());
+    if (command) {
+      EXPECT_TRUE(robot.setCommand(*command));
+      EXPECT_TRUE(robot.write(now, 0.002).ok());
+    }
+    return robot.reading();
+  }
+  SimulatedRobot robot;
+  double now;
+};
+
+TEST(SimulatedRobot, ConstantTwistIntegratesAsTheExponentialMap) {
+  Rig rig(fastOptions());
+  const Twist xi = twistOf(0.02, -0.01, 0.015, 0.3, -0.2, 0.5);
+  rig.cycle(xi);
+  rig.now += 0.5;
+  const RobotReading& r = rig.cycle();
+  const Pose expected = applyBodyTwist(fastOptions().start_pose, xi, 0.5);
+  EXPECT_LT(positionDistance(r.world_T_probe, expected), 1e-12);
+  EXPECT_LT(rotationDistance(r.world_T_probe, expected), 1e-12);
+  EXPECT_TRUE(r.twist.isApprox(xi, 1e-12));
+  EXPECT_EQ(r.time, rig.now);
+  EXPECT_FALSE(r.wrench) << "no force sensor on the simulated robot yet";
+}
+
+// With a hand-eye transform the flange moves, and the probe still follows exp(xi t) in its frame.
+TEST(SimulatedRobot, ProbeTwistIsExactThroughTheHandEyeTransform) {
+  SimulatedRobotOptions o = fastOptions();
+  o.flange_T_probe = Pose::fromVector(std::array<double, 6>{0.02, -0.01, 0.15, 0.3, -0.4, 1.2});
+  Rig rig(o);
+  const Twist xi = twistOf(0.02, -0.01, 0.015, 0.3, -0.2, 0.5);
+  rig.cycle(xi);
+  rig.now += 0.5;
+  const RobotReading& r = rig.cycle();
+  const Pose expected = applyBodyTwist(o.start_pose, xi, 0.5);
+  EXPECT_LT(positionDistance(r.world_T_probe, expected), 1e-12);
+  EXPECT_LT(rotationDistance(r.world_T_probe, expected), 1e-12);
+  EXPECT_EQ(rig.robot.description().flange_T_probe.toVector(), o.flange_T_probe.toVector());
+}
+
+TEST(SimulatedRobot, AdvancesInWholeSteps) {
+  Rig rig(fastOptions());
+  const Twist xi = twistOf(0.1, 0, 0, 0, 0, 0);
+  rig.cycle(xi);
+  rig.now += 0.0105;  // 10 whole steps of 1 ms
+  const RobotReading& r = rig.cycle();
+  const Pose expected = applyBodyTwist(fastOptions().start_pose, xi, 0.010);
+  EXPECT_LT(positionDistance(r.world_T_probe, expected), 1e-12);
+}
+
+TEST(SimulatedRobot, VelocityIsClampedToItsLimits) {
+  SimulatedRobotOptions o = fastOptions();
+  o.max_linear_velocity = 0.05;
+  o.max_angular_velocity = 0.4;
+  Rig rig(o);
+  rig.cycle(twistOf(0.3, 0.4, 0, 0, 0, 3.0));  // |v| = 0.5, |w| = 3
+  rig.now += 0.01;
+  const RobotReading& r = rig.cycle();
+  EXPECT_NEAR(r.twist.head<3>().norm(), 0.05, 1e-12);
+  EXPECT_NEAR(r.twist.tail<3>().norm(), 0.4, 1e-12);
+  EXPECT_NEAR(r.twist(0) / r.twist(1), 0.75, 1e-12) << "clamping must keep the direction";
+}
+
+TEST(SimulatedRobot, AccelerationLimitShapesTheRamp) {
+  SimulatedRobotOptions o = fastOptions();
+  o.max_linear_acceleration = 2.0;  // 0.1 m/s reached after 50 ms
+  Rig rig(o);
+  rig.cycle(twistOf(0.1, 0, 0, 0, 0, 0));
+  rig.now += 0.020;
+  EXPECT_NEAR(rig.cycle().twist(0), 0.040, 1e-12);
+  rig.now += 0.040;
+  const RobotReading& r = rig.cycle();
+  EXPECT_NEAR(r.twist(0), 0.1, 1e-12);
+  // Distance of the ramp: sum over 50 steps of k * 2e-3 * 1e-3 plus 10 steps at 0.1 m/s.
+  const double ramp = 2.0 * 1e-6 * 50 * 51 / 2.0;
+  const Eigen::Vector3d moved = fastOptions().start_pose.inverseTransform(r.world_T_probe.translation);
+  EXPECT_NEAR(moved.x(), ramp + 10 * 0.1e-3, 1e-12);
+}
+
+// Deactivation sends the robot to rest at its deceleration limits: 0.2 m/s at 10 m/s^2 = 20 ms.
+TEST(SimulatedRobot, DeactivatedRobotDeceleratesToRestAndRefusesMotion) {
+  SimulatedRobotOptions o;  // defaults: 0.2 m/s, 10 m/s^2
+  Rig rig(o);
+  rig.cycle(twistOf(o.max_linear_velocity, 0, 0, 0, 0, 0));
+  rig.now += 0.1;
+  ASSERT_NEAR(rig.cycle().twist(0), o.max_linear_velocity, 1e-12);
+  const double stop_from = rig.now;
+  ASSERT_TRUE(rig.robot.deactivate().ok());
+  rig.cycle(twistOf(0.1, 0, 0, 0, 0, 0));  // written while inactive: rest, not motion
+  rig.now += 0.019;
+  EXPECT_FALSE(rig.cycle().at_rest) << "decelerates, does not jump to rest";
+  rig.now += 0.003;
+  EXPECT_TRUE(rig.cycle().at_rest);
+  // 20 steps of 0.01 m/s, or 21 when rounding leaves a residual below one step's change.
+  EXPECT_NEAR(rig.robot.lastStopTime() - stop_from, 0.0205, 0.0006);
+  rig.now += 0.1;
+  const Pose rest = rig.cycle().world_T_probe;
+  rig.now += 0.1;
+  EXPECT_EQ(positionDistance(rig.cycle().world_T_probe, rest), 0.0);
+}
+
+TEST(SimulatedRobot, ActivationForgetsTheCommandFromBefore) {
+  Rig rig(fastOptions());
+  rig.cycle(twistOf(0.01, 0, 0, 0, 0, 0));
+  ASSERT_TRUE(rig.robot.deactivate().ok());
+  ASSERT_TRUE(rig.robot.activate().ok());
+  EXPECT_TRUE(rig.robot.command().isZero(0.0));
+  rig.robot.write(rig.now, 0.002);
+  rig.now += 0.1;
+  EXPECT_TRUE(rig.cycle().at_rest);
+}
+
+TEST(SimulatedRobot, ErrorBringsItToRestAndNeedsConfigure) {
+  Rig rig(fastOptions());
+  rig.cycle(twistOf(0.01, 0, 0, 0, 0, 0));
+  rig.now += 0.01;
+  ASSERT_FALSE(rig.cycle().at_rest);
+  rig.robot.fail("injected");
+  EXPECT_EQ(rig.robot.deviceState(), DeviceState::Unconfigured);
+  EXPECT_EQ(rig.robot.lastError(), "injected");
+  EXPECT_FALSE(rig.robot.activate().ok()) << "an errored device must be configured again";
+  rig.now += 0.1;
+  EXPECT_TRUE(rig.cycle().at_rest);
+  ASSERT_TRUE(rig.robot.configure().ok());
+  EXPECT_LT(positionDistance(rig.robot.reading().world_T_probe, fastOptions().start_pose), 1e-15)
+      << "configure puts the simulated probe back at its start pose";
+}
+
+TEST(SimulatedRobot, NonFiniteCommandsAndTimesAreRefused) {
+  Rig rig(fastOptions());
+  EXPECT_FALSE(rig.robot.setCommand(twistOf(std::nan(""), 0, 0, 0, 0, 0)));
+  EXPECT_FALSE(rig.robot.setCommand(twistOf(0, 0, 0, 0, INFINITY, 0)));
+  EXPECT_TRUE(rig.robot.command().isZero(0.0)) << "a refused command leaves the old one";
+  EXPECT_FALSE(rig.robot.read(NAN, 0.002).ok());
+  EXPECT_FALSE(rig.robot.write(INFINITY, 0.002).ok());
+}
+
+TEST(SimulatedRobot, BadOptionsNameTheProblem) {
+  SimulatedRobotOptions o;
+  o.max_linear_acceleration = 0;
+  try {
+    SimulatedRobot robot(o);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("max_linear_acceleration"), std::string::npos);
+  }
+  o = {};
+  o.start_pose.translation.x() = NAN;
+  EXPECT_THROW(SimulatedRobot{o}, std::invalid_argument);
+  o = {};
+  o.flange_T_probe.rotation(0, 0) = 2.0;
+  EXPECT_THROW(SimulatedRobot{o}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace sonoservo::hardware::simulated
