@@ -12,8 +12,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // What segmentation requires before it reads the pixels (segmentation_component.cpp).
     if (image.width() == 0 || image.height() == 0 || image.step() < image.width()) return;
     if (image.data().size() != static_cast<std::size_t>(image.step()) * image.height()) return;
-    volatile std::uint8_t last = image.data()[static_cast<std::size_t>(image.step()) * (image.height() - 1) +
-                                              image.width() - 1];
+    volatile std::uint8_t last =
+        image.data()[static_cast<std::size_t>(image.step()) * (image.height() - 1) + image.width() - 1];
     (void)last;
   });
 }

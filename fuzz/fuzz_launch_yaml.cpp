@@ -13,7 +13,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const YAML::Exception&) {
     return 0;
   }
-  static const std::vector<std::string> known = {"sim_robot", "imaging", "segmentation", "estimation",
+  static const std::vector<std::string> known = {"sim_robot", "imaging",          "segmentation", "estimation",
                                                  "servo",     "command_streamer", "mission"};
   try {
     const auto launch = sonoservo::launch::parseLaunchFile(root, "/nonexistent-fuzz-dir/fuzz.launch.yaml", {}, known);

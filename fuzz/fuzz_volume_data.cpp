@@ -17,13 +17,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (meta) {
     static const char* const kMetaTypes[] = {"MET_UCHAR", "MET_USHORT", "MET_FLOAT"};
     header = "ObjectType = Image\nNDims = 3\nBinaryDataByteOrderMSB = " + std::string(big ? "True" : "False") +
-             "\nCompressedData = " + (gzip ? "True" : "False") + "\nElementSpacing = 0.5 0.5 1\nDimSize = " +
-             std::to_string(nx) + " " + std::to_string(ny) + " " + std::to_string(nz) +
-             "\nElementType = " + kMetaTypes[(data[3] & 3) % 3] + "\nElementDataFile = LOCAL\n";
+             "\nCompressedData = " + (gzip ? "True" : "False") +
+             "\nElementSpacing = 0.5 0.5 1\nDimSize = " + std::to_string(nx) + " " + std::to_string(ny) + " " +
+             std::to_string(nz) + "\nElementType = " + kMetaTypes[(data[3] & 3) % 3] + "\nElementDataFile = LOCAL\n";
   } else {
     header = "NRRD0004\ntype: " + std::string(type) + "\ndimension: 3\nsizes: " + std::to_string(nx) + " " +
-             std::to_string(ny) + " " + std::to_string(nz) + "\nspacings: 0.5 0.5 1\nendian: " +
-             (big ? "big" : "little") + "\nencoding: " + (gzip ? "gzip" : "raw") + "\n\n";
+             std::to_string(ny) + " " + std::to_string(nz) +
+             "\nspacings: 0.5 0.5 1\nendian: " + (big ? "big" : "little") + "\nencoding: " + (gzip ? "gzip" : "raw") +
+             "\n\n";
   }
   const std::string file = header + std::string(reinterpret_cast<const char*>(data) + 4, size - 4);
   try {

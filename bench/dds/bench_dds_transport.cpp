@@ -64,10 +64,17 @@ void reportPercentiles(benchmark::State& state, std::vector<double>& micros, int
 
 template <class T>
 T payload();
-template <> Twist payload<Twist>() { return Twist(); }
-template <> Image payload<Image>() {
+template <>
+Twist payload<Twist>() {
+  return Twist();
+}
+template <>
+Image payload<Image>() {
   Image image;
-  image.width(640); image.height(480); image.step(640); image.encoding("mono8");
+  image.width(640);
+  image.height(480);
+  image.step(640);
+  image.encoding("mono8");
   image.data(std::vector<uint8_t>(640 * 480, 128));
   return image;
 }
@@ -103,10 +110,9 @@ void BM_DdsOneWay(benchmark::State& state) {
   options.vendor = readerVendor;
   auto readerSide = makeTransport(options);
   Arrivals arrivals;
-  auto reader = readerSide->createReader("rt/bench/payload", messageType<T>(), qos::stream(),
-                                         [&](void* sample, const SampleMeta&) {
-                                           arrivals.arrived(static_cast<T*>(sample)->header().stamp().sec());
-                                         });
+  auto reader = readerSide->createReader(
+      "rt/bench/payload", messageType<T>(), qos::stream(),
+      [&](void* sample, const SampleMeta&) { arrivals.arrived(static_cast<T*>(sample)->header().stamp().sec()); });
   auto writer = writerSide->createWriter("rt/bench/payload", messageType<T>(), qos::stream());
   if (!waitUntil([&] { return writer->matchedReaders() == 1 && reader->matchedWriters() == 1; })) {
     state.SkipWithError("no match");
@@ -136,10 +142,9 @@ class BenchSink : public Component {
  public:
   explicit BenchSink(const ComponentOptions& options)
       : Component(options),
-        subscription_(context().createSubscription<Image>("bench/local", qos::stream(),
-                                                          [this](const std::shared_ptr<const Image>& image) {
-                                                            arrivals->arrived(image->header().stamp().sec());
-                                                          })) {}
+        subscription_(context().createSubscription<Image>(
+            "bench/local", qos::stream(),
+            [this](const std::shared_ptr<const Image>& image) { arrivals->arrived(image->header().stamp().sec()); })) {}
   static inline Arrivals* arrivals = nullptr;
 
  private:
@@ -235,10 +240,9 @@ void BM_CrossProcessRoundTrip(benchmark::State& state) {
     auto transport = makeTransport(options);
     const std::string suffix = image ? "image" : "twist";
     Arrivals arrivals;
-    auto reader = transport->createReader("rt/bench/pong_" + suffix, messageType<T>(), qos::stream(),
-                                          [&](void* sample, const SampleMeta&) {
-                                            arrivals.arrived(static_cast<T*>(sample)->header().stamp().sec());
-                                          });
+    auto reader = transport->createReader(
+        "rt/bench/pong_" + suffix, messageType<T>(), qos::stream(),
+        [&](void* sample, const SampleMeta&) { arrivals.arrived(static_cast<T*>(sample)->header().stamp().sec()); });
     auto writer = transport->createWriter("rt/bench/ping_" + suffix, messageType<T>(), qos::stream());
     if (!waitUntil([&] { return writer->matchedReaders() == 1 && reader->matchedWriters() == 1; })) {
       state.SkipWithError("no match with the pong process");

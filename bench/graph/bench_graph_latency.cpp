@@ -110,8 +110,7 @@ std::vector<ContainerPlan> plan(const GraphConfig& config, const std::string& sc
   YAML::Node robotParams = params(scenario);
   robotParams["command_rate"] = commandRate;
   ComponentSpec robot{"sim_robot", "sim_robot", robotParams, true};
-  if (config.singleProcess)
-    return {{"all", config.robot, {robot, imaging, segmentation, estimation, servo, streamer}}};
+  if (config.singleProcess) return {{"all", config.robot, {robot, imaging, segmentation, estimation, servo, streamer}}};
   return {{"robot", config.robot, {robot}},
           {"probe", config.probe, {imaging}},
           {"perception", config.perception, {segmentation, estimation}},
@@ -159,8 +158,8 @@ std::vector<sonoservo::launch::ChildProcess> startContainers(int config, std::si
   std::vector<sonoservo::launch::ChildProcess> children;
   // Robot first, so the imaging component finds a probe pose at its first tick.
   for (std::size_t k = 0; k < count; ++k) {
-    children.push_back(spawnSelf({"--child-container", std::to_string(config), std::to_string(k), std::to_string(domain),
-                                  std::to_string(rate), scenario}));
+    children.push_back(spawnSelf({"--child-container", std::to_string(config), std::to_string(k),
+                                  std::to_string(domain), std::to_string(rate), scenario}));
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
   }
   return children;
@@ -194,30 +193,49 @@ bool sameTwist(const std::array<double, 6>& a, const std::array<double, 6>& b) {
 class Observer {
  public:
   Observer(Transport& transport, double commandRate) {
-    servo_ = transport.createReader("rt/servo/cmd_twist", messageType<TwistMsg>(), qos::stream(),
-                                    [this](void* s, const SampleMeta&) { record(servoCommands_, *static_cast<TwistMsg*>(s)); });
-    robot_ = transport.createReader("rt/robot/cmd_twist", messageType<TwistMsg>(), qos::command(commandRate),
-                                    [this](void* s, const SampleMeta&) { record(robotCommands_, *static_cast<TwistMsg*>(s)); });
+    servo_ = transport.createReader(
+        "rt/servo/cmd_twist", messageType<TwistMsg>(), qos::stream(),
+        [this](void* s, const SampleMeta&) { record(servoCommands_, *static_cast<TwistMsg*>(s)); });
+    robot_ = transport.createReader(
+        "rt/robot/cmd_twist", messageType<TwistMsg>(), qos::command(commandRate),
+        [this](void* s, const SampleMeta&) { record(robotCommands_, *static_cast<TwistMsg*>(s)); });
     // Stage arrivals (arrival - acquisition stamp): the image's pose (sent right after rendering)
     // and the normal field (after segmentation and estimation).
-    pose_ = transport.createReader("rt/probe/pose", messageType<PoseMsg>(), qos::stream(), [this](void* s, const SampleMeta&) {
-      stage(imaged_, static_cast<PoseMsg*>(s)->header().stamp());
-    });
+    pose_ = transport.createReader(
+        "rt/probe/pose", messageType<PoseMsg>(), qos::stream(),
+        [this](void* s, const SampleMeta&) { stage(imaged_, static_cast<PoseMsg*>(s)->header().stamp()); });
     if (!std::getenv("BENCH_NO_CONTOUR_STAGE"))
-      contours_ = transport.createReader("rt/segmentation/contour", messageType<ContourMsg>(), qos::stream(),
-                                       [this](void* s, const SampleMeta&) { stage(segmented_, static_cast<ContourMsg*>(s)->header().stamp()); });
-    normals_ = transport.createReader("rt/estimation/normals", messageType<NormalsMsg>(), qos::stream(),
-                                      [this](void* s, const SampleMeta&) { stage(estimated_, static_cast<NormalsMsg*>(s)->header().stamp()); });
+      contours_ = transport.createReader(
+          "rt/segmentation/contour", messageType<ContourMsg>(), qos::stream(),
+          [this](void* s, const SampleMeta&) { stage(segmented_, static_cast<ContourMsg*>(s)->header().stamp()); });
+    normals_ = transport.createReader(
+        "rt/estimation/normals", messageType<NormalsMsg>(), qos::stream(),
+        [this](void* s, const SampleMeta&) { stage(estimated_, static_cast<NormalsMsg*>(s)->header().stamp()); });
   }
-  std::vector<double> imagedMs() { std::lock_guard lock(mutex_); return imaged_; }
-  std::vector<double> estimatedMs() { std::lock_guard lock(mutex_); return estimated_; }
-  std::vector<double> segmentedMs() { std::lock_guard lock(mutex_); return segmented_; }
+  std::vector<double> imagedMs() {
+    std::lock_guard lock(mutex_);
+    return imaged_;
+  }
+  std::vector<double> estimatedMs() {
+    std::lock_guard lock(mutex_);
+    return estimated_;
+  }
+  std::vector<double> segmentedMs() {
+    std::lock_guard lock(mutex_);
+    return segmented_;
+  }
   std::size_t servoCount() {
     std::lock_guard lock(mutex_);
     return servoCommands_.size();
   }
-  std::vector<Sample> servoCommands() { std::lock_guard lock(mutex_); return servoCommands_; }
-  std::vector<Sample> robotCommands() { std::lock_guard lock(mutex_); return robotCommands_; }
+  std::vector<Sample> servoCommands() {
+    std::lock_guard lock(mutex_);
+    return servoCommands_;
+  }
+  std::vector<Sample> robotCommands() {
+    std::lock_guard lock(mutex_);
+    return robotCommands_;
+  }
 
  private:
   void record(std::vector<Sample>& into, const TwistMsg& m) {
@@ -316,8 +334,8 @@ void publishTarget(RawWriter& writer, const YAML::Node& scenario) {
   writer.write(&target);
 }
 
-RunResult runGraph(int configIndex, const GraphConfig& config, const std::string& scenarioFile, const YAML::Node& scenario,
-                   int domain, double commandRate, int frames) {
+RunResult runGraph(int configIndex, const GraphConfig& config, const std::string& scenarioFile,
+                   const YAML::Node& scenario, int domain, double commandRate, int frames) {
   auto children =
       startContainers(configIndex, plan(config, scenarioFile, commandRate).size(), scenarioFile, domain, commandRate);
   TransportOptions options;
@@ -360,8 +378,12 @@ RunResult runGraph(int configIndex, const GraphConfig& config, const std::string
 
 template <class T>
 T rawPayload();
-template <> TwistMsg rawPayload<TwistMsg>() { return TwistMsg(); }
-template <> ImageMsg rawPayload<ImageMsg>() {
+template <>
+TwistMsg rawPayload<TwistMsg>() {
+  return TwistMsg();
+}
+template <>
+ImageMsg rawPayload<ImageMsg>() {
   ImageMsg m;
   m.width(640);
   m.height(480);
@@ -370,7 +392,8 @@ template <> ImageMsg rawPayload<ImageMsg>() {
   m.data().assign(640 * 480, 128);
   return m;
 }
-template <> NormalsMsg rawPayload<NormalsMsg>() {
+template <>
+NormalsMsg rawPayload<NormalsMsg>() {
   NormalsMsg m;
   m.normals().resize(400);
   m.points().resize(400);
@@ -412,13 +435,14 @@ Percentiles pingPong(Transport& transport, const std::string& name, int iteratio
   std::mutex mutex;
   std::condition_variable arrived;
   int32_t last = -1;
-  auto reader = transport.createReader("rt/bench/pong_" + name, messageType<T>(), qos::stream(), [&](void* s, const SampleMeta&) {
-    {
-      std::lock_guard lock(mutex);
-      last = static_cast<T*>(s)->header().stamp().sec();
-    }
-    arrived.notify_one();
-  });
+  auto reader =
+      transport.createReader("rt/bench/pong_" + name, messageType<T>(), qos::stream(), [&](void* s, const SampleMeta&) {
+        {
+          std::lock_guard lock(mutex);
+          last = static_cast<T*>(s)->header().stamp().sec();
+        }
+        arrived.notify_one();
+      });
   auto writer = transport.createWriter("rt/bench/ping_" + name, messageType<T>(), qos::stream());
   for (int i = 0; i < 400 && (writer->matchedReaders() < 1 || reader->matchedWriters() < 1); ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(25));
@@ -453,9 +477,12 @@ RawHop measureHop(const std::string& payload, Vendor from, Vendor to, int domain
     options.domain = domain;
     options.participantName = "latency_ping";
     auto transport = makeTransport(options);
-    if (payload == "image") hop.oneWay = pingPong<ImageMsg>(*transport, "image", iterations);
-    else if (payload == "normals") hop.oneWay = pingPong<NormalsMsg>(*transport, "normals", iterations);
-    else hop.oneWay = pingPong<TwistMsg>(*transport, "twist", iterations);
+    if (payload == "image")
+      hop.oneWay = pingPong<ImageMsg>(*transport, "image", iterations);
+    else if (payload == "normals")
+      hop.oneWay = pingPong<NormalsMsg>(*transport, "normals", iterations);
+    else
+      hop.oneWay = pingPong<TwistMsg>(*transport, "twist", iterations);
   }
   child.stop(std::chrono::seconds(5));
   return hop;
@@ -468,16 +495,15 @@ std::string vendorShort(Vendor v) { return v == Vendor::FastDds ? "fast" : "cycl
 std::vector<GraphConfig> graphConfigs() {
   const Vendor F = Vendor::FastDds, C = Vendor::CycloneDds;
   return {
-      {"one process (in-process delivery)", F, F, F, F, F, true},
-      {"Fast DDS, 4 processes", F, F, F, F, F, false},
-      {"Cyclone DDS, 4 processes", C, C, C, C, C, false},
-      {"mixed (control on Cyclone)", F, F, C, F, F, false},
+      {"one process (in-process delivery)", F, F, F, F, F, true}, {"Fast DDS, 4 processes", F, F, F, F, F, false},
+      {"Cyclone DDS, 4 processes", C, C, C, C, C, false},         {"mixed (control on Cyclone)", F, F, C, F, F, false},
       {"mixed (perception on Cyclone)", C, C, F, C, C, false},
   };
 }
 
 struct Options {
-  int frames = 1150;  ///< images per graph: ~8 % give a command equal to the previous one (not timed), so >= 1000 latencies
+  int frames =
+      1150;  ///< images per graph: ~8 % give a command equal to the previous one (not timed), so >= 1000 latencies
   int jitterFrames = 250;
   std::string scenario;
   int domain = 120;
@@ -495,19 +521,28 @@ Options parseOptions(int argc, char** argv) {
       if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
       return argv[++i];
     };
-    if (a == "--frames") o.frames = std::stoi(next());
-    else if (a == "--jitter-frames") o.jitterFrames = std::stoi(next());
-    else if (a == "--scenario") o.scenario = next();
-    else if (a == "--domain") o.domain = std::stoi(next());
-    else if (a == "--json") o.json = next();
+    if (a == "--frames")
+      o.frames = std::stoi(next());
+    else if (a == "--jitter-frames")
+      o.jitterFrames = std::stoi(next());
+    else if (a == "--scenario")
+      o.scenario = next();
+    else if (a == "--domain")
+      o.domain = std::stoi(next());
+    else if (a == "--json")
+      o.json = next();
     else if (a == "--configs") {
       o.configs.clear();
       std::stringstream list(next());
       for (std::string item; std::getline(list, item, ',');) o.configs.push_back(std::stoi(item));
-    } else if (a == "--no-raw") o.raw = false;
-    else if (a == "--raw-gap-ms") rawGapMs = std::stoi(next());
-    else if (a == "--raw-only") o.rawOnly = true;
-    else if (a == "--raw-iterations") o.rawIterations = std::stoi(next());
+    } else if (a == "--no-raw")
+      o.raw = false;
+    else if (a == "--raw-gap-ms")
+      rawGapMs = std::stoi(next());
+    else if (a == "--raw-only")
+      o.rawOnly = true;
+    else if (a == "--raw-iterations")
+      o.rawIterations = std::stoi(next());
     else if (a == "--help" || a == "-h") {
       std::cout << "usage: bench_graph_latency [--frames N (1150)] [--jitter-frames N (250)] [--scenario FILE]\n"
                    "                           [--configs 0,1,2,3,4] [--no-raw | --raw-only] [--raw-gap-ms MS (2)]\n"
@@ -521,7 +556,8 @@ Options parseOptions(int argc, char** argv) {
                    "Environment: BENCH_NO_CONTOUR_STAGE=1 leaves the observer's contour reader out.\n"
                    "Real-time: about (frames * configs + jitter-frames * 4) / 25 s plus start-up.\n";
       std::exit(0);
-    } else throw std::invalid_argument("unknown option " + a);
+    } else
+      throw std::invalid_argument("unknown option " + a);
   }
   if (o.scenario.empty()) o.scenario = SONOSERVO_DEFAULT_SCENARIO;
   return o;
@@ -544,12 +580,16 @@ std::string measurementScenario(const std::string& file, int frames, YAML::Node&
 }
 
 void printRun(const RunResult& r) {
-  std::printf("  stages (p50/p99 ms after the acquisition stamp, as seen by the observer): image+pose out %.3f/%.3f, "
-              "contour %.3f/%.3f, normals %.3f/%.3f, servo command %.3f/%.3f\n",
-              r.imaged.p50, r.imaged.p99, r.segmented.p50, r.segmented.p99, r.estimated.p50, r.estimated.p99, r.servoed.p50, r.servoed.p99);
-  std::printf("%-34s %6.0f Hz  frames %5zu  matched %5zu/%-5d  p50 %7.3f  p99 %7.3f  max %7.3f ms | stream %7.1f Hz  sd %.3f  p99|dev| %.3f  max|dev| %.3f ms\n",
-              r.label.c_str(), r.commandRate, r.frames, r.latency.n, r.matched.distinguishable, r.latency.p50, r.latency.p99,
-              r.latency.max, r.jitter.rateHz, r.jitter.stdMs, r.jitter.p99DevMs, r.jitter.maxDevMs);
+  std::printf(
+      "  stages (p50/p99 ms after the acquisition stamp, as seen by the observer): image+pose out %.3f/%.3f, "
+      "contour %.3f/%.3f, normals %.3f/%.3f, servo command %.3f/%.3f\n",
+      r.imaged.p50, r.imaged.p99, r.segmented.p50, r.segmented.p99, r.estimated.p50, r.estimated.p99, r.servoed.p50,
+      r.servoed.p99);
+  std::printf(
+      "%-34s %6.0f Hz  frames %5zu  matched %5zu/%-5d  p50 %7.3f  p99 %7.3f  max %7.3f ms | stream %7.1f Hz  sd %.3f  "
+      "p99|dev| %.3f  max|dev| %.3f ms\n",
+      r.label.c_str(), r.commandRate, r.frames, r.latency.n, r.matched.distinguishable, r.latency.p50, r.latency.p99,
+      r.latency.max, r.jitter.rateHz, r.jitter.stdMs, r.jitter.p99DevMs, r.jitter.maxDevMs);
 }
 
 /// The p99 target of one multi-process graph (see main).
@@ -582,18 +622,19 @@ void writeJson(std::ostream& json, const Options& options, const std::vector<Run
   char date[32];
   std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
   json << "{\"benchmark\": \"bench_graph_latency\", \"date\": \"" << date << "\", \"loadavg_at_end\": \""
-       << loadAverage.substr(0, loadAverage.find(' ', loadAverage.find(' ', loadAverage.find(' ') + 1) + 1)) << "\", \"frames\": " << options.frames
-       << ", \"jitter_frames\": " << options.jitterFrames << ", \"runs\": [";
+       << loadAverage.substr(0, loadAverage.find(' ', loadAverage.find(' ', loadAverage.find(' ') + 1) + 1))
+       << "\", \"frames\": " << options.frames << ", \"jitter_frames\": " << options.jitterFrames << ", \"runs\": [";
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const auto& r = runs[i];
     json << (i ? ",\n  " : "\n  ") << "{\"label\": \"" << r.label << "\", \"rate\": " << number(r.commandRate)
-         << ", \"frames\": " << r.frames << ", \"matched\": " << r.latency.n << ", \"p50_ms\": " << number(r.latency.p50)
-         << ", \"p99_ms\": " << number(r.latency.p99) << ", \"max_ms\": " << number(r.latency.max)
-         << ", \"stages\": {\"imaged\": " << percentilesJson(r.imaged) << ", \"segmented\": " << percentilesJson(r.segmented)
-         << ", \"estimated\": " << percentilesJson(r.estimated) << ", \"servoed\": " << percentilesJson(r.servoed) << "}"
+         << ", \"frames\": " << r.frames << ", \"matched\": " << r.latency.n
+         << ", \"p50_ms\": " << number(r.latency.p50) << ", \"p99_ms\": " << number(r.latency.p99)
+         << ", \"max_ms\": " << number(r.latency.max) << ", \"stages\": {\"imaged\": " << percentilesJson(r.imaged)
+         << ", \"segmented\": " << percentilesJson(r.segmented) << ", \"estimated\": " << percentilesJson(r.estimated)
+         << ", \"servoed\": " << percentilesJson(r.servoed) << "}"
          << ", \"stream_hz\": " << number(r.jitter.rateHz) << ", \"jitter_sd_ms\": " << number(r.jitter.stdMs)
-         << ", \"jitter_p99_dev_ms\": " << number(r.jitter.p99DevMs) << ", \"jitter_max_dev_ms\": " << number(r.jitter.maxDevMs)
-         << "}";
+         << ", \"jitter_p99_dev_ms\": " << number(r.jitter.p99DevMs)
+         << ", \"jitter_max_dev_ms\": " << number(r.jitter.maxDevMs) << "}";
   }
   json << "],\n \"raw\": [";
   for (std::size_t i = 0; i < hops.size(); ++i) {
@@ -631,7 +672,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   YAML::Node scenario;
-  const std::string scenarioFile = measurementScenario(options.scenario, std::max(options.frames, options.jitterFrames), scenario);
+  const std::string scenarioFile =
+      measurementScenario(options.scenario, std::max(options.frames, options.jitterFrames), scenario);
   const std::vector<GraphConfig> configs = graphConfigs();
   const Vendor F = Vendor::FastDds, C = Vendor::CycloneDds;
   std::vector<RunResult> runs;
@@ -655,7 +697,8 @@ int main(int argc, char** argv) {
         hops.push_back(measureHop(payload, from, to, domain++, n));
         const auto& h = hops.back();
         std::printf("raw %-8s %-7s -> %-7s one-way p50 %7.3f  p99 %7.3f  max %7.3f ms (n=%zu)\n", h.payload.c_str(),
-                    vendorShort(h.from).c_str(), vendorShort(h.to).c_str(), h.oneWay.p50, h.oneWay.p99, h.oneWay.max, h.oneWay.n);
+                    vendorShort(h.from).c_str(), vendorShort(h.to).c_str(), h.oneWay.p50, h.oneWay.p99, h.oneWay.max,
+                    h.oneWay.n);
       }
   auto hop = [&](const std::string& payload, Vendor from, Vendor to) {
     for (const auto& h : hops)
@@ -669,10 +712,12 @@ int main(int argc, char** argv) {
   for (const auto& r : runs)
     if (r.label == configs[0].label && r.commandRate == 500.0) inProcess = &r;
   if (!hops.empty()) {
-    std::printf("\n%-34s %10s %10s %12s %10s %s\n", "graph (500 Hz)", "p99 ms", "raw p99", "target p99", "ratio", "verdict");
+    std::printf("\n%-34s %10s %10s %12s %10s %s\n", "graph (500 Hz)", "p99 ms", "raw p99", "target p99", "ratio",
+                "verdict");
     for (const auto& r : runs) {
       if (r.commandRate != 500.0 || !inProcess || &r == inProcess) continue;
-      const auto c = *std::find_if(configs.begin(), configs.end(), [&](const GraphConfig& g) { return g.label == r.label; });
+      const auto c =
+          *std::find_if(configs.begin(), configs.end(), [&](const GraphConfig& g) { return g.label == r.label; });
       const double raw = hop("image", c.probe, c.perception).p99 + hop("normals", c.perception, c.control).p99 +
                          hop("twist", c.control, c.observer).p99;
       const Verdict v{c.label, r.latency.p99, raw, inProcess->latency.p99, raw + inProcess->latency.p99 + 2.0};

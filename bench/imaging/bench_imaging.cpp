@@ -45,7 +45,10 @@ void BM_RenderBModeFrameNoise(benchmark::State& state) {
     ++frame;
   }
 }
-BENCHMARK(BM_RenderBModeFrameNoise)->Name("BM_RenderBModeFrameNoise/640x480")->Args({640, 480})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RenderBModeFrameNoise)
+    ->Name("BM_RenderBModeFrameNoise/640x480")
+    ->Args({640, 480})
+    ->Unit(benchmark::kMillisecond);
 
 void BM_RenderBinary(benchmark::State& state) {
   hardware::simulated::BinaryImager probe(testing::sceneEllipsoid().field(), geometryOf(state));
@@ -68,7 +71,10 @@ void BM_RenderBinaryEdgeRamp(benchmark::State& state) {
     ++frame;
   }
 }
-BENCHMARK(BM_RenderBinaryEdgeRamp)->Name("BM_RenderBinaryEdgeRamp/640x480")->Args({640, 480})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RenderBinaryEdgeRamp)
+    ->Name("BM_RenderBinaryEdgeRamp/640x480")
+    ->Args({640, 480})
+    ->Unit(benchmark::kMillisecond);
 
 void BM_SnakeTrack(benchmark::State& state) {
   const ImageGeometry g = geometryOf(state);

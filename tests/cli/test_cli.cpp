@@ -30,7 +30,7 @@ std::string source(const std::string& rel) { return std::string(SONOSERVO_SOURCE
 
 TEST(Cli, InspectPrintsTheSectionAsJson) {
   const RunResult r = run("inspect --phantom " + source("bringup/phantoms/ellipsoid.yaml") +
-                    " --pose 0.002,0,0.004,0.1,-0.2,0.3 --points 200");
+                          " --pose 0.002,0,0.004,0.1,-0.2,0.3 --points 200");
   ASSERT_EQ(r.status, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["contour"].size(), 200u);
@@ -61,7 +61,8 @@ TEST(Cli, FeaturesOfACsvContourWithNormals) {
     f << "x,y,fx,fy,fz\n";
     for (int k = 0; k < 500; ++k) {  // clockwise on purpose
       const double t = -2 * std::numbers::pi * k / 500;
-      f << 0.01 + 0.02 * std::cos(t) << "," << 0.02 * std::sin(t) << "," << std::cos(t) << "," << std::sin(t) << ",-0.3\n";
+      f << 0.01 + 0.02 * std::cos(t) << "," << 0.02 * std::sin(t) << "," << std::cos(t) << "," << std::sin(t)
+        << ",-0.3\n";
     }
   }
   const RunResult r = run("features --contour " + path.string());
@@ -84,7 +85,8 @@ TEST(Cli, FeaturesOfACsvContourWithNormals) {
 TEST(Cli, SimWritesSummaryTraceAndPlots) {
   const auto out = std::filesystem::temp_directory_path() / "sonoservo_cli_sim";
   std::filesystem::remove_all(out);
-  const RunResult r = run("sim --scenario " + source("bringup/scenarios/ellipsoid_model_l1.yaml") + " --out " + out.string());
+  const RunResult r =
+      run("sim --scenario " + source("bringup/scenarios/ellipsoid_model_l1.yaml") + " --out " + out.string());
   ASSERT_EQ(r.status, 0) << r.out;
   std::ifstream summary(out / "summary.json");
   const auto j = nlohmann::json::parse(summary);
@@ -93,7 +95,8 @@ TEST(Cli, SimWritesSummaryTraceAndPlots) {
   EXPECT_LT(j["targets"][0]["feature_error_norm"].get<double>(), 1e-6);
   // Five features on the ellipsoid fix 5 DOF: the report must not call the pose distance an error.
   EXPECT_EQ(j["targets"][0]["constrained_dofs"].get<int>(), 5);
-  EXPECT_NE(r.out.find("these features fix 5 of the 6 DOF, so the pose is free along the other 1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("these features fix 5 of the 6 DOF, so the pose is free along the other 1"), std::string::npos)
+      << r.out;
   EXPECT_EQ(r.out.find("pose error"), std::string::npos) << r.out;
   for (const char* png : {"feature_errors.png", "velocities.png", "trajectory.png", "contours.png"})
     EXPECT_GT(std::filesystem::file_size(out / png), 1000u) << png;
@@ -104,8 +107,9 @@ TEST(Cli, SimWritesSummaryTraceAndPlots) {
 TEST(Cli, BadScenarioNamesTheKey) {
   const auto path = std::filesystem::temp_directory_path() / "sonoservo_cli_bad.yaml";
   {
-    std::ofstream(path) << "phantom: {shapes: [{type: sphere, radius: 0.02}]}\nprobe: {start_pose: [0,0,0,0,0,0]}\n"
-                           "targets: [{pose: [0,0,0.001,0,0,0]}]\nfeatures: [xg, yg, sqrt_a]\ncontrol: {gain: 0.7, speed: 2}\n";
+    std::ofstream(path)
+        << "phantom: {shapes: [{type: sphere, radius: 0.02}]}\nprobe: {start_pose: [0,0,0,0,0,0]}\n"
+           "targets: [{pose: [0,0,0.001,0,0,0]}]\nfeatures: [xg, yg, sqrt_a]\ncontrol: {gain: 0.7, speed: 2}\n";
   }
   const RunResult r = run("sim --scenario " + path.string() + " --out /tmp/sonoservo_cli_bad_out --no-plots");
   EXPECT_EQ(r.status, 2);

@@ -22,7 +22,9 @@ Contour sphereSection(double R0, const Eigen::Vector3d& t, int n) {
   return c;
 }
 
-double rel(const RowVector6d& a, const RowVector6d& b) { return (a - b).cwiseAbs().maxCoeff() / b.cwiseAbs().maxCoeff(); }
+double rel(const RowVector6d& a, const RowVector6d& b) {
+  return (a - b).cwiseAbs().maxCoeff() / b.cwiseAbs().maxCoeff();
+}
 
 TEST(SphereClosedForm, AreaAndCentroidRows) {
   const double R0 = 0.02;
@@ -53,7 +55,8 @@ TEST(SphereClosedForm, VzEntriesOfEveryMoment) {
   const double a = std::numbers::pi * (R0 * R0 - t.z() * t.z());
   for (int i = 0; i <= 3; ++i)
     for (int j = 0; i + j <= 3; ++j) {
-      const double expected = std::numbers::pi * t.z() / a * ((i + j + 2) * m(i, j) - i * t.x() * m(i - 1, j) - j * t.y() * m(i, j - 1));
+      const double expected =
+          std::numbers::pi * t.z() / a * ((i + j + 2) * m(i, j) - i * t.x() * m(i - 1, j) - j * t.y() * m(i, j - 1));
       // 2000-point polygon: O(n^-2) discretisation, about 1.5e-6 relative.
       EXPECT_NEAR(L(i, j)[2], expected, 1e-5 * std::abs(expected) + 1e-16) << i << j;
     }
@@ -65,7 +68,8 @@ TEST(SphereClosedForm, RowsAreInvariantToNormalScaleAndSign) {
   const SectionFeatures f1 = computeSectionFeatures(c);
   for (std::size_t k = 0; k < c.normals.size(); ++k) c.normals[k] *= (k % 2 ? -3.0 : 0.25);
   const SectionFeatures f2 = computeSectionFeatures(c);
-  for (int i : {0, 1, 3}) EXPECT_LT((f1.interaction[i] - f2.interaction[i]).norm(), 1e-12 * (1 + f1.interaction[i].norm()));
+  for (int i : {0, 1, 3})
+    EXPECT_LT((f1.interaction[i] - f2.interaction[i]).norm(), 1e-12 * (1 + f1.interaction[i].norm()));
 }
 
 }  // namespace

@@ -65,13 +65,13 @@ class TwistScaler : public Component {
         gain_(options.parameters.declare<double>("gain", 2.0, runtime::check::positive<double>())),
         output_(context().createPublisher<Twist>(options.parameters.declare<std::string>("output", "test/scaled"),
                                                  runtime::qos::stream())),
-        input_(context().createSubscription<Twist>(
-            options.parameters.declare<std::string>("input", "test/twist"), runtime::qos::stream(),
-            [this](const std::shared_ptr<const Twist>& twist) {
-              auto scaled = std::make_shared<Twist>(*twist);
-              scaled->twist().linear().x(twist->twist().linear().x() * gain_);
-              output_.publish(std::shared_ptr<const Twist>(std::move(scaled)));
-            })) {}
+        input_(context().createSubscription<Twist>(options.parameters.declare<std::string>("input", "test/twist"),
+                                                   runtime::qos::stream(),
+                                                   [this](const std::shared_ptr<const Twist>& twist) {
+                                                     auto scaled = std::make_shared<Twist>(*twist);
+                                                     scaled->twist().linear().x(twist->twist().linear().x() * gain_);
+                                                     output_.publish(std::shared_ptr<const Twist>(std::move(scaled)));
+                                                   })) {}
 
   bool connected() const { return output_.matchedReaders() >= 1 && input_.matchedWriters() >= 1; }
 
@@ -198,8 +198,9 @@ TEST(Components, MixedVendorGraphOfContainers) {
     c->configureAll();
     c->activateAll();
   }
-    // Both ends of both hops matched (a volatile reader that matched late would miss the sample).
-  ASSERT_TRUE(waitFor([&] { return source.matchedReaders() >= 1 && recorder.matchedWriters() >= 1 && scaler.connected(); }));
+  // Both ends of both hops matched (a volatile reader that matched late would miss the sample).
+  ASSERT_TRUE(
+      waitFor([&] { return source.matchedReaders() >= 1 && recorder.matchedWriters() >= 1 && scaler.connected(); }));
   ASSERT_TRUE(source.send(twistWithX(0.25)));
   ASSERT_TRUE(waitFor([&] { return recorder.received().size() >= 1; }));
   EXPECT_DOUBLE_EQ(recorder.received()[0]->twist().linear().x(), 1.0);

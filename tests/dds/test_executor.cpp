@@ -24,7 +24,11 @@ TEST(SerialExecutor, RunsPostedTasksInOrderOnOneThread) {
   SerialExecutor executor(named("order"));
   std::vector<int> seen;
   std::set<std::thread::id> threads;
-  for (int i = 0; i < 100; ++i) executor.post([&, i] { seen.push_back(i); threads.insert(std::this_thread::get_id()); });
+  for (int i = 0; i < 100; ++i)
+    executor.post([&, i] {
+      seen.push_back(i);
+      threads.insert(std::this_thread::get_id());
+    });
   executor.runSync([] {});
   ASSERT_EQ(seen.size(), 100u);
   for (int i = 0; i < 100; ++i) EXPECT_EQ(seen[i], i);
@@ -70,7 +74,9 @@ TEST(SerialExecutor, SlowWorkOnOneExecutorDoesNotStallAnothersTimer) {
   SerialExecutor streamer(named("streamer"));
   std::atomic<bool> slowRunning{false};
   std::atomic<int> ticksDuringSlowWork{0};
-  streamer.addTimer(2ms, [&] { if (slowRunning) ++ticksDuringSlowWork; });
+  streamer.addTimer(2ms, [&] {
+    if (slowRunning) ++ticksDuringSlowWork;
+  });
   segmentation.runSync([&] {
     slowRunning = true;
     std::this_thread::sleep_for(400ms);  // a 400 ms segmentation step

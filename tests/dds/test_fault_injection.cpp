@@ -23,7 +23,8 @@ TEST(FaultPlan, ParsesInputsAndStallsWithDdsTopicNames) {
       - {topic: probe/image, drop: 0.3}
       - {topic: /probe/pose, delay: 0.03, jitter: 0.02}
     stalls:
-      - {at: 3.0, duration: 1.5})"), "faults");
+      - {at: 3.0, duration: 1.5})"),
+                                           "faults");
   EXPECT_EQ(plan.seed, 7u);
   ASSERT_EQ(plan.inputs.size(), 2u);
   ASSERT_NE(plan.forTopic("rt/probe/image"), nullptr);

@@ -75,10 +75,13 @@ TEST_P(PlainVendorProgram, EchoesWhatTheProjectPublishes) {
   request.header().frame_id("probe");
   request.twist().linear().x(0.125);
   // The plain reader may match a little after our writer sees it: repeat until the first echo.
-  ASSERT_TRUE(waitFor([&] {
-    writer->write(&request);
-    return waitFor([&] { return replies.count() >= 1; }, 200ms);
-  }, 30s)) << "no echo from the plain program";
+  ASSERT_TRUE(waitFor(
+      [&] {
+        writer->write(&request);
+        return waitFor([&] { return replies.count() >= 1; }, 200ms);
+      },
+      30s))
+      << "no echo from the plain program";
 
   Twist expected = request;
   expected.header().frame_id(std::string(c.prefix) + "probe");

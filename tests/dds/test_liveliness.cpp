@@ -31,7 +31,11 @@ TEST_P(LivelinessAcrossVendors, KilledWriterIsReportedNotAliveAndLate) {
   char* argv[] = {program.data(), vendor.data(), domainText.data(), nullptr};
   pid_t child = -1;
   ASSERT_EQ(posix_spawn(&child, program.c_str(), nullptr, nullptr, argv, environ), 0);
-  auto reap = [&] { kill(child, SIGKILL); int status; waitpid(child, &status, 0); };
+  auto reap = [&] {
+    kill(child, SIGKILL);
+    int status;
+    waitpid(child, &status, 0);
+  };
 
   auto aliveWriters = [&] {
     int alive = -1;

@@ -17,7 +17,8 @@ struct Captured {
   std::vector<std::string> lines;
   std::chrono::steady_clock::time_point now{};
   Logger make(LogLevel minimum = LogLevel::Debug) {
-    return Logger("servo", minimum, [this](const std::string& line) { lines.push_back(line); }, [this] { return now; });
+    return Logger(
+        "servo", minimum, [this](const std::string& line) { lines.push_back(line); }, [this] { return now; });
   }
 };
 

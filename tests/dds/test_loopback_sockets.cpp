@@ -68,8 +68,10 @@ TEST(LoopbackProfile, CycloneBindsNothingElseOutsideLoopback) {
   ASSERT_FALSE(addresses.empty()) << "no new UDP socket found: cannot check";
   int anyAddress = 0;
   for (const auto& address : addresses) {
-    if (address == "00000000") ++anyAddress;
-    else EXPECT_EQ(address, "0100007F");
+    if (address == "00000000")
+      ++anyAddress;
+    else
+      EXPECT_EQ(address, "0100007F");
   }
   EXPECT_LE(anyAddress, 2) << "Cyclone opened more wildcard sockets than its two unicast receive sockets";
 }

@@ -22,13 +22,22 @@ Bytes serialize(const T& message) {
   return Bytes(payload.data, payload.data + payload.length);
 }
 
-void appendU32(Bytes& b, uint32_t v) { for (int i = 0; i < 4; ++i) b.push_back(static_cast<uint8_t>(v >> (8 * i))); }
+void appendU32(Bytes& b, uint32_t v) {
+  for (int i = 0; i < 4; ++i) b.push_back(static_cast<uint8_t>(v >> (8 * i)));
+}
 void appendDouble(Bytes& b, double v) {
-  uint64_t bits; std::memcpy(&bits, &v, 8);
+  uint64_t bits;
+  std::memcpy(&bits, &v, 8);
   for (int i = 0; i < 8; ++i) b.push_back(static_cast<uint8_t>(bits >> (8 * i)));
 }
-void appendString(Bytes& b, const std::string& s) { appendU32(b, static_cast<uint32_t>(s.size() + 1)); b.insert(b.end(), s.begin(), s.end()); b.push_back(0); }
-void alignTo(Bytes& b, size_t n) { while ((b.size() - 4) % n) b.push_back(0); }  // CDR aligns after the 4-byte encapsulation
+void appendString(Bytes& b, const std::string& s) {
+  appendU32(b, static_cast<uint32_t>(s.size() + 1));
+  b.insert(b.end(), s.begin(), s.end());
+  b.push_back(0);
+}
+void alignTo(Bytes& b, size_t n) {
+  while ((b.size() - 4) % n) b.push_back(0);
+}  // CDR aligns after the 4-byte encapsulation
 const Bytes kEncapsulationCdrLe = {0x00, 0x01, 0x00, 0x00};
 
 TEST(MessageTypes, DdsTypeNamesFollowTheRos2Rule) {
@@ -53,8 +62,8 @@ TEST(MessageTypes, HeaderHasTheRos2WireLayout) {
   header.frame_id("probe");
   Bytes expected = kEncapsulationCdrLe;
   appendU32(expected, static_cast<uint32_t>(-2));  // int32 sec
-  appendU32(expected, 500);                          // uint32 nanosec
-  appendString(expected, "probe");                   // string frame_id
+  appendU32(expected, 500);                        // uint32 nanosec
+  appendString(expected, "probe");                 // string frame_id
   EXPECT_EQ(serialize(header), expected);
 }
 
@@ -62,24 +71,37 @@ TEST(MessageTypes, ImageHasTheRos2WireLayout) {
   sm::Image_ image;
   image.header().stamp().sec(1);
   image.header().frame_id("p");
-  image.height(2); image.width(3); image.encoding("mono8"); image.is_bigendian(0); image.step(3);
+  image.height(2);
+  image.width(3);
+  image.encoding("mono8");
+  image.is_bigendian(0);
+  image.step(3);
   image.data({1, 2, 3, 4, 5, 6});
   Bytes expected = kEncapsulationCdrLe;
-  appendU32(expected, 1); appendU32(expected, 0); appendString(expected, "p");
-  alignTo(expected, 4); appendU32(expected, 2); appendU32(expected, 3);
+  appendU32(expected, 1);
+  appendU32(expected, 0);
+  appendString(expected, "p");
+  alignTo(expected, 4);
+  appendU32(expected, 2);
+  appendU32(expected, 3);
   appendString(expected, "mono8");
-  expected.push_back(0);                       // uint8 is_bigendian
-  alignTo(expected, 4); appendU32(expected, 3);  // uint32 step
-  appendU32(expected, 6); for (uint8_t v = 1; v <= 6; ++v) expected.push_back(v);
+  expected.push_back(0);  // uint8 is_bigendian
+  alignTo(expected, 4);
+  appendU32(expected, 3);  // uint32 step
+  appendU32(expected, 6);
+  for (uint8_t v = 1; v <= 6; ++v) expected.push_back(v);
   EXPECT_EQ(serialize(image), expected);
 }
 
 TEST(MessageTypes, TwistStampedHasTheRos2WireLayout) {
   gm::TwistStamped_ twist;
   twist.header().frame_id("");
-  twist.twist().linear().x(0.5); twist.twist().angular().z(-0.25);
+  twist.twist().linear().x(0.5);
+  twist.twist().angular().z(-0.25);
   Bytes expected = kEncapsulationCdrLe;
-  appendU32(expected, 0); appendU32(expected, 0); appendString(expected, "");
+  appendU32(expected, 0);
+  appendU32(expected, 0);
+  appendString(expected, "");
   alignTo(expected, 8);
   for (double v : {0.5, 0.0, 0.0, 0.0, 0.0, -0.25}) appendDouble(expected, v);
   EXPECT_EQ(serialize(twist), expected);

@@ -21,8 +21,8 @@ using namespace sonoservo::runtime;
 constexpr std::size_t kFrameBuffer = 20u << 20;  // above glibc's default 128 KiB mmap threshold
 
 struct FrameBufferTrace {
-  bool mmapped = false;          ///< the buffer was served by its own mmap
-  bool keptAfterFree = false;    ///< the arena still holds the buffer's bytes after free (no trim)
+  bool mmapped = false;        ///< the buffer was served by its own mmap
+  bool keptAfterFree = false;  ///< the arena still holds the buffer's bytes after free (no trim)
 };
 
 FrameBufferTrace allocateOneFrameBuffer() {

@@ -97,12 +97,19 @@ TEST(TopicTools, EchoPrintsWhatAnotherVendorPublishes) {
                                     runtime::qos::latched());
   std::mutex mutex;
   std::vector<std::string> printed;
-  auto echo = runtime::echoTopic(*tool, "rt/servo/status", *runtime::findMessageType("sonoservo_msgs::msg::dds_::ServoStatus_"),
-                                 [&](const std::string& yaml) { std::lock_guard l(mutex); printed.push_back(yaml); });
+  auto echo =
+      runtime::echoTopic(*tool, "rt/servo/status", *runtime::findMessageType("sonoservo_msgs::msg::dds_::ServoStatus_"),
+                         [&](const std::string& yaml) {
+                           std::lock_guard l(mutex);
+                           printed.push_back(yaml);
+                         });
   ASSERT_TRUE(waitFor([&] { return writer->matchedReaders() == 1 && echo->matchedWriters() == 1; }));
   const auto status = makeSample<sonoservo_msgs::msg::dds_::ServoStatus_>(3);
   writer->write(&status);
-  ASSERT_TRUE(waitFor([&] { std::lock_guard l(mutex); return !printed.empty(); }));
+  ASSERT_TRUE(waitFor([&] {
+    std::lock_guard l(mutex);
+    return !printed.empty();
+  }));
   std::lock_guard l(mutex);
   const YAML::Node parsed = YAML::Load(printed.front());
   EXPECT_EQ(parsed["fault_reason"].as<std::string>(), "contour lost");

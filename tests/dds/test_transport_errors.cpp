@@ -44,18 +44,20 @@ class TransportErrorsPerVendor : public ::testing::TestWithParam<runtime::Vendor
 
 TEST_P(TransportErrorsPerVendor, BadTopicsAndTypeClashesAreRejected) {
   auto transport = transportFor(GetParam(), testDomain(37 + (GetParam() == runtime::Vendor::CycloneDds)), "errors");
-  EXPECT_NE(messageOf([&] { transport->createWriter("rt/probe::image", runtime::messageType<Twist>(), runtime::qos::stream()); })
-                .find("invalid topic name"),
+  EXPECT_NE(messageOf([&] {
+              transport->createWriter("rt/probe::image", runtime::messageType<Twist>(), runtime::qos::stream());
+            }).find("invalid topic name"),
             std::string::npos);
-  EXPECT_THROW(transport->createWriter("", runtime::messageType<Twist>(), runtime::qos::stream()), std::invalid_argument);
+  EXPECT_THROW(transport->createWriter("", runtime::messageType<Twist>(), runtime::qos::stream()),
+               std::invalid_argument);
   runtime::QosProfile badQos = runtime::qos::stream();
   badQos.depth = -3;
   EXPECT_THROW(transport->createWriter("rt/x", runtime::messageType<Twist>(), badQos), std::invalid_argument);
   EXPECT_THROW(transport->createReader("rt/x", runtime::messageType<Twist>(), runtime::qos::stream(), {}),
                std::invalid_argument);
   auto writer = transport->createWriter("rt/probe/image", runtime::messageType<Image>(), runtime::qos::image());
-  const auto clash =
-      messageOf([&] { transport->createWriter("rt/probe/image", runtime::messageType<Twist>(), runtime::qos::image()); });
+  const auto clash = messageOf(
+      [&] { transport->createWriter("rt/probe/image", runtime::messageType<Twist>(), runtime::qos::image()); });
   EXPECT_NE(clash.find("already carries sensor_msgs::msg::dds_::Image_"), std::string::npos) << clash;
 }
 

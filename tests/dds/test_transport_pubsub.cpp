@@ -38,12 +38,16 @@ TEST_P(PubSubAllTypes, EverySampleArrivesFieldForField) {
           trip.writer = writerSide->createWriter(topic, runtime::messageType<T>(), qos);
         };
         (setUp(roundTrips), ...);
-        auto matched = [&](auto& trip) { return trip.writer->matchedReaders() == 1 && trip.collector->reader->matchedWriters() == 1; };
+        auto matched = [&](auto& trip) {
+          return trip.writer->matchedReaders() == 1 && trip.collector->reader->matchedWriters() == 1;
+        };
         ASSERT_TRUE(waitFor([&] { return (matched(roundTrips) && ...); })) << "not all types matched";
         (roundTrips.writer->write(&roundTrips.sent), ...);
-        ASSERT_TRUE(waitFor([&] { return ((roundTrips.collector->count() >= 1) && ...); })) << "not every sample arrived";
+        ASSERT_TRUE(waitFor([&] { return ((roundTrips.collector->count() >= 1) && ...); }))
+            << "not every sample arrived";
         auto check = [&](auto& trip) {
-          EXPECT_TRUE(trip.collector->first() == trip.sent) << "field mismatch for " << runtime::messageType<std::decay_t<decltype(trip.sent)>>().ddsTypeName;
+          EXPECT_TRUE(trip.collector->first() == trip.sent)
+              << "field mismatch for " << runtime::messageType<std::decay_t<decltype(trip.sent)>>().ddsTypeName;
         };
         (check(roundTrips), ...);
       },

@@ -18,7 +18,8 @@ TEST_P(QosAcrossVendors, TransientLocalDeliversTheLastValueToALateReader) {
   const int domain = testDomain(4 + pair.index);
   auto writerSide = transportFor(pair.writer, domain, "latch_writer");
   auto readerSide = transportFor(pair.reader, domain, "latch_reader");
-  auto writer = writerSide->createWriter("rt/servo/target", runtime::messageType<ServoTarget>(), runtime::qos::latched());
+  auto writer =
+      writerSide->createWriter("rt/servo/target", runtime::messageType<ServoTarget>(), runtime::qos::latched());
   const ServoTarget older = makeSample<ServoTarget>(1);
   const ServoTarget latest = makeSample<ServoTarget>(2);
   writer->write(&older);
@@ -38,8 +39,8 @@ TEST_P(QosAcrossVendors, DeadlineMissIsReportedOnBothEnds) {
   auto readerSide = transportFor(pair.reader, domain, "deadline_reader");
   const runtime::QosProfile qos = runtime::qos::command(50.0);  // deadline 100 ms
   EventLog writerEvents;
-  auto writer = writerSide->createWriter("rt/robot/cmd_twist", runtime::messageType<TwistStamped>(), qos,
-                                         writerEvents.handler());
+  auto writer =
+      writerSide->createWriter("rt/robot/cmd_twist", runtime::messageType<TwistStamped>(), qos, writerEvents.handler());
   Collector<TwistStamped> reader(*readerSide, "rt/robot/cmd_twist", qos);
   ASSERT_TRUE(waitFor([&] { return writer->matchedReaders() == 1 && reader.reader->matchedWriters() == 1; }));
 

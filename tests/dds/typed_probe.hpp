@@ -11,7 +11,10 @@ struct EventLog {
   mutable std::mutex mutex;
   std::vector<runtime::TransportEvent> events;
   runtime::EventHandler handler() {
-    return [this](const runtime::TransportEvent& e) { std::lock_guard l(mutex); events.push_back(e); };
+    return [this](const runtime::TransportEvent& e) {
+      std::lock_guard l(mutex);
+      events.push_back(e);
+    };
   }
   int countOf(runtime::TransportEvent::Kind kind) const {
     std::lock_guard l(mutex);
@@ -19,7 +22,10 @@ struct EventLog {
     for (const auto& e : events) n += e.kind == kind;
     return n;
   }
-  std::vector<runtime::TransportEvent> snapshot() const { std::lock_guard l(mutex); return events; }
+  std::vector<runtime::TransportEvent> snapshot() const {
+    std::lock_guard l(mutex);
+    return events;
+  }
 };
 
 template <class T>
@@ -38,8 +44,14 @@ struct Collector {
         },
         events.handler());
   }
-  size_t count() const { std::lock_guard l(mutex); return received.size(); }
-  T first() const { std::lock_guard l(mutex); return received.front(); }
+  size_t count() const {
+    std::lock_guard l(mutex);
+    return received.size();
+  }
+  T first() const {
+    std::lock_guard l(mutex);
+    return received.front();
+  }
 };
 
 inline std::unique_ptr<runtime::Transport> transportFor(runtime::Vendor vendor, int domain, const std::string& name) {

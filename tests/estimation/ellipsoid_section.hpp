@@ -17,10 +17,10 @@ struct Ellipsoid {
   Pose world_T_object = Pose::identity();
 
   struct Conic {
-    Eigen::Matrix3d Q;        // F = u^T Q u - 1 in the probe frame
-    Eigen::Vector3d t;        // object centre in the probe frame
-    Eigen::Vector2d centre;   // c
-    double kappa;             // section exists iff kappa > 0
+    Eigen::Matrix3d Q;       // F = u^T Q u - 1 in the probe frame
+    Eigen::Vector3d t;       // object centre in the probe frame
+    Eigen::Vector2d centre;  // c
+    double kappa;            // section exists iff kappa > 0
     Eigen::Matrix2d Q2;
   };
 

@@ -34,7 +34,8 @@ TEST(Health, WarmsUpThenOk) {
   ModelFreeNormals pipeline;
   warmUp(pipeline, ellipsoid, 25);
   EXPECT_TRUE(pipeline.initialFrame().frozen());
-  EXPECT_LT((pipeline.initialFrame().worldTInitial().translation - testing::ellipsoidStartPose().translation).norm(), 1e-15);
+  EXPECT_LT((pipeline.initialFrame().worldTInitial().translation - testing::ellipsoidStartPose().translation).norm(),
+            1e-15);
 }
 
 TEST(Health, NanContourIsAFaultAndLeavesStateUntouched) {
@@ -177,15 +178,16 @@ TEST(Parameters, ValidationNamesTheParameter) {
 TEST(KGuard, ClipsToKMaxAndFallsBackToPreviousNormal) {
   // Kx, Ky of (3.28) for a normal (fx, fy, fz).
   const Eigen::Vector3d n(0.3, -0.4, 0.5);
-  const double kx = n.x() * n.z() / (n.x() * n.x() + n.y() * n.y()), ky = n.y() * n.z() / (n.x() * n.x() + n.y() * n.y());
+  const double kx = n.x() * n.z() / (n.x() * n.x() + n.y() * n.y()),
+               ky = n.y() * n.z() / (n.x() * n.x() + n.y() * n.y());
   EXPECT_NEAR(kMagnitude(n), std::hypot(kx, ky), 1e-15);
 
   Eigen::Matrix2Xd tangents(2, 3);
   tangents << 1, 0, 1, 0, 1, 0;
   Eigen::Matrix3Xd normals(3, 3);
   normals.col(0) = Eigen::Vector3d(1e-4, 0.0, 1.0).normalized();  // |K| = 1e4
-  normals.col(1) = Eigen::Vector3d(0.6, 0.0, 0.8);                  // |K| = 1.33: untouched
-  normals.col(2).setZero();                                          // undefined
+  normals.col(1) = Eigen::Vector3d(0.6, 0.0, 0.8);                // |K| = 1.33: untouched
+  normals.col(2).setZero();                                       // undefined
   NormalGuard clip({KGuardMode::Clip, 20.0});
   Eigen::Matrix3Xd clipped = normals;
   EXPECT_EQ(clip.apply(clipped, tangents), 2);

@@ -43,12 +43,14 @@ Eigen::Matrix<double, 3, 2> batchCurveFit(const std::vector<Eigen::Vector3d>& po
     design.row(static_cast<Eigen::Index>(k)) = s * curveRow(points[k], scale);
     target.row(static_cast<Eigen::Index>(k)) = s * points[k].head<2>().transpose() / scale;
   }
-  if (prior_weight > 0) design.bottomRows(3) = std::sqrt(prior_weight) * Eigen::Matrix3d::Identity();  // prior Theta0 = 0
+  if (prior_weight > 0)
+    design.bottomRows(3) = std::sqrt(prior_weight) * Eigen::Matrix3d::Identity();  // prior Theta0 = 0
   return design.colPivHouseholderQr().solve(target);
 }
 
 Eigen::VectorXd thesisOrder(const Eigen::Matrix<double, 3, 2>& theta) {
-  return (Eigen::VectorXd(6) << theta(0, 0), theta(0, 1), theta(1, 0), theta(1, 1), theta(2, 0), theta(2, 1)).finished();
+  return (Eigen::VectorXd(6) << theta(0, 0), theta(0, 1), theta(1, 0), theta(1, 1), theta(2, 0), theta(2, 1))
+      .finished();
 }
 
 TEST(SlidingLeastSquares, EqualsBatchWeightedLsWhenWellExcited) {
@@ -63,7 +65,8 @@ TEST(SlidingLeastSquares, EqualsBatchWeightedLsWhenWellExcited) {
   std::vector<Eigen::Vector3d> window(points.end() - 8, points.end());
   std::vector<double> weights;
   for (int j = 0; j < 8; ++j) {
-    const double m = (curveRow(window[j], p.length_scale).transpose() * curveRow(window[j], p.length_scale)).cwiseAbs().maxCoeff();
+    const double m =
+        (curveRow(window[j], p.length_scale).transpose() * curveRow(window[j], p.length_scale)).cwiseAbs().maxCoeff();
     weights.push_back(std::pow(p.beta, 7 - j) / (m * m));
   }
   const Eigen::VectorXd expected = thesisOrder(batchCurveFit(window, p.length_scale, weights));
@@ -80,7 +83,7 @@ TEST(SlidingLeastSquares, KeepsPreviousValueInUnexcitedDirections) {
   moment = d * (d.transpose() * moment);  // consistent data lies in range(Gam)
   const Eigen::Matrix<double, 3, 2> theta = slsSolve(gamma, moment, previous, 1e-10);
   const Eigen::Matrix3d across = Eigen::Matrix3d::Identity() - d * d.transpose();
-  EXPECT_LT((across * (theta - previous)).norm(), 1e-12);                    // unexcited part kept
+  EXPECT_LT((across * (theta - previous)).norm(), 1e-12);                           // unexcited part kept
   EXPECT_LT((d.transpose() * theta - d.transpose() * moment / 4.0).norm(), 1e-12);  // excited part solved
   // Gam = 0 keeps everything (l = 0).
   EXPECT_EQ(slsSolve(Eigen::Matrix3d::Zero().eval(), moment, previous, 1e-10), previous);
@@ -111,8 +114,8 @@ TEST(StabilisedRls, KernelMatchesGainFormOfThesis) {
   const Eigen::Vector3d phi(0.7, -1.2, 1.0);
   const Eigen::Vector2d y(0.4, -2.0);
   const double beta = 0.8, beta0 = 0.01;
-  const Eigen::Matrix3d expected_information = beta * information + phi * phi.transpose() +
-                                               (1 - beta) * beta0 * Eigen::Matrix3d::Identity();
+  const Eigen::Matrix3d expected_information =
+      beta * information + phi * phi.transpose() + (1 - beta) * beta0 * Eigen::Matrix3d::Identity();
   const Eigen::Matrix<double, 3, 2> expected_theta =
       theta + expected_information.inverse() * phi * (y.transpose() - phi.transpose() * theta);
   stabilisedRlsUpdate(information, theta, Eigen::Matrix3d(phi * phi.transpose()),
@@ -143,7 +146,7 @@ TEST(StabilisedRls, CovarianceStaysBoundedDuring500StillFrames) {
   const double bound = 1.0 / p.effectiveBeta0();  // F^-1 >= beta0 I in the limit (METHOD 9.7)
   const double worst = covarianceAfterStillFrames(p.effectiveBeta0(), 500);
   EXPECT_LE(worst, bound * (1.0 + 1e-6));  // approached from below; eigen-solver rounding
-  EXPECT_GT(worst, 0.5 * bound);  // the unexcited directions really rely on the stabilisation
+  EXPECT_GT(worst, 0.5 * bound);           // the unexcited directions really rely on the stabilisation
   // Contrast: a negligible beta0 lets F blow up by orders of magnitude in the same still period.
   EXPECT_GT(covarianceAfterStillFrames(1e-30, 500), 1e6 * bound);
 }
@@ -166,7 +169,7 @@ TEST(Kalman, CovarianceStaysBoundedWithoutExcitation) {
     worst = std::max(worst, estimator->maxCovariance());
   }
   EXPECT_LE(worst, 3.0 * p.f0 * (1 + 1e-9));  // n = 3 per block
-  EXPECT_GT(worst, 0.5 * p.f0);             // the cap, not the data, is what bounds it
+  EXPECT_GT(worst, 0.5 * p.f0);               // the cap, not the data, is what bounds it
 }
 
 TEST(Kalman, StillProbeAddsNoCovariance) {

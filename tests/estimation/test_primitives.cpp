@@ -106,7 +106,7 @@ TEST(Primitives, StraightLinesRlsOnlyConvergeWithin50Frames) {
 TEST(Primitives, StraightLinesSlsThenRlsExactAfterStartUp) {
   auto estimator = makeNormalEstimator(Method::StraightLine, EstimatorParameters::defaultsFor(Method::StraightLine), 3);
   const std::vector<double> worst = trackCurves(*estimator, threeLines(), e1Twist(), 30, 0.0);
-  EXPECT_LT(worst[9], 1e-5);  // exact after the 10-frame SLS window
+  EXPECT_LT(worst[9], 1e-5);      // exact after the 10-frame SLS window
   EXPECT_LT(worst.back(), 1e-5);  // acos resolution is ~1e-6 deg
 }
 

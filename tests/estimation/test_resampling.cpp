@@ -61,7 +61,8 @@ TEST(Resampling, InvariantToStartIndexOrientationAndPointCount) {
   EXPECT_LT(maxDistance(reversed.points, reference.points), 1e-15);
   // Other vertex counts and starts differ only by the chord sag (~r (2 pi / n)^2 / 8).
   EXPECT_LT(maxDistance(resampleContour(ellipsoid.section(pose, 517, 2.1), {}).points, reference.points), 5e-6);
-  EXPECT_LT(maxDistance(resampleContour(ellipsoid.section(pose, 3001, -1.0, false), {}).points, reference.points), 5e-6);
+  EXPECT_LT(maxDistance(resampleContour(ellipsoid.section(pose, 3001, -1.0, false), {}).points, reference.points),
+            5e-6);
 }
 
 TEST(Resampling, InterpolatesInputNormals) {
@@ -78,7 +79,7 @@ TEST(Resampling, InterpolatesInputNormals) {
 // a channel to the right at y in [1, 1.3] cm): rays through the channel cross the contour three
 // times, so the section is not star-shaped about its centroid.
 Contour squareWithSlot() {
-  const std::vector<Eigen::Vector2d> cm = {{-2, -2},  {2, -2},   {2, 2},   {0.6, 2},   {0.6, 1.3},
+  const std::vector<Eigen::Vector2d> cm = {{-2, -2},   {2, -2},    {2, 2},     {0.6, 2}, {0.6, 1.3},
                                            {1.5, 1.3}, {1.5, 1.0}, {0.3, 1.0}, {0.3, 2}, {-2, 2}};
   Contour c;
   for (const Eigen::Vector2d& p : cm) c.points.push_back(0.01 * p);
@@ -98,7 +99,8 @@ TEST(Resampling, ReportsNonStarShapedAndTakesOutermostCrossing) {
   EXPECT_GT(through_slot, 0);
   // A plain square is star-shaped.
   Contour square;
-  for (const Eigen::Vector2d& p : std::vector<Eigen::Vector2d>{{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}) square.points.push_back(0.01 * p);
+  for (const Eigen::Vector2d& p : std::vector<Eigen::Vector2d>{{-1, -1}, {1, -1}, {1, 1}, {-1, 1}})
+    square.points.push_back(0.01 * p);
   EXPECT_TRUE(resampleContour(square, {}).star_shaped);
 }
 
@@ -129,7 +131,8 @@ TEST(Resampling, RejectsBadInputWithClearErrors) {
 
 TEST(ImageTangent, CentralDifferenceIsPerpendicularToRadiusOnCircle) {
   std::vector<Eigen::Vector2d> circle;
-  for (int i = 0; i < 400; ++i) circle.emplace_back(0.02 * std::cos(2 * M_PI * i / 400), 0.02 * std::sin(2 * M_PI * i / 400));
+  for (int i = 0; i < 400; ++i)
+    circle.emplace_back(0.02 * std::cos(2 * M_PI * i / 400), 0.02 * std::sin(2 * M_PI * i / 400));
   const auto tangents = centralDifferenceTangents(circle);
   for (int i = 0; i < 400; ++i) {
     EXPECT_NEAR(tangents[i].dot(circle[i].normalized()), 0.0, 1e-12);
@@ -162,7 +165,9 @@ TEST(ImageTangent, FourierSmoothingBeatsCentralDifferenceUnderNoise) {
   EXPECT_LT(smooth, 0.05);
   // Without noise the low-pass of a smooth curve is almost exact.
   std::vector<Eigen::Vector2d> clean;
-  for (int i = 0; i < 400; ++i) clean.push_back(noisy[i].normalized() * (1.0 / std::sqrt(std::pow(noisy[i].normalized().x() / a, 2) + std::pow(noisy[i].normalized().y() / b, 2))));
+  for (int i = 0; i < 400; ++i)
+    clean.push_back(noisy[i].normalized() * (1.0 / std::sqrt(std::pow(noisy[i].normalized().x() / a, 2) +
+                                                             std::pow(noisy[i].normalized().y() / b, 2))));
   EXPECT_LT(meanError(fourierSmoothedContour(clean, Eigen::Vector2d::Zero(), 32).tangents), 1e-6);
 }
 
@@ -177,7 +182,8 @@ TEST(Odometry, PointsGoToTheFrozenInitialFrame) {
   EXPECT_LT((initial.worldTInitial().translation - first.translation).norm(), 1e-15);
   const Eigen::Vector2d image_point(0.004, 0.05);
   // Independent route: world point of the image point, then into the first probe frame.
-  const Eigen::Vector3d world = later.rotation * Eigen::Vector3d(image_point.x(), image_point.y(), 0) + later.translation;
+  const Eigen::Vector3d world =
+      later.rotation * Eigen::Vector3d(image_point.x(), image_point.y(), 0) + later.translation;
   const Eigen::Vector3d expected = first.rotation.transpose() * (world - first.translation);
   EXPECT_LT((imagePointsInInitialFrame({image_point}, i_T_s).col(0) - expected).norm(), 1e-15);
   Pose bad = later;

@@ -14,6 +14,13 @@ if(TARGET sonoservo_launch)
   sonoservo_add_gtest(test_launch_file SOURCES test_launch_file.cpp LIBS sonoservo_launch LABELS graph)
   target_compile_definitions(test_launch_file PRIVATE ${graph_defs})
 endif()
+if(TARGET sonoservo_launch_components)
+  # DDS domain offset 67 (graphDomain(17)).
+  sonoservo_add_gtest(test_mission_component SOURCES test_mission_component.cpp
+                      LIBS sonoservo_launch_components LABELS "graph;dds")
+  target_compile_definitions(test_mission_component PRIVATE ${graph_defs})
+  target_link_options(test_mission_component PRIVATE "LINKER:--no-as-needed")
+endif()
 if(TARGET sonoservo_control_components)
   sonoservo_add_gtest(test_control_components SOURCES test_control_components.cpp
                       LIBS sonoservo_control_components LABELS "graph;dds")

@@ -128,7 +128,8 @@ class GraphObserver {
     std::string reason;
   };
 
-  explicit GraphObserver(int domain) : transport_(test::transportFor(runtime::Vendor::FastDds, domain, "fault_observer")) {
+  explicit GraphObserver(int domain)
+      : transport_(test::transportFor(runtime::Vendor::FastDds, domain, "fault_observer")) {
     poses_reader_ = transport_->createReader(
         "rt/robot/probe_pose", runtime::messageType<geometry_msgs::msg::dds_::PoseStamped_>(), runtime::observerQos(),
         [this](void* sample, const runtime::SampleMeta&) {
@@ -136,13 +137,13 @@ class GraphObserver {
           std::lock_guard l(mutex_);
           poses_.push_back({Clock::now(), Eigen::Vector3d(p.x(), p.y(), p.z())});
         });
-    status_reader_ = transport_->createReader(
-        "rt/servo/status", runtime::messageType<sonoservo_msgs::msg::dds_::ServoStatus_>(), runtime::qos::latched(),
-        [this](void* sample, const runtime::SampleMeta&) {
-          const auto* s = static_cast<const sonoservo_msgs::msg::dds_::ServoStatus_*>(sample);
-          std::lock_guard l(mutex_);
-          statuses_.push_back({Clock::now(), s->state(), s->fault_reason()});
-        });
+    status_reader_ =
+        transport_->createReader("rt/servo/status", runtime::messageType<sonoservo_msgs::msg::dds_::ServoStatus_>(),
+                                 runtime::qos::latched(), [this](void* sample, const runtime::SampleMeta&) {
+                                   const auto* s = static_cast<const sonoservo_msgs::msg::dds_::ServoStatus_*>(sample);
+                                   std::lock_guard l(mutex_);
+                                   statuses_.push_back({Clock::now(), s->state(), s->fault_reason()});
+                                 });
   }
 
   /// The probe moved between two pose samples that arrived after `since`.
@@ -168,7 +169,8 @@ class GraphObserver {
   }
   std::size_t posesAfter(Clock::time_point since) const {
     std::lock_guard l(mutex_);
-    return static_cast<std::size_t>(std::count_if(poses_.begin(), poses_.end(), [&](const PoseArrival& p) { return p.at > since; }));
+    return static_cast<std::size_t>(
+        std::count_if(poses_.begin(), poses_.end(), [&](const PoseArrival& p) { return p.at > since; }));
   }
   /// The first status whose fault reason contains `text`, if any.
   std::optional<StatusArrival> firstStatusWith(const std::string& text) const {

@@ -29,7 +29,8 @@ const std::string kScenario = std::string(SONOSERVO_TEST_SCENARIO_DIR) + "/ellip
 std::string vendorLabel(Vendor v) { return v == Vendor::FastDds ? "fastdds" : "cyclonedds"; }
 Vendor other(Vendor v) { return v == Vendor::FastDds ? Vendor::CycloneDds : Vendor::FastDds; }
 
-std::unique_ptr<runtime::Container> containerWith(Vendor vendor, int domain, const std::string& type, YAML::Node parameters) {
+std::unique_ptr<runtime::Container> containerWith(Vendor vendor, int domain, const std::string& type,
+                                                  YAML::Node parameters) {
   runtime::TransportOptions transport;
   transport.vendor = vendor;
   transport.domain = domain;
@@ -74,11 +75,14 @@ TEST_P(ServoComponent, CommandsAsTheCoreAndFaultsOnBadInput) {
   Collector<gm::TwistStamped_> commands(*probe, "rt/servo/cmd_twist", runtime::qos::stream());
   Collector<msgs::ServoStatus_> status(*probe, "rt/servo/status", runtime::qos::latched());
   Collector<msgs::ServoFeatures_> features(*probe, "rt/servo/features", runtime::qos::stream());
-  auto targets = probe->createWriter("rt/servo/target", runtime::messageType<msgs::ServoTarget_>(), runtime::qos::latched());
-  auto normals = probe->createWriter("rt/estimation/normals", runtime::messageType<msgs::NormalField_>(), runtime::qos::stream());
-  ASSERT_TRUE(waitFor([&] { return normals->matchedReaders() >= 1 && targets->matchedReaders() >= 1 &&
-                                   commands.reader->matchedWriters() >= 1 && status.reader->matchedWriters() >= 1 &&
-                                   features.reader->matchedWriters() >= 1; }));
+  auto targets =
+      probe->createWriter("rt/servo/target", runtime::messageType<msgs::ServoTarget_>(), runtime::qos::latched());
+  auto normals =
+      probe->createWriter("rt/estimation/normals", runtime::messageType<msgs::NormalField_>(), runtime::qos::stream());
+  ASSERT_TRUE(waitFor([&] {
+    return normals->matchedReaders() >= 1 && targets->matchedReaders() >= 1 && commands.reader->matchedWriters() >= 1 &&
+           status.reader->matchedWriters() >= 1 && features.reader->matchedWriters() >= 1;
+  }));
   // The IDLE status comes first (latched).
   ASSERT_TRUE(waitFor([&] { return status.count() >= 1; }));
   EXPECT_EQ(status.first().state(), sonoservo_msgs::msg::ServoStatus_Constants::STATE_IDLE);
@@ -187,10 +191,14 @@ TEST_P(ServoComponent, SilenceGivesAZeroCommandAndAFaultThenResumesOrAbandons) {
   auto probe = test::transportFor(other(vendor), domain, "servo_silence_probe");
   Collector<gm::TwistStamped_> commands(*probe, "rt/servo/cmd_twist", runtime::qos::stream());
   Collector<msgs::ServoStatus_> status(*probe, "rt/servo/status", runtime::qos::latched());
-  auto targets = probe->createWriter("rt/servo/target", runtime::messageType<msgs::ServoTarget_>(), runtime::qos::latched());
-  auto normals = probe->createWriter("rt/estimation/normals", runtime::messageType<msgs::NormalField_>(), runtime::qos::stream());
-  ASSERT_TRUE(waitFor([&] { return normals->matchedReaders() >= 1 && targets->matchedReaders() >= 1 &&
-                                   commands.reader->matchedWriters() >= 1 && status.reader->matchedWriters() >= 1; }));
+  auto targets =
+      probe->createWriter("rt/servo/target", runtime::messageType<msgs::ServoTarget_>(), runtime::qos::latched());
+  auto normals =
+      probe->createWriter("rt/estimation/normals", runtime::messageType<msgs::NormalField_>(), runtime::qos::stream());
+  ASSERT_TRUE(waitFor([&] {
+    return normals->matchedReaders() >= 1 && targets->matchedReaders() >= 1 && commands.reader->matchedWriters() >= 1 &&
+           status.reader->matchedWriters() >= 1;
+  }));
   const sim::Scenario scenario = sim::loadScenarioFile(kScenario);
   const auto captured = control::captureScenarioTarget(scenario, 0, nullptr);
   msgs::ServoTarget_ target;
@@ -248,13 +256,15 @@ TEST_P(StreamerComponent, HoldsTheRateLimitsAccelerationAndRampsToZero) {
   };
   std::mutex mutex;
   std::vector<Arrival> arrivals;
-  auto reader = probe->createReader("rt/robot/cmd_twist", runtime::messageType<gm::TwistStamped_>(), runtime::qos::command(500.0),
-                                    [&](void* sample, const runtime::SampleMeta&) {
-                                      const auto* m = static_cast<const gm::TwistStamped_*>(sample);
-                                      std::lock_guard l(mutex);
-                                      arrivals.push_back({std::chrono::steady_clock::now(), graph::fromTwistMsg(m->twist())});
-                                    });
-  auto writer = probe->createWriter("rt/servo/cmd_twist", runtime::messageType<gm::TwistStamped_>(), runtime::qos::stream());
+  auto reader =
+      probe->createReader("rt/robot/cmd_twist", runtime::messageType<gm::TwistStamped_>(), runtime::qos::command(500.0),
+                          [&](void* sample, const runtime::SampleMeta&) {
+                            const auto* m = static_cast<const gm::TwistStamped_*>(sample);
+                            std::lock_guard l(mutex);
+                            arrivals.push_back({std::chrono::steady_clock::now(), graph::fromTwistMsg(m->twist())});
+                          });
+  auto writer =
+      probe->createWriter("rt/servo/cmd_twist", runtime::messageType<gm::TwistStamped_>(), runtime::qos::stream());
   ASSERT_TRUE(waitFor([&] { return reader->matchedWriters() >= 1 && writer->matchedReaders() >= 1; }));
   std::this_thread::sleep_for(200ms);
   Twist v;

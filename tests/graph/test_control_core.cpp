@@ -18,7 +18,9 @@
 namespace sonoservo::control {
 namespace {
 
-sim::Scenario defaultScenario() { return sim::loadScenarioFile(std::string(SONOSERVO_SCENARIO_DIR) + "/ellipsoid_model_l1.yaml"); }
+sim::Scenario defaultScenario() {
+  return sim::loadScenarioFile(std::string(SONOSERVO_SCENARIO_DIR) + "/ellipsoid_model_l1.yaml");
+}
 
 ServoFrame frameAt(const sim::Scenario& s, const Pose& pose, std::uint64_t sequence = 0) {
   phantom::SliceOptions options;

@@ -37,10 +37,10 @@ const std::string kScenario = std::string(SONOSERVO_TEST_SCENARIO_DIR) + "/ellip
 // Bounds between the graph (real time, binary images + segmentation, a 500 Hz robot with
 // acceleration limits) and the simulated loop (exact sections, the twist applied for exactly one
 // period) on the same scenario; measured differences are in components/launch/README.md.
-constexpr double kIterationSlack = 0.25;        // relative, plus kIterationFloor frames
+constexpr double kIterationSlack = 0.25;  // relative, plus kIterationFloor frames
 constexpr int kIterationFloor = 8;
-constexpr double kPositionAgreement = 2e-3;     // m between the two reached poses
-constexpr double kRotationAgreement = 0.05;     // rad
+constexpr double kPositionAgreement = 2e-3;  // m between the two reached poses
+constexpr double kRotationAgreement = 0.05;  // rad
 
 fs::path tempDir(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / ("sonoservo_graph_" + name + "_" + std::to_string(getpid()));
@@ -107,32 +107,34 @@ void expectReachedAndAgreesWithSim(const fs::path& dir, int status) {
 
 TEST(GraphEndToEnd, SingleProcess) {
   const fs::path dir = tempDir("single");
-  expectReachedAndAgreesWithSim(dir, run({"launch", kBringup + "/sim.launch.yaml", "--scenario", kScenario, "--domain",
-                                          std::to_string(graphDomain(8)), "--out", dir.string(), "--single-process",
-                                          "--no-plots"},
-                                         dir / "log.txt"));
+  expectReachedAndAgreesWithSim(
+      dir, run({"launch", kBringup + "/sim.launch.yaml", "--scenario", kScenario, "--domain",
+                std::to_string(graphDomain(8)), "--out", dir.string(), "--single-process", "--no-plots"},
+               dir / "log.txt"));
 }
 
 TEST(GraphEndToEnd, ProcessPerContainerMixedVendors) {
   const fs::path dir = tempDir("mixed");
-  expectReachedAndAgreesWithSim(dir, run({"launch", kBringup + "/sim_mixed.launch.yaml", "--scenario", kScenario,
-                                          "--domain", std::to_string(graphDomain(9)), "--out", dir.string(), "--no-plots"},
-                                         dir / "log.txt"));
+  expectReachedAndAgreesWithSim(dir,
+                                run({"launch", kBringup + "/sim_mixed.launch.yaml", "--scenario", kScenario, "--domain",
+                                     std::to_string(graphDomain(9)), "--out", dir.string(), "--no-plots"},
+                                    dir / "log.txt"));
 }
 
 TEST(GraphEndToEnd, FastDdsOnly) {
   const fs::path dir = tempDir("fast");
-  expectReachedAndAgreesWithSim(dir, run({"launch", singleVendorLaunch(dir, "fastdds").string(), "--scenario", kScenario,
-                                          "--domain", std::to_string(graphDomain(10)), "--out", dir.string(), "--no-plots"},
-                                         dir / "log.txt"));
+  expectReachedAndAgreesWithSim(
+      dir, run({"launch", singleVendorLaunch(dir, "fastdds").string(), "--scenario", kScenario, "--domain",
+                std::to_string(graphDomain(10)), "--out", dir.string(), "--no-plots"},
+               dir / "log.txt"));
 }
 
 TEST(GraphEndToEnd, CycloneDdsOnly) {
   const fs::path dir = tempDir("cyclone");
-  expectReachedAndAgreesWithSim(dir, run({"launch", singleVendorLaunch(dir, "cyclonedds").string(), "--scenario",
-                                          kScenario, "--domain", std::to_string(graphDomain(11)), "--out", dir.string(),
-                                          "--no-plots"},
-                                         dir / "log.txt"));
+  expectReachedAndAgreesWithSim(
+      dir, run({"launch", singleVendorLaunch(dir, "cyclonedds").string(), "--scenario", kScenario, "--domain",
+                std::to_string(graphDomain(11)), "--out", dir.string(), "--no-plots"},
+               dir / "log.txt"));
 }
 
 // Model-free (curved-line normals, METHOD 8) through the mixed graph, to the scenario's own
@@ -159,8 +161,8 @@ TEST(GraphEndToEnd, ModelFreeReachesTheScenarioToleranceThroughTheMixedGraph) {
 
 TEST(GraphEndToEnd, BadLaunchFileIsAUsageError) {
   const fs::path dir = tempDir("bad");
-  std::ofstream(dir / "bad.launch.yaml") << "scenario: " << kScenario
-                                         << "\ncontainers:\n  - {name: c, vendor: opendds, components: [{type: servo}]}\n";
+  std::ofstream(dir / "bad.launch.yaml")
+      << "scenario: " << kScenario << "\ncontainers:\n  - {name: c, vendor: opendds, components: [{type: servo}]}\n";
   EXPECT_EQ(run({"launch", (dir / "bad.launch.yaml").string(), "--out", dir.string()}, dir / "log.txt"), 2);
   EXPECT_NE(slurp(dir / "log.txt").find("containers[0].vendor: unknown vendor 'opendds'"), std::string::npos)
       << slurp(dir / "log.txt");
@@ -187,11 +189,11 @@ TEST(GraphEndToEnd, TopicToolsSeeARunningGraph) {
     _exit(127);
   }
   const std::string list = output({"topic", "list", "--domain", domain, "--time", "4"}, dir, "list.txt");
-  const std::string hz = output({"topic", "hz", "robot/cmd_twist", "--domain", domain, "--vendor", "cyclonedds", "--count", "1",
-                                 "--window", "3", "--discovery", "4"},
+  const std::string hz = output({"topic", "hz", "robot/cmd_twist", "--domain", domain, "--vendor", "cyclonedds",
+                                 "--count", "1", "--window", "3", "--discovery", "4"},
                                 dir, "hz.txt");
-  const std::string echo = output({"topic", "echo", "servo/features", "--domain", domain, "--count", "1", "--duration", "5"},
-                                  dir, "echo.txt");
+  const std::string echo = output(
+      {"topic", "echo", "servo/features", "--domain", domain, "--count", "1", "--duration", "5"}, dir, "echo.txt");
   kill(launcher, SIGINT);  // Ctrl-C: the launcher stops the graph cleanly and writes its results
   int raw = 0;
   const bool ended = test::waitFor([&] { return waitpid(launcher, &raw, WNOHANG) == launcher; }, 20s);
@@ -230,11 +232,12 @@ TEST(GraphEndToEnd, RatesAndSigkillOfTheControlProcessStopsTheRobot) {
     Eigen::Vector3d position;
   };
   std::vector<PoseArrival> poses;
-  auto commandReader = reader->createReader("rt/robot/cmd_twist", runtime::messageType<geometry_msgs::msg::dds_::TwistStamped_>(),
-                                            runtime::observerQos(), [&](void*, const runtime::SampleMeta&) {
-                                              std::lock_guard l(mutex);
-                                              commands.push_back(Clock::now());
-                                            });
+  auto commandReader =
+      reader->createReader("rt/robot/cmd_twist", runtime::messageType<geometry_msgs::msg::dds_::TwistStamped_>(),
+                           runtime::observerQos(), [&](void*, const runtime::SampleMeta&) {
+                             std::lock_guard l(mutex);
+                             commands.push_back(Clock::now());
+                           });
   auto imageReader = reader->createReader("rt/probe/image", runtime::messageType<sensor_msgs::msg::dds_::Image_>(),
                                           runtime::observerQos(), [&](void*, const runtime::SampleMeta&) {
                                             std::lock_guard l(mutex);

@@ -91,8 +91,8 @@ TEST(GraphFaults, ImageLossAndLateJitteredPosesStillConverge) {
   expectConverged(dir, status, log);
   // 30 % fewer frames reach the servo: the target takes more wall time, not more servo iterations.
   const auto s = summary(dir);
-  std::cerr << "with 30 % image loss and 30 +- 20 ms pose delays: " << s["targets"][0]["iterations"] << " iterations, |s - s*| "
-            << s["targets"][0]["feature_error_norm"] << "\n";
+  std::cerr << "with 30 % image loss and 30 +- 20 ms pose delays: " << s["targets"][0]["iterations"]
+            << " iterations, |s - s*| " << s["targets"][0]["feature_error_norm"] << "\n";
   EXPECT_LT(s["targets"][0]["feature_error_norm"].get<double>(), 1e-3);
 }
 
@@ -123,7 +123,8 @@ TEST(GraphFaults, SegmentationStallFaultsTheServoRestsTheRobotThenResumes) {
   // The robot is at rest while the servo reports the fault (the streamer's 0.1 s timeout and the
   // servo's zero command both stop it before the 0.2 s frame_timeout has passed).
   EXPECT_GT(observer.posesAfter(stall.first), 500u) << "the robot kept publishing its pose";
-  EXPECT_EQ(observer.lastMoveAfter(stall.first, stall.second - 20ms), stall.first) << "the probe moved during the stall";
+  EXPECT_EQ(observer.lastMoveAfter(stall.first, stall.second - 20ms), stall.first)
+      << "the probe moved during the stall";
 }
 
 class GraphKill : public ::testing::TestWithParam<std::string> {};
@@ -141,7 +142,8 @@ TEST_P(GraphKill, TheRobotRestsAndTheLauncherNamesTheDeadContainer) {
     // The robot kept publishing after its last move: it was seen at rest, not merely no longer sent.
     const auto lastMove = observer.lastMoveAfter(killedAt);
     const double stopMs = std::chrono::duration<double, std::milli>(lastMove - killedAt).count();
-    const double stillMs = std::chrono::duration<double, std::milli>(observer.lastPoseAfter(killedAt) - lastMove).count();
+    const double stillMs =
+        std::chrono::duration<double, std::milli>(observer.lastPoseAfter(killedAt) - lastMove).count();
     std::cerr << "probe at rest " << stopMs << " ms after SIGKILL of perception, seen still for " << stillMs << " ms\n";
     EXPECT_LT(stopMs, 100.0);
     EXPECT_GT(stillMs, 50.0);
@@ -166,7 +168,8 @@ TEST(GraphFaults, ARespawnedPerceptionContainerLetsTheServoFinish) {
                                 {{"", "", "perception", "respawn: true\n    respawn_delay: 0.2"}});
   LaunchedGraph graph(kExe, file, domain, dir);
   const auto killedAt = killWhileMoving(observer, graph, "perception");
-  ASSERT_TRUE(test::waitFor([&] { return observer.firstStatusWith("no frames").has_value(); }, 5s)) << observer.statusLog();
+  ASSERT_TRUE(test::waitFor([&] { return observer.firstStatusWith("no frames").has_value(); }, 5s))
+      << observer.statusLog();
   // The new perception process images again and the probe moves again.
   ASSERT_TRUE(test::waitFor([&] { return observer.movedAfter(killedAt + 300ms); }, 20s)) << graph.log();
   const int status = graph.wait(120s);

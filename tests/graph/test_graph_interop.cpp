@@ -45,8 +45,8 @@ TEST_P(PlainProgramAgainstTheGraph, ReadsImagesAndCommandsAndTheServoObeysItsTar
   const PlainProgram program = GetParam();
   const std::string domain = std::to_string(graphDomain(program.domainIndex));
   useLoopbackProfiles();
-  auto graph = ChildProcess::spawn({SONOSERVO_EXECUTABLE, "container", SONOSERVO_BRINGUP_DIR "/sim.launch.yaml", "--name",
-                                    "sim", "--scenario", SONOSERVO_TEST_SCENARIO, "--domain", domain});
+  auto graph = ChildProcess::spawn({SONOSERVO_EXECUTABLE, "container", SONOSERVO_BRINGUP_DIR "/sim.launch.yaml",
+                                    "--name", "sim", "--scenario", SONOSERVO_TEST_SCENARIO, "--domain", domain});
   // The target of tests/graph/scenarios/ellipsoid_fast.yaml, sent by the plain program with id 7.
   std::vector<std::string> args{program.path, domain, "7", "-0.002", "0.003", "0.004"};
   for (const auto& q : quaternionOf(-0.15, 0.2, -0.2)) args.push_back(q);

@@ -16,7 +16,8 @@
 namespace sonoservo::launch {
 namespace {
 
-const std::vector<std::string> kTypes{"imaging", "segmentation", "estimation", "servo", "command_streamer", "sim_robot"};
+const std::vector<std::string> kTypes{"imaging", "segmentation",     "estimation",
+                                      "servo",   "command_streamer", "sim_robot"};
 const std::string kBringup = SONOSERVO_BRINGUP_DIR;
 
 LaunchFile parse(const std::string& text, const LaunchOverrides& overrides = {}) {
@@ -74,26 +75,32 @@ TEST(LaunchFile, ErrorsNameTheProblem) {
     return text;
   };
   EXPECT_NE(errorOf(replaced("domain: 7", "domian: 7")).find("domian: unknown key"), std::string::npos);
-  EXPECT_NE(errorOf(replaced("vendor: cyclonedds", "vendor: opendds")).find("containers[0].vendor: unknown vendor 'opendds'"),
-            std::string::npos);
-  EXPECT_NE(errorOf(replaced("type: servo", "type: servoo")).find("containers[0].components[0].type: unknown component type 'servoo'"),
+  EXPECT_NE(
+      errorOf(replaced("vendor: cyclonedds", "vendor: opendds")).find("containers[0].vendor: unknown vendor 'opendds'"),
+      std::string::npos);
+  EXPECT_NE(errorOf(replaced("type: servo", "type: servoo"))
+                .find("containers[0].components[0].type: unknown component type 'servoo'"),
             std::string::npos);
   EXPECT_NE(errorOf(replaced("realtime: true", "realtim: true")).find("realtim: unknown key"), std::string::npos);
   EXPECT_NE(errorOf(replaced("$(scenario)", "$(scenery)")).find("unknown substitution $(scenery)"), std::string::npos);
   EXPECT_NE(errorOf(replaced("domain: 7", "domain: 400")).find("domain: must be in [0, 232]"), std::string::npos);
   EXPECT_NE(errorOf(replaced("domain: 7", "domain: seven")).find("domain: expected an integer"), std::string::npos);
-  EXPECT_NE(errorOf(replaced("realtime: true", "realtime: maybe")).find("realtime: expected true or false"), std::string::npos);
-  EXPECT_NE(errorOf(replaced("name: streamer", "name: servo")).find("component 'servo' is named twice"), std::string::npos);
+  EXPECT_NE(errorOf(replaced("realtime: true", "realtime: maybe")).find("realtime: expected true or false"),
+            std::string::npos);
+  EXPECT_NE(errorOf(replaced("name: streamer", "name: servo")).find("component 'servo' is named twice"),
+            std::string::npos);
   EXPECT_NE(errorOf(replaced("ellipsoid_model_l1.yaml", "missing.yaml")).find("scenario: no file"), std::string::npos);
   // A name the OS refuses (ENAMETOOLONG) is an error too, not a filesystem_error (fuzz_launch_yaml).
   EXPECT_NE(errorOf(replaced("ellipsoid_model_l1.yaml", std::string(300, 'x'))).find("scenario: no file"),
             std::string::npos);
   EXPECT_NE(errorOf("scenario: scenarios/ellipsoid_model_l1.yaml\n").find("containers: missing"), std::string::npos);
   EXPECT_NE(errorOf("containers: []\n").find("scenario: missing"), std::string::npos);
-  EXPECT_NE(errorOf("scenario: scenarios/ellipsoid_model_l1.yaml\ncontainers: []\n").find("non-empty list"), std::string::npos);
-  EXPECT_NE(errorOf("- 1\n- 2\n").find("a launch file is a map"), std::string::npos);
-  EXPECT_NE(errorOf(replaced("domain: 7", "mission: {capture: exactly}")).find("mission.capture: unknown value 'exactly'"),
+  EXPECT_NE(errorOf("scenario: scenarios/ellipsoid_model_l1.yaml\ncontainers: []\n").find("non-empty list"),
             std::string::npos);
+  EXPECT_NE(errorOf("- 1\n- 2\n").find("a launch file is a map"), std::string::npos);
+  EXPECT_NE(
+      errorOf(replaced("domain: 7", "mission: {capture: exactly}")).find("mission.capture: unknown value 'exactly'"),
+      std::string::npos);
   EXPECT_NE(errorOf(replaced("domain: 7", "mission: {vendor: rti}")).find("mission.vendor: unknown vendor 'rti'"),
             std::string::npos);
   EXPECT_THROW(loadLaunchFile("/nonexistent.launch.yaml", {}, kTypes), LaunchError);
@@ -133,7 +140,9 @@ TEST(ChildProcess, StopsWithSigintAndAlwaysReaps) {
 
 using control::ServoState;
 
-sim::Scenario twoTargets() { return sim::loadScenarioFile(std::string(SONOSERVO_TEST_SCENARIO_DIR) + "/ellipsoid_fast_two_targets.yaml"); }
+sim::Scenario twoTargets() {
+  return sim::loadScenarioFile(std::string(SONOSERVO_TEST_SCENARIO_DIR) + "/ellipsoid_fast_two_targets.yaml");
+}
 
 TEST(MissionRecorder, SendsTheNextTargetAfterConvergenceAndReportsLikeTheSim) {
   MissionRecorder m(twoTargets());
@@ -166,8 +175,9 @@ TEST(MissionRecorder, SendsTheNextTargetAfterConvergenceAndReportsLikeTheSim) {
 
 TEST(MissionRecorder, AnAbandonedTargetOrAnAbortFailsTheRun) {
   MissionRecorder m(twoTargets());
-  EXPECT_EQ(m.onStatus({ServoState::Fault, 0, 25, 1.0, std::string(control::kAbandonedPrefix) + "25 consecutive bad frames"}),
-            MissionAction::Failed);
+  EXPECT_EQ(
+      m.onStatus({ServoState::Fault, 0, 25, 1.0, std::string(control::kAbandonedPrefix) + "25 consecutive bad frames"}),
+      MissionAction::Failed);
   auto r = m.result();
   EXPECT_FALSE(r.ok);
   ASSERT_EQ(r.targets.size(), 1u);
@@ -190,8 +200,9 @@ TEST(MissionRecorder, ACaptureFunctionReplacesTheScenarioRule) {
   MissionRecorder exact(twoTargets());
   EXPECT_GT((m.target(0).s_star - exact.target(0).s_star).norm(), 0.0);  // 100 vs 400 points
   EXPECT_LT((m.target(0).s_star - exact.target(0).s_star).norm(), 1e-3);
-  EXPECT_THROW(MissionRecorder(twoTargets(), [](const sim::Scenario&, const Pose&, int) { return std::vector<Contour>{}; }),
-               std::runtime_error);
+  EXPECT_THROW(
+      MissionRecorder(twoTargets(), [](const sim::Scenario&, const Pose&, int) { return std::vector<Contour>{}; }),
+      std::runtime_error);
 }
 
 }  // namespace

@@ -22,10 +22,12 @@ struct Ellipsoid {
 struct EllipseSection {
   bool exists = false;
   Eigen::Vector2d centre;
-  Eigen::Matrix2d axes;      ///< columns: unit directions of the semi-axes
-  Eigen::Vector2d semi;      ///< semi-axis lengths
+  Eigen::Matrix2d axes;  ///< columns: unit directions of the semi-axes
+  Eigen::Vector2d semi;  ///< semi-axis lengths
   double area() const { return M_PI * semi.x() * semi.y(); }
-  Eigen::Vector2d point(double t) const { return centre + axes * Eigen::Vector2d(semi.x() * std::cos(t), semi.y() * std::sin(t)); }
+  Eigen::Vector2d point(double t) const {
+    return centre + axes * Eigen::Vector2d(semi.x() * std::cos(t), semi.y() * std::sin(t));
+  }
   std::vector<Eigen::Vector2d> dense(int n = 20000) const {
     std::vector<Eigen::Vector2d> pts(n);
     for (int i = 0; i < n; ++i) pts[i] = point(2.0 * M_PI * i / n);

@@ -33,7 +33,8 @@ testing::ContourError segmentationError(hardware::simulated::BinaryImager& probe
 TEST(AntiAliasedSection, SubPixelSegmentationRecoversTheAnalyticSection) {
   auto hard = probeWithEdges(0.0), ramped = probeWithEdges(3.0);
   const double pixel = ImageGeometry{}.spacing_x;
-  for (const Eigen::Vector3d& tilt : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.3, -0.2, 0.1), Eigen::Vector3d(-0.4, 0.3, 0.6)}) {
+  for (const Eigen::Vector3d& tilt :
+       {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.3, -0.2, 0.1), Eigen::Vector3d(-0.4, 0.3, 0.6)}) {
     SCOPED_TRACE(tilt.transpose());
     const Pose pose = testing::probeLookingAt(Eigen::Vector3d(0.002, 0.024, 0.002), 0.024, tilt);
     const auto from_hard = segmentationError(hard, pose), from_ramp = segmentationError(ramped, pose);

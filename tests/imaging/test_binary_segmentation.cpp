@@ -12,7 +12,8 @@ namespace {
 
 using testing::Ellipsoid;
 
-const Ellipsoid kEgg{Eigen::Vector3d(0.012, 0.007, 0.009), Pose::fromVector(Vector6d((Vector6d() << 0.002, 0.024, 0.0, 0.2, -0.3, 0.5).finished()))};
+const Ellipsoid kEgg{Eigen::Vector3d(0.012, 0.007, 0.009),
+                     Pose::fromVector(Vector6d((Vector6d() << 0.002, 0.024, 0.0, 0.2, -0.3, 0.5).finished()))};
 
 TEST(SectionMask, CoarseToFineMatchesPerPixelEvaluation) {
   const ImageGeometry g;
@@ -29,7 +30,8 @@ TEST(SectionMask, CoarseToFineMatchesPerPixelEvaluation) {
 TEST(BinarySegmentation, SubPixelContourMatchesTheAnalyticSection) {
   const ImageGeometry g;  // 640 x 480 at 0.1 mm
   hardware::simulated::BinaryImager probe(kEgg.field(), g);
-  for (const Eigen::Vector3d& tilt : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.3, -0.2, 0.1), Eigen::Vector3d(-0.4, 0.3, 0.6)}) {
+  for (const Eigen::Vector3d& tilt :
+       {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.3, -0.2, 0.1), Eigen::Vector3d(-0.4, 0.3, 0.6)}) {
     const Pose pose = testing::probeLookingAt(Eigen::Vector3d(0.002, 0.024, 0.002), 0.024, tilt);
     const auto sections = segmentBinaryImage(probe.image(pose, 0), g);
     ASSERT_EQ(sections.size(), 1U);
@@ -48,10 +50,13 @@ TEST(BinarySegmentation, SubPixelContourMatchesTheAnalyticSection) {
 
 TEST(BinarySegmentation, BothPolaritiesAndSeveralSections) {
   const ImageGeometry g;
-  const Ellipsoid small{Eigen::Vector3d(0.004, 0.004, 0.004), Pose{Eigen::Matrix3d::Identity(), Eigen::Vector3d(-0.015, 0.03, 0)}};
-  const Ellipsoid big{Eigen::Vector3d(0.008, 0.006, 0.006), Pose{Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.01, 0.02, 0)}};
+  const Ellipsoid small{Eigen::Vector3d(0.004, 0.004, 0.004),
+                        Pose{Eigen::Matrix3d::Identity(), Eigen::Vector3d(-0.015, 0.03, 0)}};
+  const Ellipsoid big{Eigen::Vector3d(0.008, 0.006, 0.006),
+                      Pose{Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.01, 0.02, 0)}};
   auto both = std::make_shared<FunctionField>([&](const Eigen::Vector3d& p) {
-    return std::min(ellipsoidField(p, small.semi_axes, small.world_T_object), ellipsoidField(p, big.semi_axes, big.world_T_object));
+    return std::min(ellipsoidField(p, small.semi_axes, small.world_T_object),
+                    ellipsoidField(p, big.semi_axes, big.world_T_object));
   });
   for (bool dark : {true, false}) {
     hardware::simulated::BinaryImagerOptions options;

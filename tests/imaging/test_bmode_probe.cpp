@@ -13,7 +13,8 @@
 namespace sonoservo::imaging {
 namespace {
 
-const testing::Ellipsoid kBlob{Eigen::Vector3d(0.01, 0.007, 0.008), Pose{Eigen::Matrix3d::Identity(), Eigen::Vector3d(0, 0.024, 0)}};
+const testing::Ellipsoid kBlob{Eigen::Vector3d(0.01, 0.007, 0.008),
+                               Pose{Eigen::Matrix3d::Identity(), Eigen::Vector3d(0, 0.024, 0)}};
 
 double correlation(const cv::Mat& a, const cv::Mat& b) {
   cv::Mat fa, fb;
@@ -47,7 +48,7 @@ TEST(BModeImager, IsDeterministicForASeed) {
   EXPECT_EQ(ia.cols, 640);
   EXPECT_EQ(ia.rows, 480);
   EXPECT_EQ(cv::countNonZero(ia != b.image(pose, 5)), 0);  // no frame noise: frame index is irrelevant
-  EXPECT_LT(correlation(ia, c.image(pose, 0)), 0.5);     // another seed, other speckle
+  EXPECT_LT(correlation(ia, c.image(pose, 0)), 0.5);       // another seed, other speckle
 }
 
 TEST(BModeImager, FrameNoiseChangesFramesButNotTheSpeckle) {

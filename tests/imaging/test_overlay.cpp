@@ -12,15 +12,18 @@ namespace {
 
 Contour circle(const Eigen::Vector2d& centre, double radius) {
   Contour c;
-  for (int i = 0; i < 200; ++i) c.points.push_back(centre + radius * Eigen::Vector2d(std::cos(2 * M_PI * i / 200), std::sin(2 * M_PI * i / 200)));
+  for (int i = 0; i < 200; ++i)
+    c.points.push_back(centre + radius * Eigen::Vector2d(std::cos(2 * M_PI * i / 200), std::sin(2 * M_PI * i / 200)));
   return c;
 }
 
 TEST(ContourOverlay, WritesAPngWithGreenCurrentAndRedDesired) {
   const ImageGeometry g;
   const cv::Mat image(g.height_px, g.width_px, CV_8UC1, cv::Scalar::all(128));
-  const auto path = (std::filesystem::temp_directory_path() / ("overlay_" + std::to_string(::getpid()) + ".png")).string();
-  const Contour current = circle(Eigen::Vector2d(-0.01, 0.02), 0.005), desired = circle(Eigen::Vector2d(0.01, 0.025), 0.006);
+  const auto path =
+      (std::filesystem::temp_directory_path() / ("overlay_" + std::to_string(::getpid()) + ".png")).string();
+  const Contour current = circle(Eigen::Vector2d(-0.01, 0.02), 0.005),
+                desired = circle(Eigen::Vector2d(0.01, 0.025), 0.006);
   writeContourOverlayPng(path, image, g, {current}, {desired});
   const cv::Mat back = cv::imread(path, cv::IMREAD_COLOR);
   std::filesystem::remove(path);

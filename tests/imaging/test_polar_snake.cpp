@@ -36,7 +36,8 @@ TEST(PolarSnake, TracksAMovingSectionWithAnalyticTangents) {
   EXPECT_NEAR(result.contour.points[0].y(), result.model.centroid().y(), 1e-5);
   EXPECT_GT(result.contour.points[0].x(), result.model.centroid().x());
   for (std::size_t i = 0; i < 400; i += 37) {  // analytic tangent vs central difference of the points
-    const Eigen::Vector2d diff = (result.contour.points[(i + 1) % 400] - result.contour.points[(i + 399) % 400]).normalized();
+    const Eigen::Vector2d diff =
+        (result.contour.points[(i + 1) % 400] - result.contour.points[(i + 399) % 400]).normalized();
     EXPECT_GT(diff.dot(result.tangents[i]), 0.999) << i;
   }
   EXPECT_GT(result.quality, 0.5);
@@ -48,9 +49,11 @@ TEST(PolarSnake, ReportsLossWhenTheSectionLeavesTheImage) {
   hardware::simulated::BModeImager probe(sceneEllipsoid().field(), g);
   PolarSnake snake(g);
   auto pose = [](int frame) {  // slide the probe so the object exits through the left edge
-    return testing::probeLookingAt(Eigen::Vector3d(0.001 + 1.5e-3 * frame, 0.024, 0.001), 0.024, Eigen::Vector3d::Zero());
+    return testing::probeLookingAt(Eigen::Vector3d(0.001 + 1.5e-3 * frame, 0.024, 0.001), 0.024,
+                                   Eigen::Vector3d::Zero());
   };
-  ASSERT_TRUE(snake.initialiseFromSeed(probe.image(pose(0), 0), sectionOf(sceneEllipsoid(), pose(0)).centre).tracking());
+  ASSERT_TRUE(
+      snake.initialiseFromSeed(probe.image(pose(0), 0), sectionOf(sceneEllipsoid(), pose(0)).centre).tracking());
   int lost_at = -1;
   for (int frame = 1; frame < 40 && lost_at < 0; ++frame) {
     const auto result = snake.track(probe.image(pose(frame), frame));
@@ -77,7 +80,8 @@ TEST(PolarSnake, ReportsLossWhenContrastCollapses) {
   flat.boundary_echogenicity.reset();
   hardware::simulated::BModeImager invisible(sceneEllipsoid().field(), g, flat);
   PolarSnake snake(g);
-  ASSERT_TRUE(snake.initialiseFromSeed(probe.image(sceneProbe(0), 0), sectionOf(sceneEllipsoid(), sceneProbe(0)).centre).tracking());
+  ASSERT_TRUE(snake.initialiseFromSeed(probe.image(sceneProbe(0), 0), sectionOf(sceneEllipsoid(), sceneProbe(0)).centre)
+                  .tracking());
   const auto result = snake.track(invisible.image(sceneProbe(1), 1));
   EXPECT_FALSE(result.tracking());
   EXPECT_NE(result.reason.find("contrast"), std::string::npos) << result.reason;
@@ -126,8 +130,10 @@ TEST(PolarSnake, BadInputGivesClearErrors) {
     EXPECT_NE(std::string(e.what()).find("seed"), std::string::npos) << e.what();
   }
   EXPECT_THROW(snake.initialiseFromSeed(cv::Mat(), Eigen::Vector2d(0, 0.02)), InvalidImage);
-  EXPECT_THROW(snake.initialiseFromSeed(cv::Mat(480, 640, CV_8UC3, cv::Scalar::all(0)), Eigen::Vector2d(0, 0.02)), InvalidImage);
-  EXPECT_THROW(snake.initialiseFromSeed(cv::Mat(100, 100, CV_8UC1, cv::Scalar::all(0)), Eigen::Vector2d(0, 0.02)), InvalidImage);
+  EXPECT_THROW(snake.initialiseFromSeed(cv::Mat(480, 640, CV_8UC3, cv::Scalar::all(0)), Eigen::Vector2d(0, 0.02)),
+               InvalidImage);
+  EXPECT_THROW(snake.initialiseFromSeed(cv::Mat(100, 100, CV_8UC1, cv::Scalar::all(0)), Eigen::Vector2d(0, 0.02)),
+               InvalidImage);
   EXPECT_THROW(snake.initialiseFromSeed(image, Eigen::Vector2d(std::nan(""), 0.02)), SegmentationError);
   EXPECT_THROW(snake.initialiseFromContour(image, Contour{}), InvalidContour);
   ASSERT_TRUE(snake.initialiseFromSeed(image, sectionOf(sceneEllipsoid(), sceneProbe(0)).centre).tracking());

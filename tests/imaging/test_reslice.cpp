@@ -30,15 +30,18 @@ TEST(Reslice, ReproducesALinearFieldAtAnObliquePose) {
   volume.storedType = VoxelType::Float32;
   for (int k = 0; k < 100; ++k)
     for (int j = 0; j < 110; ++j)
-      for (int i = 0; i < 120; ++i) volume.at(i, j, k) = static_cast<float>(linearField(volume.voxelToWorld({double(i), double(j), double(k)})));
+      for (int i = 0; i < 120; ++i)
+        volume.at(i, j, k) = static_cast<float>(linearField(volume.voxelToWorld({double(i), double(j), double(k)})));
   const ImageGeometry g = smallGeometry();
-  const Pose probe = testing::probeLookingAt(Eigen::Vector3d(0.005, 0.02, 0.01), 0.012, Eigen::Vector3d(0.3, -0.2, 0.4));
+  const Pose probe =
+      testing::probeLookingAt(Eigen::Vector3d(0.005, 0.02, 0.01), 0.012, Eigen::Vector3d(0.3, -0.2, 0.4));
   const cv::Mat image = resliceVolume(volume, probe, g, -1.0F);
   const ImagePlane plane(probe, g);
   int inside = 0;
   for (int r = 0; r < g.height_px; r += 7)
     for (int c = 0; c < g.width_px; c += 5) {
-      const Eigen::Vector3d world = probe.transform(Eigen::Vector3d(g.pixelToProbe(c, r).x(), g.pixelToProbe(c, r).y(), 0.0));
+      const Eigen::Vector3d world =
+          probe.transform(Eigen::Vector3d(g.pixelToProbe(c, r).x(), g.pixelToProbe(c, r).y(), 0.0));
       ASSERT_TRUE(world.isApprox(plane.pixel(c, r), 1e-12));
       const Eigen::Vector3d idx = volume.worldToVoxel(world);
       const bool in = (idx.array() >= 0.0).all() && (idx.array() <= (volume.size().cast<double>().array() - 1.0)).all();
@@ -97,7 +100,8 @@ TEST(Reslice, RejectsBadInput) {
 }
 
 TEST(Reslice, IntensityWindowMapsToGreyLevels) {
-  auto v = std::make_shared<Volume>(Eigen::Vector3i(4, 4, 4), Eigen::Vector3d::Constant(0.02), Pose{Eigen::Matrix3d::Identity(), Eigen::Vector3d(-0.04, -0.01, -0.03)}, 150.0F);
+  auto v = std::make_shared<Volume>(Eigen::Vector3i(4, 4, 4), Eigen::Vector3d::Constant(0.02),
+                                    Pose{Eigen::Matrix3d::Identity(), Eigen::Vector3d(-0.04, -0.01, -0.03)}, 150.0F);
   hardware::simulated::VolumeImagerOptions options;
   options.window_low = 100.0F;
   options.window_high = 200.0F;

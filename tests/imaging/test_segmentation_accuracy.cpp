@@ -73,7 +73,6 @@ TEST(SegmentationAccuracy, TableOverSpeckleAndContrastLevels) {
       {"B-mode, -10 dB inside, bright rim (x2)", 0.3, 2.0, 0.0, 0.6, 1.2, 16.0},
   };
 
-
   std::printf("\nSegmentation accuracy, %d frames per row, 640x480 at 0.1 mm, ellipsoid 22x14x18 mm\n", kFrames);
   std::printf("| method         | image                                        | mean mm | max mm | area %% |\n");
   std::printf("|----------------|----------------------------------------------|--------|--------|--------|\n");

@@ -74,7 +74,7 @@ TEST(VolumeBounds, DataShorterThanTheDimensionsIsRefusedBeforeAllocating) {
 
 TEST(VolumeBounds, HugeDimensionsAreRefused) {
   expectBoundedError(true, metaHeader("1024 1024 1024") + "x", "exceed the limit");  // 2^30 > 2^29
-  expectBoundedError(true, metaHeader("2147483648 1 1") + "x", "DimSize");          // beyond int
+  expectBoundedError(true, metaHeader("2147483648 1 1") + "x", "DimSize");           // beyond int
   expectBoundedError(true, metaHeader("1e300 1 1") + "x", "DimSize");
   expectBoundedError(false, nrrdHeader("1e30 1 1") + "x", "sizes");
 }
@@ -114,8 +114,8 @@ TEST(VolumeBounds, GzipOfExactlyTheAnnouncedSizeLoads) {
 
 TEST(VolumeBounds, BadSpacingIsRefused) {
   for (const std::string s : {"0 1 1", "-1 1 1", "1 nan 1", "1 1 inf", "1e-320 1 1", "1 1"}) {
-    const std::string meta = "NDims = 3\nDimSize = 1 1 1\nElementSpacing = " + s +
-                             "\nElementType = MET_UCHAR\nElementDataFile = LOCAL\nx";
+    const std::string meta =
+        "NDims = 3\nDimSize = 1 1 1\nElementSpacing = " + s + "\nElementType = MET_UCHAR\nElementDataFile = LOCAL\nx";
     expectBoundedError(true, meta, "pacing");
     expectBoundedError(false, nrrdHeader("1 1 1", "spacings: " + s + "\n") + "x", "pacing");
   }
@@ -134,8 +134,9 @@ TEST(VolumeBounds, NanFieldsAreRefused) {
 
 TEST(VolumeBounds, DetachedDataMustBeARegularFile) {
   // /dev/zero has no end: reading it whole would never stop.
-  expectBoundedError(true, "NDims = 3\nDimSize = 1 1 1\nElementSpacing = 1 1 1\nElementType = MET_UCHAR\n"
-                           "ElementDataFile = /dev/zero\n",
+  expectBoundedError(true,
+                     "NDims = 3\nDimSize = 1 1 1\nElementSpacing = 1 1 1\nElementType = MET_UCHAR\n"
+                     "ElementDataFile = /dev/zero\n",
                      "not a regular file");
   expectBoundedError(false, nrrdHeader("1 1 1", "data file: /dev/zero\n"), "not a regular file");
   expectBoundedError(false, nrrdHeader("1 1 1", "data file: /\n"), "not a regular file");

@@ -29,7 +29,8 @@ class VolumeFiles : public ::testing::Test {
     std::mt19937 rng(42);
     const double max_value = type == VoxelType::UInt8 ? 255 : type == VoxelType::UInt16 ? 65535 : 1e6;
     std::uniform_real_distribution<double> dist(0.0, max_value);
-    for (auto& x : v.data()) x = type == VoxelType::Float32 ? static_cast<float>(dist(rng) - 5e5) : std::floor(dist(rng));
+    for (auto& x : v.data())
+      x = type == VoxelType::Float32 ? static_cast<float>(dist(rng) - 5e5) : std::floor(dist(rng));
     v.storedType = type;
     return v;
   }
@@ -101,7 +102,8 @@ const std::string kMetaHeader =
 TEST_F(VolumeFiles, TruncatedDataIsReported) {
   writeText("short.mha", kMetaHeader + "ElementDataFile = LOCAL\n" + std::string(5, 'x'));
   expectFormatError(path("short.mha"), "truncated");
-  writeText("short.nrrd", "NRRD0004\ntype: float\ndimension: 3\nsizes: 2 2 2\nencoding: raw\n\n" + std::string(31, 'x'));
+  writeText("short.nrrd",
+            "NRRD0004\ntype: float\ndimension: 3\nsizes: 2 2 2\nencoding: raw\n\n" + std::string(31, 'x'));
   expectFormatError(path("short.nrrd"), "truncated");
   const Volume v = randomVolume(VoxelType::UInt16);
   VolumeFileOptions gz;
@@ -117,7 +119,8 @@ TEST_F(VolumeFiles, TruncatedDataIsReported) {
 TEST_F(VolumeFiles, WrongDimensionsAreReported) {
   writeText("long.mha", kMetaHeader + "ElementDataFile = LOCAL\n" + std::string(9, 'x'));
   expectFormatError(path("long.mha"), "wrong dimensions");
-  writeText("dims2.mha", "NDims = 2\nDimSize = 2 2\nElementSpacing = 1 1\nElementType = MET_UCHAR\nElementDataFile = LOCAL\n");
+  writeText("dims2.mha",
+            "NDims = 2\nDimSize = 2 2\nElementSpacing = 1 1\nElementType = MET_UCHAR\nElementDataFile = LOCAL\n");
   expectFormatError(path("dims2.mha"), "NDims");
   writeText("zero.nrrd", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 0 2\nencoding: raw\n\n");
   expectFormatError(path("zero.nrrd"), "sizes");
@@ -130,11 +133,15 @@ TEST_F(VolumeFiles, BadHeadersAreReported) {
   expectFormatError(path("nodims.mha"), "DimSize");
   writeText("garbage.mha", "this is not a header\n");
   expectFormatError(path("garbage.mha"), "header");
-  writeText("type.mha", "NDims = 3\nDimSize = 1 1 1\nElementSpacing = 1 1 1\nElementType = MET_DOUBLE\nElementDataFile = LOCAL\n");
+  writeText("type.mha",
+            "NDims = 3\nDimSize = 1 1 1\nElementSpacing = 1 1 1\nElementType = MET_DOUBLE\nElementDataFile = LOCAL\n");
   expectFormatError(path("type.mha"), "MET_DOUBLE");
-  writeText("skew.mha", kMetaHeader + "TransformMatrix = 1 0 0 1 1 0 0 0 1\nElementDataFile = LOCAL\n" + std::string(8, 'x'));
+  writeText("skew.mha",
+            kMetaHeader + "TransformMatrix = 1 0 0 1 1 0 0 0 1\nElementDataFile = LOCAL\n" + std::string(8, 'x'));
   expectFormatError(path("skew.mha"), "rotation");
-  writeText("nan.mha", "NDims = 3\nDimSize = 1 1 1\nElementSpacing = 1 nan 1\nElementType = MET_UCHAR\nElementDataFile = LOCAL\nx");
+  writeText(
+      "nan.mha",
+      "NDims = 3\nDimSize = 1 1 1\nElementSpacing = 1 nan 1\nElementType = MET_UCHAR\nElementDataFile = LOCAL\nx");
   expectFormatError(path("nan.mha"), "ElementSpacing");
   writeText("magic.nrrd", "NRRX0004\n");
   expectFormatError(path("magic.nrrd"), "magic");

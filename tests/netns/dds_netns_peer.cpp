@@ -66,7 +66,10 @@ int expect(Transport& transport, int count, double timeoutSeconds) {
   auto imageReader = transport.createReader("rt/probe/image", messageType<Image>(), qos::image(),
                                             [&](void* sample, const SampleMeta&) {
                                               const auto& image = *static_cast<const Image*>(sample);
-                                              if (image.data() == reference.data()) ++images; else ++badImages;
+                                              if (image.data() == reference.data())
+                                                ++images;
+                                              else
+                                                ++badImages;
                                             });
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeoutSeconds);
   while (std::chrono::steady_clock::now() < end && (poses < count || images < count))

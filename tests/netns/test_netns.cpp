@@ -105,8 +105,10 @@ class TwoHosts : public ::testing::Test {
     ASSERT_EQ(run({"ip", "netns", "add", hostA_}), 0) << "`ip netns add` failed as root (iproute2 missing?)";
     created_ = true;
     ASSERT_EQ(run({"ip", "netns", "add", hostB_}), 0);
-    ASSERT_EQ(run({"ip", "link", "add", vethA, "netns", hostA_, "type", "veth", "peer", "name", vethB, "netns", hostB_}), 0);
-    for (const auto& [ns, dev, address] : {std::tuple{hostA_, vethA, addressA_}, std::tuple{hostB_, vethB, addressB_}}) {
+    ASSERT_EQ(
+        run({"ip", "link", "add", vethA, "netns", hostA_, "type", "veth", "peer", "name", vethB, "netns", hostB_}), 0);
+    for (const auto& [ns, dev, address] :
+         {std::tuple{hostA_, vethA, addressA_}, std::tuple{hostB_, vethB, addressB_}}) {
       ASSERT_EQ(run({"ip", "-n", ns, "addr", "add", address + "/24", "dev", dev}), 0);
       ASSERT_EQ(run({"ip", "-n", ns, "link", "set", dev, "up"}), 0);
       ASSERT_EQ(run({"ip", "-n", ns, "link", "set", "lo", "up"}), 0);
@@ -135,7 +137,8 @@ TEST_P(TwoHostsVendors, PosesAndImagesCrossTheLinkThroughUnicastPeers) {
   const std::string domain = std::to_string(testDomain(76));
   NamespacedProcess publisher(hostA_, {SONOSERVO_NETNS_PEER, "publish", publisherVendor, domain, addressA_, addressB_});
   ASSERT_TRUE(publisher.started());
-  NamespacedProcess reader(hostB_, {SONOSERVO_NETNS_PEER, "expect", readerVendor, domain, addressB_, addressA_, "20", "30"});
+  NamespacedProcess reader(hostB_,
+                           {SONOSERVO_NETNS_PEER, "expect", readerVendor, domain, addressB_, addressA_, "20", "30"});
   ASSERT_TRUE(reader.started());
   EXPECT_EQ(reader.wait(std::chrono::seconds(40)), 0)
       << publisherVendor << " in one namespace -> " << readerVendor << " in the other: fewer than 20 poses and "
@@ -164,13 +167,13 @@ TEST_F(TwoHosts, DefaultLoopbackParticipantSeesNothingFromTheOtherHost) {
 TEST_F(TwoHosts, ServoGraphSplitOverTwoHostsReachesItsTarget) {
   const std::string domain = std::to_string(testDomain(78));
   const std::string out = ::testing::TempDir() + "sonoservo_netns_" + std::to_string(getpid());
-  NamespacedProcess perception(hostA_, {SONOSERVO_EXECUTABLE, "container", SONOSERVO_NETNS_DIR "/host_a.launch.yaml",
-                                        "--name", "perception", "--domain", domain, "--interface", addressA_,
-                                        "--peer", addressB_});
+  NamespacedProcess perception(
+      hostA_, {SONOSERVO_EXECUTABLE, "container", SONOSERVO_NETNS_DIR "/host_a.launch.yaml", "--name", "perception",
+               "--domain", domain, "--interface", addressA_, "--peer", addressB_});
   ASSERT_TRUE(perception.started());
-  NamespacedProcess launch(hostB_, {SONOSERVO_EXECUTABLE, "launch", SONOSERVO_NETNS_DIR "/host_b.launch.yaml", "--domain",
-                                    domain, "--interface", addressB_, "--peer", addressA_, "--out", out, "--no-plots",
-                                    "--timeout", "60"});
+  NamespacedProcess launch(
+      hostB_, {SONOSERVO_EXECUTABLE, "launch", SONOSERVO_NETNS_DIR "/host_b.launch.yaml", "--domain", domain,
+               "--interface", addressB_, "--peer", addressA_, "--out", out, "--no-plots", "--timeout", "60"});
   ASSERT_TRUE(launch.started());
   EXPECT_EQ(launch.wait(std::chrono::seconds(90)), 0) << "the split graph did not reach its target; see " << out;
   std::ifstream summary(out + "/summary.json");

@@ -45,7 +45,8 @@ TEST(VispOracle, PolygonMomentsAgreeToRoundOff) {
   for (int trial = 0; trial < 20; ++trial) {
     const int n = 3 + static_cast<int>(rng() % 600);
     const double scale = 0.005 + 0.03 * (rng() % 100) / 100.0;
-    const auto pts = randomStar(rng, n, scale, {0.02 * ((rng() % 200) / 100.0 - 1), 0.03 * ((rng() % 200) / 100.0 - 1)});
+    const auto pts =
+        randomStar(rng, n, scale, {0.02 * ((rng() % 200) / 100.0 - 1), 0.03 * ((rng() % 200) / 100.0 - 1)});
     const RawMoments ours = polygonMoments(pts);
     for (int i = 0; i <= 3; ++i)
       for (int j = 0; i + j <= 3; ++j) {

@@ -62,12 +62,11 @@ class Collector {
     std::chrono::steady_clock::time_point arrival;
   };
   Collector(runtime::Transport& transport, const std::string& topic, const runtime::QosProfile& qos)
-      : reader_(transport.createReader(topic, runtime::messageType<T>(), qos,
-                                       [this](void* sample, const runtime::SampleMeta&) {
-                                         std::lock_guard lock(mutex_);
-                                         entries_.push_back({std::move(*static_cast<T*>(sample)),
-                                                             std::chrono::steady_clock::now()});
-                                       })) {}
+      : reader_(transport.createReader(
+            topic, runtime::messageType<T>(), qos, [this](void* sample, const runtime::SampleMeta&) {
+              std::lock_guard lock(mutex_);
+              entries_.push_back({std::move(*static_cast<T*>(sample)), std::chrono::steady_clock::now()});
+            })) {}
   std::vector<Entry> entries() const {
     std::lock_guard lock(mutex_);
     return entries_;

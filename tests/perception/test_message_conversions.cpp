@@ -17,7 +17,10 @@ bi::Time_ stamp(std::int32_t sec, std::uint32_t nanosec) {
   return t;
 }
 
-bi::Time_ shifted(double seconds) { return toTimeMsg(WallClock::now() + std::chrono::duration_cast<WallClock::duration>(std::chrono::duration<double>(seconds))); }
+bi::Time_ shifted(double seconds) {
+  return toTimeMsg(WallClock::now() +
+                   std::chrono::duration_cast<WallClock::duration>(std::chrono::duration<double>(seconds)));
+}
 
 TEST(StampRules, SecondsBetweenWidensBeforeSubtracting) {
   const auto lo = stamp(std::numeric_limits<std::int32_t>::min(), 0);

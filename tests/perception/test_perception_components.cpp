@@ -52,7 +52,8 @@ gm::PoseStamped_ poseMessage(const Pose& pose, const bi::Time_& stamp) {
   return m;
 }
 
-so::Contour_ contourMessage(const std::vector<Eigen::Vector2d>& points, const bi::Time_& stamp, std::uint32_t sequence) {
+so::Contour_ contourMessage(const std::vector<Eigen::Vector2d>& points, const bi::Time_& stamp,
+                            std::uint32_t sequence) {
   so::Contour_ m;
   m.header().stamp(stamp);
   m.header().frame_id("probe");
@@ -148,10 +149,9 @@ TEST_P(PerceptionComponents, SegmentationContourMatchesTheExactSectionAndRejects
   ASSERT_TRUE(waitUntil([&] { return images.matchedReaders() >= 1 && contours.matchedWriters() >= 1; }));
   std::this_thread::sleep_for(200ms);  // the latched geometry reaches the component
 
-  const std::vector<Pose> poses = {
-      Pose::fromVector(std::array<double, 6>{0.006, -0.004, 0.012, 0.25, -0.45, 0.35}),
-      Pose::fromVector(std::array<double, 6>{-0.002, 0.003, 0.004, -0.15, 0.2, -0.2}),
-      Pose::fromVector(std::array<double, 6>{0.001, 0.002, -0.01, 0.6, 0.1, 0.3})};
+  const std::vector<Pose> poses = {Pose::fromVector(std::array<double, 6>{0.006, -0.004, 0.012, 0.25, -0.45, 0.35}),
+                                   Pose::fromVector(std::array<double, 6>{-0.002, 0.003, 0.004, -0.15, 0.2, -0.2}),
+                                   Pose::fromVector(std::array<double, 6>{0.001, 0.002, -0.01, 0.6, 0.1, 0.3})};
   const double pixel = truth.probe.geometry().spacing_x;
   for (std::uint32_t k = 0; k < poses.size(); ++k) {
     const bi::Time_ stamp = stampAt(static_cast<int>(k));
@@ -207,7 +207,8 @@ TEST_P(PerceptionComponents, SegmentationContourMatchesTheExactSectionAndRejects
   EXPECT_TRUE(sendAndWait(truncated, rejected)) << "truncated image not rejected";
   sm::Image_ blank = truth.imageMessage(poses[0], 3, stampAt(12));
   std::fill(blank.data().begin(), blank.data().end(), 255);
-  EXPECT_TRUE(sendAndWait(blank, [&] { return segmentation.framesWithoutObject(); })) << "object found in a blank image";
+  EXPECT_TRUE(sendAndWait(blank, [&] { return segmentation.framesWithoutObject(); }))
+      << "object found in a blank image";
   std::this_thread::sleep_for(100ms);
   EXPECT_EQ(contours.size(), 0u) << "a contour from a bad image";
   // And the pipe still works afterwards.
@@ -235,8 +236,8 @@ struct EstimationRig {
            estimation.rejectedContours();
   }
   /// Sends one frame (pose then contour, or the other way round) and waits until it is handled.
-  bool frame(const Pose& pose, const std::vector<Eigen::Vector2d>& points, std::uint32_t sequence, bool contour_first = false,
-             double quality = 1.0) {
+  bool frame(const Pose& pose, const std::vector<Eigen::Vector2d>& points, std::uint32_t sequence,
+             bool contour_first = false, double quality = 1.0) {
     const bi::Time_ stamp = stampAt(static_cast<int>(sequence));
     const std::uint64_t before = handled();
     so::Contour_ c = contourMessage(points, stamp, sequence);
@@ -260,9 +261,8 @@ TEST_P(PerceptionComponents, EstimationModelNormalsAreThePhantomsAndBadContoursA
   EstimationRig rig(GetParam(), 6, kModelScenario);
   ASSERT_TRUE(waitUntil([&] { return rig.connected(); }));
   EXPECT_EQ(rig.estimation.method(), "model");
-  const std::vector<Pose> poses = {
-      Pose::fromVector(std::array<double, 6>{0.006, -0.004, 0.012, 0.25, -0.45, 0.35}),
-      Pose::fromVector(std::array<double, 6>{-0.002, 0.003, 0.004, -0.15, 0.2, -0.2})};
+  const std::vector<Pose> poses = {Pose::fromVector(std::array<double, 6>{0.006, -0.004, 0.012, 0.25, -0.45, 0.35}),
+                                   Pose::fromVector(std::array<double, 6>{-0.002, 0.003, 0.004, -0.15, 0.2, -0.2})};
   for (std::uint32_t k = 0; k < 4; ++k) {
     const Pose& pose = poses[k % 2];
     const Contour exact = truth.exactSection(pose, 400);  // with the slicer's own exact normals
@@ -344,7 +344,8 @@ TEST_P(PerceptionComponents, ChainInOneContainerPublishesNormalsAtFrameRate) {
   const YAML::Node parameters = YAML::Load("{scenario: " + kModelScenario + "}");
   container.load({"sim_robot", "robot", parameters, true, {}});
   auto& imaging = dynamic_cast<ImagingComponent&>(container.load({"imaging", "imaging", parameters}));
-  auto& segmentation = dynamic_cast<SegmentationComponent&>(container.load({"segmentation", "segmentation", parameters}));
+  auto& segmentation =
+      dynamic_cast<SegmentationComponent&>(container.load({"segmentation", "segmentation", parameters}));
   auto& estimation = dynamic_cast<EstimationComponent&>(container.load({"estimation", "estimation", parameters}));
   auto peer = testTransport(GetParam(), domain, "chain_peer");
   Collector<so::NormalField_> normals(*peer, "rt/estimation/normals", runtime::qos::stream());
@@ -357,7 +358,8 @@ TEST_P(PerceptionComponents, ChainInOneContainerPublishesNormalsAtFrameRate) {
   ASSERT_GE(got.size(), 2u);
   const double span = std::chrono::duration<double>(got.back().arrival - got.front().arrival).count();
   const double rate = (got.size() - 1) / span;
-  const std::uint32_t first_sequence = got.front().sample.frame_sequence(), last_sequence = got.back().sample.frame_sequence();
+  const std::uint32_t first_sequence = got.front().sample.frame_sequence(),
+                      last_sequence = got.back().sample.frame_sequence();
   const double frames_in_window = last_sequence - first_sequence + 1.0;
   std::printf("chain (%s): normals at %.2f Hz; %zu normal fields for %.0f frames imaged in the window\n",
               vendorLabel(GetParam()).c_str(), rate, got.size(), frames_in_window);
@@ -385,7 +387,8 @@ TEST_P(PerceptionComponents, ChainInOneContainerPublishesNormalsAtFrameRate) {
   }
   EXPECT_LT(distance / points.size(), 0.05e-3) << "m, segmented points vs the exact section";
   EXPECT_LT(angle / points.size(), 1.0) << "deg, normals vs the exact section's";
-  for (std::size_t i = 1; i < got.size(); ++i) EXPECT_GT(got[i].sample.frame_sequence(), got[i - 1].sample.frame_sequence());
+  for (std::size_t i = 1; i < got.size(); ++i)
+    EXPECT_GT(got[i].sample.frame_sequence(), got[i - 1].sample.frame_sequence());
   EXPECT_EQ(estimation.unmatchedContours(), 0u);
 }
 
@@ -397,7 +400,8 @@ TEST_P(PerceptionComponents, SnakeSegmentationTracksTheSectionInBModeImages) {
   const YAML::Node parameters = YAML::Load("{scenario: " + kBModeScenario + "}");
   container.load({"sim_robot", "robot", parameters, true, {}});
   auto& imaging = dynamic_cast<ImagingComponent&>(container.load({"imaging", "imaging", parameters}));
-  auto& segmentation = dynamic_cast<SegmentationComponent&>(container.load({"segmentation", "segmentation", parameters}));
+  auto& segmentation =
+      dynamic_cast<SegmentationComponent&>(container.load({"segmentation", "segmentation", parameters}));
   auto peer = testTransport(GetParam(), domain, "bmode_peer");
   Collector<so::Contour_> contours(*peer, "rt/segmentation/contour", runtime::qos::stream());
   container.configureAll();
@@ -436,8 +440,9 @@ TEST(GraphPerceptionCore, ProbeAndSegmenterGiveTheExactSectionAtATargetPose) {
   for (const auto& p : sections[0].contour.points) sum += distanceToPolygon(p, exact.points);
   EXPECT_LT(sum / sections[0].contour.points.size(), 0.05e-3);
   EXPECT_THROW(segmenter.segment(cv::Mat(10, 10, CV_8UC1, cv::Scalar(255))), imaging::InvalidImage);
-  EXPECT_TRUE(segmenter.segment(cv::Mat(probe->geometry().height_px, probe->geometry().width_px, CV_8UC1,
-                                        cv::Scalar(255))).empty());
+  EXPECT_TRUE(
+      segmenter.segment(cv::Mat(probe->geometry().height_px, probe->geometry().width_px, CV_8UC1, cv::Scalar(255)))
+          .empty());
   EXPECT_FALSE(segmenter.lastProblem().empty());
 }
 
@@ -448,7 +453,8 @@ TEST(GraphPerceptionCore, BinaryContoursAreTheSimulatorsOnAnImagingScenario) {
   const sim::Scenario scenario = sim::loadScenarioFile(SONOSERVO_SCENARIOS_DIR "/binary_curved_line_6features.yaml");
   sim::Perception sim_perception = sim::makeDefaultPerception(scenario);
   const auto probe = perception::makeGraphImager(scenario);
-  perception::ImageSegmenter segmenter(probe->geometry(), perception::segmenterSettingsFor(scenario), &scenario.phantom);
+  perception::ImageSegmenter segmenter(probe->geometry(), perception::segmenterSettingsFor(scenario),
+                                       &scenario.phantom);
   for (const Pose& pose : {scenario.start_pose, scenario.targets.front().pose}) {
     const std::vector<Contour> expected = sim_perception.sensor->capture(pose, std::nullopt);
     const auto got = segmenter.segment(probe->image(pose, 0), pose);
@@ -456,7 +462,8 @@ TEST(GraphPerceptionCore, BinaryContoursAreTheSimulatorsOnAnImagingScenario) {
     for (std::size_t i = 0; i < got.size(); ++i) {
       ASSERT_EQ(got[i].contour.points.size(), expected[i].points.size());
       for (std::size_t k = 0; k < expected[i].points.size(); ++k)
-        ASSERT_LT((got[i].contour.points[k] - expected[i].points[k]).norm(), 1e-15) << "section " << i << " point " << k;
+        ASSERT_LT((got[i].contour.points[k] - expected[i].points[k]).norm(), 1e-15)
+            << "section " << i << " point " << k;
     }
   }
 }

@@ -97,8 +97,7 @@ inline std::vector<std::size_t> cornerPairStarts(const std::vector<Eigen::Vector
 /// of the surface on its own side (the owner at the neighbouring vertex on that side). nullopt
 /// when that neighbour is itself a corner copy (adjacent corners) or i is a middle copy.
 inline std::optional<Eigen::Vector3d> expectedVertexNormal(const Phantom& phantom, const Pose& world_T_probe,
-                                                           const std::vector<Eigen::Vector2d>& points,
-                                                           std::size_t i) {
+                                                           const std::vector<Eigen::Vector2d>& points, std::size_t i) {
   const std::size_t n = points.size(), previous = (i + n - 1) % n, next = (i + 1) % n;
   const Eigen::Vector3d world = worldPoint(world_T_probe, points[i]);
   const bool same_as_next = points[i] == points[next], same_as_previous = points[i] == points[previous];

@@ -102,7 +102,7 @@ TEST(SlicerConic, EllipsoidSectionsMatchClosedFormForRandomPoses) {
     expectFirstVertexOnPlusXRay(contour, conic.centre);
     expectUniformArcLengthOnConic(contour, conic, kArcLengthTolerance);
     const double area = signedAreaOf(contour.points);
-    EXPECT_GT(area, 0.0);  // counter-clockwise
+    EXPECT_GT(area, 0.0);                         // counter-clockwise
     EXPECT_NEAR(area / conic.area(), 1.0, 1e-3);  // inscribed polygon, O(1/L^2) (METHOD 2.3, 13.2)
     for (const auto& p : contour.points) EXPECT_LT(std::abs(ellipsoid.value(worldPoint(probe, p))), 1e-12);
     for (const auto& n : contour.normals) EXPECT_NEAR(n.norm(), 1.0, 1e-15);
@@ -130,7 +130,8 @@ TEST(SlicerConic, PolarCentreFixesTheSampling) {
 TEST(SlicerConic, SphereSectionIsTheCircleOfMethod81) {
   const double radius = 0.02;
   const Eigen::Vector3d centre_world(0.004, -0.003, 0.002);
-  const Phantom phantom = singleShape(makeSphere(radius, poseOf(centre_world.x(), centre_world.y(), centre_world.z(), 0, 0, 0)));
+  const Phantom phantom =
+      singleShape(makeSphere(radius, poseOf(centre_world.x(), centre_world.y(), centre_world.z(), 0, 0, 0)));
   const Pose probe = poseOf(0.001, 0.002, -0.003, 0.7, -0.4, 0.9);
   const Eigen::Vector3d t = probe.inverseTransform(centre_world);  // sphere centre in {Rs}
   const double circle_radius = std::sqrt(radius * radius - t.z() * t.z());
@@ -154,7 +155,8 @@ TEST(SlicerConic, CylinderSideSectionIsTheEllipseOfMethod82) {
   const Pose cylinder_pose = poseOf(0.002, 0.001, 0.0, 0.35, -0.2, 0.1);
   const Phantom phantom = singleShape(makeCylinder(radius, 0.05, cylinder_pose));
   const Pose probe = poseOf(0.0, 0.0, 0.001, 0.0, 0.0, 0.4);
-  const Eigen::Matrix3d infinite_cylinder = Eigen::Vector3d(1 / (radius * radius), 1 / (radius * radius), 0).asDiagonal();
+  const Eigen::Matrix3d infinite_cylinder =
+      Eigen::Vector3d(1 / (radius * radius), 1 / (radius * radius), 0).asDiagonal();
   const ConicSection conic = conicSection(infinite_cylinder, cylinder_pose, probe);
   const auto contours = slice(phantom, probe, {.points = 400});
   ASSERT_EQ(contours.size(), 1u);

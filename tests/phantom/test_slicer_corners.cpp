@@ -126,7 +126,9 @@ TEST(SlicerCorners, CylinderThroughACapHasBothRimCornersExactly) {
     const Contour& c = contour;
     const std::size_t enter_cap = c.points[corners[0]].x() > 0 ? corners[0] : corners[1];
     EXPECT_NEAR(c.normals[enter_cap].dot(kThroughTopCap.rotation.transpose() * Eigen::Vector3d::UnitZ()), 0.0, 1e-15);
-    EXPECT_LT((c.normals[(enter_cap + 1) % c.size()] - kThroughTopCap.rotation.transpose() * Eigen::Vector3d::UnitZ()).norm(), 1e-15);
+    EXPECT_LT(
+        (c.normals[(enter_cap + 1) % c.size()] - kThroughTopCap.rotation.transpose() * Eigen::Vector3d::UnitZ()).norm(),
+        1e-15);
   }
 }
 
@@ -217,7 +219,8 @@ TranslationRates translationRates(const Phantom& phantom, const Pose& probe, int
   const Contour minus = slice(phantom, applyBodyTwist(probe, twist, -h), options).at(0);
   const PolygonMoments p = polygonMoments(plus.points), m = polygonMoments(minus.points);
   const double size = std::sqrt(0.5 * (p.area + m.area));
-  return {(p.centroid - m.centroid) / (2 * h), (p.area - m.area) / (2 * h) / size,
+  return {(p.centroid - m.centroid) / (2 * h),
+          (p.area - m.area) / (2 * h) / size,
           {cornerPairStarts(plus.points), cornerPairStarts(minus.points)}};
 }
 

@@ -57,7 +57,8 @@ TEST(SlicerRandomUnions, EveryReturnedContourIsValid) {
         // surfaces that meet there (which side is checked on known geometry in test_slicer_corners).
         if (!testing::isCornerCopy(contour.points, i)) {
           ASSERT_LT((contour.normals[i] - (probe.rotation.transpose() * phantom.gradient(world)).normalized()).norm(),
-                    1e-12) << "trial " << trial << " vertex " << i;
+                    1e-12)
+              << "trial " << trial << " vertex " << i;
         } else {
           ASSERT_TRUE(testing::isNormalOfASurfaceThrough(phantom, probe, world, contour.normals[i]))
               << "trial " << trial << " vertex " << i;

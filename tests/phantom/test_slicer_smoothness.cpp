@@ -50,7 +50,8 @@ TEST(SlicerSmoothness, EllipsoidAreaFiniteDifferencesMatchTheSmoothConic) {
   const Pose probe = poseOf(0.001, -0.002, 0.0045, 0.1, 0.2, 0.05);
   auto rate = [&](int dof, double h, auto&& area_at) {
     return (area_at(applyBodyTwist(probe, axisTwist(dof, h), 1.0)) -
-            area_at(applyBodyTwist(probe, axisTwist(dof, -h), 1.0))) / (2 * h);
+            area_at(applyBodyTwist(probe, axisTwist(dof, -h), 1.0))) /
+           (2 * h);
   };
   auto exact_area = [&](const Pose& pose) { return conicSection(ellipsoid, pose).area(); };
   std::array<double, 6> exact_rates{};
@@ -99,7 +100,8 @@ TEST(SlicerSmoothness, RecentredCentroidFollowsTheConicCentreExactly) {
     const Pose plus = applyBodyTwist(probe, axisTwist(dof, h), 1.0);
     const Pose minus = applyBodyTwist(probe, axisTwist(dof, -h), 1.0);
     const Eigen::Vector2d sampled = (centroid(plus) - centroid(minus)) / (2 * h);
-    const Eigen::Vector2d exact = (conicSection(ellipsoid, plus).centre - conicSection(ellipsoid, minus).centre) / (2 * h);
+    const Eigen::Vector2d exact =
+        (conicSection(ellipsoid, plus).centre - conicSection(ellipsoid, minus).centre) / (2 * h);
     EXPECT_LT((sampled - exact).norm(), 1e-10) << "dof " << dof;  // rates are O(1e-2..1) (m/m, m/rad)
   }
 }

@@ -79,7 +79,7 @@ TEST(SlicerUnion, DisjointSectionsComeOrderedByDecreasingArea) {
 /// centre sees it as star-shaped and the grid fallback must be used.
 Phantom uShape() {
   Phantom phantom;
-  phantom.add(makeCylinder(0.005, 0.03, poseOf(0, 0, 0, 0, kPi / 2, 0)));           // bar along X
+  phantom.add(makeCylinder(0.005, 0.03, poseOf(0, 0, 0, 0, kPi / 2, 0)));            // bar along X
   phantom.add(makeCylinder(0.005, 0.025, poseOf(-0.025, 0.025, 0, kPi / 2, 0, 0)));  // arms along Y
   phantom.add(makeCylinder(0.005, 0.025, poseOf(0.025, 0.025, 0, kPi / 2, 0, 0)));
   return phantom;
@@ -108,8 +108,8 @@ TEST(SlicerUnion, NonStarShapedSectionUsesTheArcLengthFallback) {
     longest_edge = std::max(longest_edge, edge);
     // Arc-length spacing away from corners; next to one, the replaced samples lengthen or
     // shorten the edges (down to zero between a corner's copies).
-    const bool by_a_corner = testing::isCornerCopy(contour.points, i) ||
-                             testing::isCornerCopy(contour.points, (i + 1) % contour.size());
+    const bool by_a_corner =
+        testing::isCornerCopy(contour.points, i) || testing::isCornerCopy(contour.points, (i + 1) % contour.size());
     if (!by_a_corner) shortest_edge = std::min(shortest_edge, edge);
   }
   // Perimeter 0.32 m over 400 vertices: about 0.8 mm apart, roughly uniform by arc length.

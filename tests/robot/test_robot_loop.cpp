@@ -24,8 +24,7 @@ Twist twistOf(double vx, double wz) {
 
 /// A loop over the simulated robot, cycled at 500 Hz on a manual clock.
 struct Rig {
-  explicit Rig(SimulatedRobotOptions o = {}, RobotLoopSettings s = {})
-      : loop(std::make_unique<SimulatedRobot>(o), s) {
+  explicit Rig(SimulatedRobotOptions o = {}, RobotLoopSettings s = {}) : loop(std::make_unique<SimulatedRobot>(o), s) {
     EXPECT_TRUE(loop.configure().ok());
     EXPECT_TRUE(loop.activate().ok());
     loop.cycle(now, period);

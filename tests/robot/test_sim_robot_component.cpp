@@ -25,9 +25,8 @@ using robot::RobotDriverComponent;
 
 gm::TwistStamped_ command(const Twist& twist, double stamp_offset_s = 0.0) {
   gm::TwistStamped_ c;
-  c.header().stamp(graph::toTimeMsg(graph::WallClock::now() +
-                                    std::chrono::duration_cast<graph::WallClock::duration>(
-                                        std::chrono::duration<double>(stamp_offset_s))));
+  c.header().stamp(graph::toTimeMsg(graph::WallClock::now() + std::chrono::duration_cast<graph::WallClock::duration>(
+                                                                  std::chrono::duration<double>(stamp_offset_s))));
   c.header().frame_id("probe");
   c.twist(graph::toTwistMsg(twist));
   return c;
@@ -123,8 +122,8 @@ TEST_P(SimRobotComponent, SimRobotFollowsTheTwistAndItsWatchdogStopsIt) {
         rotationDistance(poseOf(after[i].sample), poseOf(after[i - 1].sample)) > 0)
       last_change = after[i].arrival;
   const double stop_delay = std::chrono::duration<double>(last_change - last_write).count();
-  std::printf("sim_robot: speed %.5f m/s, turn %.4f rad/s, pose at rest %.1f ms after the last command\n", speed,
-              turn, stop_delay * 1e3);
+  std::printf("sim_robot: speed %.5f m/s, turn %.4f rad/s, pose at rest %.1f ms after the last command\n", speed, turn,
+              stop_delay * 1e3);
   // Measured 21.0-21.7 ms (components/robot/README.md): timeout 20 ms + 2 ms deceleration, within a
   // 2 ms period. Bounds: not before the timeout (less the writer's last period), and with 38 ms of
   // margin for delivery under load (the budget is 100 ms).

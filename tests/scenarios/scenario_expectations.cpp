@@ -1,9 +1,9 @@
 // Expected figures of every shipped scenario, as docs/results.md states them (its results
-// table, "Imaging in the loop"). `sonoservo sim` is deterministic (seeded noise), so the bounds are tight: iteration counts
-// within max(3, 1 %) of the measured count, final errors and floors within 1.15x of the measured
-// value where docs/results.md quotes it, pose errors at the floating-point floor (1e-12..1e-10 m) within
-// 3x. Measured 2026-12-16 with `sonoservo sim --no-plots` of the ASan+UBSan tree and checked
-// again with the Release tree (all 22 pass; the figures agree to every printed digit).
+// table, "Imaging in the loop"). `sonoservo sim` is deterministic (seeded noise), so the bounds are tight: iteration
+// counts within max(3, 1 %) of the measured count, final errors and floors within 1.15x of the measured value where
+// docs/results.md quotes it, pose errors at the floating-point floor (1e-12..1e-10 m) within 3x. Measured 2026-12-16
+// with `sonoservo sim --no-plots` of the ASan+UBSan tree and checked again with the Release tree (all 22 pass; the
+// figures agree to every printed digit).
 #include "scenario_expectations.hpp"
 
 #include <algorithm>
@@ -64,7 +64,10 @@ std::vector<ScenarioExpectation> build() {
   all.push_back({"ellipsoid_model_l1_over_sqrt_a_noise", true, {ellipsoidNoise(2.82e-4)}, {}, "B5: floor 2.82e-4"});
   all.push_back({"ellipsoid_model_phi1_noise", true, {ellipsoidNoise(2.94e-4)}, {}, "B6: floor 2.94e-4"});
   // --- ellipsoid, model-free normals ---
-  all.push_back({"ellipsoid_curved_line", true, {withNormals(near(502, 1e-6), 0.749)}, {},
+  all.push_back({"ellipsoid_curved_line",
+                 true,
+                 {withNormals(near(502, 1e-6), 0.749)},
+                 {},
                  "F1: 502 iterations, mean normal error 0.749 deg at the end"});
   {
     // F2: 0.4 mm noise, 600 frames to the horizon; the floor (final |s - s*|) 1.03e-3, and the normals
@@ -79,37 +82,57 @@ std::vector<ScenarioExpectation> build() {
     TargetBounds b = withNormals(near(390, 1e-6), 0.254);
     all.push_back({"ellipsoid_straight_line", true, {b}, {}, "C1: 390, 0.254 deg mean / 0.875 max"});
   }
-  all.push_back({"ellipsoid_quadric", true, {withNormals(near(826, 1e-5), 13.02)}, {},
-                 "C10: 826 to 1e-5, 13.0 deg mean"});
-  all.push_back({"ellipsoid_kalman", true, {withNormals(near(600, 1e-6), 9.38)}, {},
-                 "Kalman: 600, 9.38 deg mean at the end"});
-  all.push_back({"ellipsoid_two_targets_hold", true,
-                 {withNormals(near(502, 1e-6), 0.749), withNormals(near(537, 1e-6), 1.283)}, {},
+  all.push_back(
+      {"ellipsoid_quadric", true, {withNormals(near(826, 1e-5), 13.02)}, {}, "C10: 826 to 1e-5, 13.0 deg mean"});
+  all.push_back(
+      {"ellipsoid_kalman", true, {withNormals(near(600, 1e-6), 9.38)}, {}, "Kalman: 600, 9.38 deg mean at the end"});
+  all.push_back({"ellipsoid_two_targets_hold",
+                 true,
+                 {withNormals(near(502, 1e-6), 0.749), withNormals(near(537, 1e-6), 1.283)},
+                 {},
                  "502 + 537 with 250 still frames between"});
   // --- six features on unions (pose recovered) ---
-  all.push_back({"union_model_6features", true,
-                 {poseRecovered(741, 1e-9, 1.1e-12, 2.8e-11), poseRecovered(796, 1e-9, 6.0e-13, 5.2e-11)}, {},
+  all.push_back({"union_model_6features",
+                 true,
+                 {poseRecovered(741, 1e-9, 1.1e-12, 2.8e-11), poseRecovered(796, 1e-9, 6.0e-13, 5.2e-11)},
+                 {},
                  "741 / 796 to 1e-9, pose 1.1e-12 m / 2.8e-11 rad and 6.0e-13 m / 5.2e-11 rad"});
-  all.push_back({"union_curved_line_6features", true,
-                 {poseRecovered(2451, 1e-9, 1.07e-11, 2.16e-10), poseRecovered(2496, 1e-9, 7.28e-12, 9.82e-11)}, {},
+  all.push_back({"union_curved_line_6features",
+                 true,
+                 {poseRecovered(2451, 1e-9, 1.07e-11, 2.16e-10), poseRecovered(2496, 1e-9, 7.28e-12, 9.82e-11)},
+                 {},
                  "V1: 2451 + 2496, 1.07e-11 m / 2.16e-10 rad and 7.28e-12 m / 9.82e-11 rad"});
-  all.push_back({"union_straight_line_6features", true,
-                 {poseRecovered(2498, 1e-9, 7.6e-12, 1.9e-10), poseRecovered(2507, 1e-9, 6.5e-12, 9.2e-11)}, {},
+  all.push_back({"union_straight_line_6features",
+                 true,
+                 {poseRecovered(2498, 1e-9, 7.6e-12, 1.9e-10), poseRecovered(2507, 1e-9, 6.5e-12, 9.2e-11)},
+                 {},
                  "V2: 2498 + 2507, 7.6e-12 m / 1.9e-10 rad and 6.5e-12 m / 9.2e-11 rad"});
   // Regression runs on other asymmetric unions (one target, gain 0.5).
-  all.push_back({"union_tilted_lobe_curved_line", true, {withNormals(poseRecovered(1168, 1e-10, 2.32e-13, 6.14e-12), 0.419)},
-                 {}, "1168, 2.3e-13 m / 6.1e-12 rad"});
-  all.push_back({"union_tilted_lobe_straight_line", true, {withNormals(poseRecovered(1222, 1e-10, 1.37e-13, 5.22e-12), 0.423)},
-                 {}, "1222, 1.4e-13 m / 5.2e-12 rad"});
-  all.push_back({"union_two_lobes_curved_line", true, {withNormals(poseRecovered(1551, 1e-9, 1.95e-12, 1.13e-10), 3.48)},
-                 {}, "1551, 1.9e-12 m / 1.1e-10 rad, 3.5 deg mean normal error at the end"});
+  all.push_back({"union_tilted_lobe_curved_line",
+                 true,
+                 {withNormals(poseRecovered(1168, 1e-10, 2.32e-13, 6.14e-12), 0.419)},
+                 {},
+                 "1168, 2.3e-13 m / 6.1e-12 rad"});
+  all.push_back({"union_tilted_lobe_straight_line",
+                 true,
+                 {withNormals(poseRecovered(1222, 1e-10, 1.37e-13, 5.22e-12), 0.423)},
+                 {},
+                 "1222, 1.4e-13 m / 5.2e-12 rad"});
+  all.push_back({"union_two_lobes_curved_line",
+                 true,
+                 {withNormals(poseRecovered(1551, 1e-9, 1.95e-12, 1.13e-10), 3.48)},
+                 {},
+                 "1551, 1.9e-12 m / 1.1e-10 rad, 3.5 deg mean normal error at the end"});
   // --- images in the loop ---
   {
     // B-mode + snake, s* segmented from the target image: 171 frames to 1e-3, then to the 500-frame
     // horizon; centroid 10.6 mm at the start, 1.7 um from s* at the end.
     TargetBounds b = near(171, 1.15 * 3.95e-4);
     b.maxCentroidError = 2 * 1.72e-6;
-    all.push_back({"ellipsoid_model_l1_bmode", true, {b}, std::pair{10.0e-3, 11.2e-3},
+    all.push_back({"ellipsoid_model_l1_bmode",
+                   true,
+                   {b},
+                   std::pair{10.0e-3, 11.2e-3},
                    "171 to 1e-3, |e| 3.95e-4 at 500, centroid 10.6 mm -> 1.7 um"});
   }
   {
@@ -117,10 +140,16 @@ std::vector<ScenarioExpectation> build() {
     // of the last 200 trace rows of each target (target 1's include its 100 still frames).
     TargetBounds t1 = near(44, 2e-2), t2 = near(16, 2e-2);
     t1.floorRows = t2.floorRows = 200;
-    t1.floors = {{"xg", 1.15 * 1.29e-5}, {"yg", 1.15 * 9.52e-6}, {"alpha", 1.15 * 2.55e-3},
-                 {"sqrt_a", 1.15 * 1.19e-5}, {"l1", 1.15 * 1.96e-5}};
-    t2.floors = {{"xg", 1.15 * 3.91e-5}, {"yg", 1.15 * 2.17e-5}, {"alpha", 1.15 * 9.61e-3},
-                 {"sqrt_a", 1.15 * 3.11e-5}, {"l1", 1.15 * 2.09e-5}};
+    t1.floors = {{"xg", 1.15 * 1.29e-5},
+                 {"yg", 1.15 * 9.52e-6},
+                 {"alpha", 1.15 * 2.55e-3},
+                 {"sqrt_a", 1.15 * 1.19e-5},
+                 {"l1", 1.15 * 1.96e-5}};
+    t2.floors = {{"xg", 1.15 * 3.91e-5},
+                 {"yg", 1.15 * 2.17e-5},
+                 {"alpha", 1.15 * 9.61e-3},
+                 {"sqrt_a", 1.15 * 3.11e-5},
+                 {"l1", 1.15 * 2.09e-5}};
     all.push_back({"egg_curved_line_two_targets", true, {t1, t2}, {}, "U1: floors as in docs/results.md"});
   }
   {
@@ -128,10 +157,16 @@ std::vector<ScenarioExpectation> build() {
     // just below the 2e-2 tolerance).
     TargetBounds t1 = near(62, 2e-2), t2 = near(3, 2e-2);
     t1.floorRows = t2.floorRows = 200;
-    t1.floors = {{"xg", 1.15 * 1.44e-5}, {"yg", 1.15 * 4.94e-5}, {"alpha", 1.15 * 4.11e-3},
-                 {"sqrt_a", 1.15 * 6.8e-5}, {"l1", 1.15 * 1.06e-4}};
-    t2.floors = {{"xg", 1.15 * 1.04e-4}, {"yg", 1.15 * 3.77e-5}, {"alpha", 1.15 * 1.71e-2},
-                 {"sqrt_a", 1.15 * 7.4e-5}, {"l1", 1.15 * 1.6e-4}};
+    t1.floors = {{"xg", 1.15 * 1.44e-5},
+                 {"yg", 1.15 * 4.94e-5},
+                 {"alpha", 1.15 * 4.11e-3},
+                 {"sqrt_a", 1.15 * 6.8e-5},
+                 {"l1", 1.15 * 1.06e-4}};
+    t2.floors = {{"xg", 1.15 * 1.04e-4},
+                 {"yg", 1.15 * 3.77e-5},
+                 {"alpha", 1.15 * 1.71e-2},
+                 {"sqrt_a", 1.15 * 7.4e-5},
+                 {"l1", 1.15 * 1.6e-4}};
     all.push_back({"egg_straight_line_two_targets", true, {t1, t2}, {}, "U2: floors as in docs/results.md"});
   }
   {

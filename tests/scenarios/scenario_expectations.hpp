@@ -17,17 +17,17 @@ struct FloorBound {
 
 /// Bounds on one target's entry of summary.json (and its rows of trace.csv).
 struct TargetBounds {
-  int minIterations = 0;       ///< inclusive
-  int maxIterations = 1 << 30; ///< inclusive
+  int minIterations = 0;        ///< inclusive
+  int maxIterations = 1 << 30;  ///< inclusive
   bool converged = true;
-  double maxFeatureErrorNorm = 0;                  ///< |s − s*| at the end
-  std::optional<double> maxPositionError;          ///< m, reached vs capture pose
-  std::optional<double> maxRotationError;          ///< rad
-  std::optional<double> minPositionError;          ///< m: the symmetric ellipsoid's non-unique pose
-  std::optional<double> maxNormalErrorMeanDeg;     ///< model-free runs with a known truth
+  double maxFeatureErrorNorm = 0;               ///< |s − s*| at the end
+  std::optional<double> maxPositionError;       ///< m, reached vs capture pose
+  std::optional<double> maxRotationError;       ///< rad
+  std::optional<double> minPositionError;       ///< m: the symmetric ellipsoid's non-unique pose
+  std::optional<double> maxNormalErrorMeanDeg;  ///< model-free runs with a known truth
   std::optional<double> minNormalErrorMeanDeg;
-  std::optional<double> maxCentroidError;          ///< m, hypot of the final xg, yg errors
-  int floorRows = 0;                               ///< last rows of the target the floors are taken over
+  std::optional<double> maxCentroidError;  ///< m, hypot of the final xg, yg errors
+  int floorRows = 0;                       ///< last rows of the target the floors are taken over
   std::vector<FloorBound> floors;
 };
 

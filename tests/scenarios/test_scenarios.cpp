@@ -123,8 +123,9 @@ TEST_P(ScenarioRun, ReproducesItsFigures) {
   // SONOSERVO_SCENARIO_RUNS=DIR checks the results of earlier runs (DIR/<name>/summary.json and
   // trace.csv, e.g. of a sanitizer build's `sonoservo sim`) instead of running the scenario.
   const char* previous = std::getenv("SONOSERVO_SCENARIO_RUNS");
-  const fs::path out = previous ? fs::path(previous) / e.name
-                                : fs::temp_directory_path() / ("sonoservo_scenario_" + e.name + "_" + std::to_string(getpid()));
+  const fs::path out =
+      previous ? fs::path(previous) / e.name
+               : fs::temp_directory_path() / ("sonoservo_scenario_" + e.name + "_" + std::to_string(getpid()));
   SimRun run{e.ok ? 0 : 1, "(earlier run in " + out.string() + ")", 0};
   if (!previous) {
     fs::remove_all(out);
@@ -156,11 +157,21 @@ TEST_P(ScenarioRun, ReproducesItsFigures) {
     EXPECT_GE(iterations, b.minIterations);
     EXPECT_LE(iterations, b.maxIterations);
     EXPECT_LE(t.at("feature_error_norm").get<double>(), b.maxFeatureErrorNorm);
-    if (b.maxPositionError) { EXPECT_LE(t.at("position_error").get<double>(), *b.maxPositionError); }
-    if (b.minPositionError) { EXPECT_GE(t.at("position_error").get<double>(), *b.minPositionError); }
-    if (b.maxRotationError) { EXPECT_LE(t.at("rotation_error").get<double>(), *b.maxRotationError); }
-    if (b.maxNormalErrorMeanDeg) { EXPECT_LE(t.at("normal_error_mean_deg").get<double>(), *b.maxNormalErrorMeanDeg); }
-    if (b.minNormalErrorMeanDeg) { EXPECT_GE(t.at("normal_error_mean_deg").get<double>(), *b.minNormalErrorMeanDeg); }
+    if (b.maxPositionError) {
+      EXPECT_LE(t.at("position_error").get<double>(), *b.maxPositionError);
+    }
+    if (b.minPositionError) {
+      EXPECT_GE(t.at("position_error").get<double>(), *b.minPositionError);
+    }
+    if (b.maxRotationError) {
+      EXPECT_LE(t.at("rotation_error").get<double>(), *b.maxRotationError);
+    }
+    if (b.maxNormalErrorMeanDeg) {
+      EXPECT_LE(t.at("normal_error_mean_deg").get<double>(), *b.maxNormalErrorMeanDeg);
+    }
+    if (b.minNormalErrorMeanDeg) {
+      EXPECT_GE(t.at("normal_error_mean_deg").get<double>(), *b.minNormalErrorMeanDeg);
+    }
     if (b.maxCentroidError) {
       EXPECT_LE(std::hypot(featureError(summary, t, "xg"), featureError(summary, t, "yg")), *b.maxCentroidError);
     }
@@ -190,8 +201,10 @@ TEST(ShippedScenarios, EveryFileHasExpectationsAndEveryExpectationAFile) {
   std::set<std::string> files, expected;
   for (const auto& entry : fs::directory_iterator(scenarioDir))
     if (entry.path().extension() == ".yaml") files.insert(entry.path().stem().string());
-  for (const auto& e : shippedScenarioExpectations()) EXPECT_TRUE(expected.insert(e.name).second) << "twice: " << e.name;
-  for (const auto& f : files) EXPECT_TRUE(expected.count(f)) << f << ".yaml has no expectation in scenario_expectations.cpp";
+  for (const auto& e : shippedScenarioExpectations())
+    EXPECT_TRUE(expected.insert(e.name).second) << "twice: " << e.name;
+  for (const auto& f : files)
+    EXPECT_TRUE(expected.count(f)) << f << ".yaml has no expectation in scenario_expectations.cpp";
   for (const auto& e : expected) EXPECT_TRUE(files.count(e)) << e << ": no such file in bringup/scenarios";
 }
 

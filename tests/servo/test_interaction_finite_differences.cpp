@@ -36,8 +36,10 @@ RowVector6d finiteDifferenceRow(const Phantom& ph, const Pose& pose, Feature f,
   for (int j = 0; j < 6; ++j) {
     Twist e = Twist::Zero();
     e[j] = 1.0;
-    const auto plus = computeSectionFeatures(Contour{phantom::slice(ph, applyBodyTwist(pose, e, d), options)[0].points, {}});
-    const auto minus = computeSectionFeatures(Contour{phantom::slice(ph, applyBodyTwist(pose, e, -d), options)[0].points, {}});
+    const auto plus =
+        computeSectionFeatures(Contour{phantom::slice(ph, applyBodyTwist(pose, e, d), options)[0].points, {}});
+    const auto minus =
+        computeSectionFeatures(Contour{phantom::slice(ph, applyBodyTwist(pose, e, -d), options)[0].points, {}});
     double diff = plus[f] - minus[f];
     if (f == Feature::Alpha) diff = wrapHalfTurn(diff);
     row[j] = diff / (2 * d);
@@ -76,9 +78,8 @@ void checkRandomPoses(const Case& c, int poses, double tolerance, unsigned seed,
       const RowVector6d fd = finiteDifferenceRow(ph, pose, f, centre, 1000, 1e-5);
       const double error = relativeError(at_pose.row(f), fd);
       worst = std::max(worst, error);
-      EXPECT_LT(error, tolerance)
-          << c.name << " feature " << featureName(f) << " pose " << pose.toVector().transpose() << "\nanalytic "
-          << at_pose.row(f) << "\nfd       " << fd;
+      EXPECT_LT(error, tolerance) << c.name << " feature " << featureName(f) << " pose " << pose.toVector().transpose()
+                                  << "\nanalytic " << at_pose.row(f) << "\nfd       " << fd;
     }
     ++checked;
   }
@@ -88,9 +89,9 @@ void checkRandomPoses(const Case& c, int poses, double tolerance, unsigned seed,
             << " (bound " << tolerance << ")\n";
 }
 
-const std::vector<Feature> kSymmetric = {Feature::Xg,  Feature::Yg,          Feature::Alpha, Feature::SqrtA,
+const std::vector<Feature> kSymmetric = {Feature::Xg, Feature::Yg,          Feature::Alpha, Feature::SqrtA,
                                          Feature::L1, Feature::L1OverSqrtA, Feature::Phi1};
-const std::vector<Feature> kAll = {Feature::Xg,  Feature::Yg,          Feature::Alpha, Feature::SqrtA,
+const std::vector<Feature> kAll = {Feature::Xg, Feature::Yg,          Feature::Alpha, Feature::SqrtA,
                                    Feature::L1, Feature::L1OverSqrtA, Feature::Phi1,  Feature::Phi2};
 
 Phantom ellipsoid() {

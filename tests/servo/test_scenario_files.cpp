@@ -61,9 +61,7 @@ TEST(ScenarioFile, ErrorsNameTheKey) {
 
 TEST(ScenarioFile, MalformedYamlIsReported) {
   const auto path = std::filesystem::temp_directory_path() / "sonoservo_malformed.yaml";
-  {
-    std::ofstream(path) << "phantom: [unclosed\n  probe: {";
-  }
+  { std::ofstream(path) << "phantom: [unclosed\n  probe: {"; }
   try {
     loadScenarioFile(path.string());
     FAIL();

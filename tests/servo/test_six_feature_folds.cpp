@@ -52,15 +52,15 @@ TEST(SixFeatureFolds, TwoPosesOnEitherSideOfAFoldShowTheSameSection) {
   // Target 1 of case 2 and the pose the model-normal loop reached instead (1.05 mm, 0.030 rad away).
   const phantom::Phantom phantom = case2Phantom();
   const Pose target = poseOf(-0.00143528, 0.00197663, -0.000963275, -0.0618196, -0.0660564, 0.00934807);
-  const Pose reached = poseOf(-0.0011946401417569944, 0.0020469898710986168, 5.500506131237629e-05,
-                              -0.0891478872119304, -0.0679684367919495, -0.0027510496029187564);
+  const Pose reached = poseOf(-0.0011946401417569944, 0.0020469898710986168, 5.500506131237629e-05, -0.0891478872119304,
+                              -0.0679684367919495, -0.0027510496029187564);
   ASSERT_GT(positionDistance(target, reached), 1e-3);
   ASSERT_GT(rotationDistance(target, reached), 0.02);
 
   const SectionFeatures at_target = featuresAt(phantom, target, 400), at_reached = featuresAt(phantom, reached, 400);
   const Eigen::VectorXd difference =
       kSixFeatures.error(kSixFeatures.value({at_reached}), kSixFeatures.value({at_target}));
-  EXPECT_LT(difference.head<2>().cwiseAbs().maxCoeff(), 1e-9);     // xg, yg (m)
+  EXPECT_LT(difference.head<2>().cwiseAbs().maxCoeff(), 1e-9);      // xg, yg (m)
   EXPECT_LT(std::abs(difference[2]), 1e-8);                         // alpha (rad)
   EXPECT_LT(difference.segment<2>(3).cwiseAbs().maxCoeff(), 1e-9);  // sqrt_a, l1 (m)
   EXPECT_LT(std::abs(difference[5]), 2e-7);                         // phi2, about 21.6 here
@@ -79,7 +79,8 @@ TEST(SixFeatureFolds, TheStallOfCase3IsAFoldOfSmoothFeatures) {
   const phantom::Phantom phantom = case3Phantom();
   const Pose stall = poseOf(-0.0025222103950844278, 0.0005620148017142822, 0.003372607833464266, 0.16506779396423482,
                             0.025091045383520458, 0.032302293657908744);
-  const Twist direction = (Twist() << -0.000298787, 0.000357553, 0.00142065, -0.110328, 0.0243121, -0.0184994).finished();
+  const Twist direction =
+      (Twist() << -0.000298787, 0.000357553, 0.00142065, -0.110328, 0.0243121, -0.0184994).finished();
   constexpr int kPoints = 3200;  // rows against finite differences to O(1/L^2) ~ 1e-3
   const double h = 1e-6;
   std::vector<double> det, phi2;
@@ -91,7 +92,8 @@ TEST(SixFeatureFolds, TheStallOfCase3IsAFoldOfSmoothFeatures) {
     if (t == 0.05) continue;  // on the fold itself every out-of-plane derivative is near zero
     const Eigen::VectorXd predicted = kSixFeatures.interaction({f}) * direction;
     const Eigen::VectorXd plus = kSixFeatures.value({featuresAt(phantom, applyBodyTwist(pose, direction, h), kPoints)});
-    const Eigen::VectorXd minus = kSixFeatures.value({featuresAt(phantom, applyBodyTwist(pose, direction, -h), kPoints)});
+    const Eigen::VectorXd minus =
+        kSixFeatures.value({featuresAt(phantom, applyBodyTwist(pose, direction, -h), kPoints)});
     for (int i = 3; i < 6; ++i) {  // sqrt_a, l1, phi2: the rows whose 3x3 block decides det L
       const double measured = (plus[i] - minus[i]) / (2 * h);
       EXPECT_NEAR(measured, predicted[i], 1e-2 * std::abs(predicted[i])) << "t " << t << " row " << i;

@@ -64,15 +64,18 @@ std::string randomPhantom(std::mt19937_64& rng) {
   // The body is tilted so that none of its symmetry planes is the image plane: an object
   // mirror-symmetric about a plane near the image plane shows the same section at two poses.
   o << "  shapes:\n    - {type: ellipsoid, semi_axes: " << vec({a, b, c})
-    << ", pose: " << vec({0, 0, 0, in(0.2, 0.4) * (u(rng) < 0.5 ? -1 : 1), in(0.2, 0.4) * (u(rng) < 0.5 ? -1 : 1), 0}) << "}\n";
+    << ", pose: " << vec({0, 0, 0, in(0.2, 0.4) * (u(rng) < 0.5 ? -1 : 1), in(0.2, 0.4) * (u(rng) < 0.5 ? -1 : 1), 0})
+    << "}\n";
   const int lobes = u(rng) < 0.5 ? 1 : 2;
   double previous_angle = -10;
   for (int k = 0; k < lobes; ++k) {
     double angle = in(0, 2 * M_PI);
-    if (k == 1 && std::abs(std::remainder(angle - previous_angle, 2 * M_PI)) < 1.2) angle = previous_angle + M_PI * in(0.5, 1.2);
+    if (k == 1 && std::abs(std::remainder(angle - previous_angle, 2 * M_PI)) < 1.2)
+      angle = previous_angle + M_PI * in(0.5, 1.2);
     previous_angle = angle;
-    const double z = in(0.0005, 0.0025) * (u(rng) < 0.5 ? -1 : 1);  // off the image plane, still cut after the open loop
-    const double fraction = in(0.7, 0.95);  // lobe centre inside the body, near its surface
+    const double z =
+        in(0.0005, 0.0025) * (u(rng) < 0.5 ? -1 : 1);  // off the image plane, still cut after the open loop
+    const double fraction = in(0.7, 0.95);             // lobe centre inside the body, near its surface
     const double x = fraction * a * std::cos(angle), y = fraction * b * std::sin(angle);
     if (u(rng) < 0.5) {
       o << "    - {type: sphere, radius: " << in(0.006, 0.009) << ", pose: " << vec({x, y, z, 0, 0, 0}) << "}\n";
@@ -250,13 +253,15 @@ void diagnose(const std::string& file) {
     L.rightCols(3) /= 0.01;
     for (int i = 0; i < L.rows(); ++i) L.row(i).normalize();
     std::printf("%5zu %-10s phi2 %8.3f  cond raw %.2e  unit rows %.2e  rows+cols %.2e  %s\n", k,
-                std::string(sim::toString(row.phase)).c_str(), f[Feature::Phi2], raw, rows, condition(L), row.status.substr(0, 40).c_str());
+                std::string(sim::toString(row.phase)).c_str(), f[Feature::Phi2], raw, rows, condition(L),
+                row.status.substr(0, 40).c_str());
   }
 }
 
 void print(const std::string& name, const std::string& method, const CaseOutcome& c) {
   std::printf("%-28s %-14s %-12s pos %.2e m  rot %.2e rad  |e| %.1e  it %5d  %s\n", name.c_str(), method.c_str(),
-              c.label.c_str(), c.worst_position, c.worst_rotation, c.final_error, c.iterations, c.detail.substr(0, 90).c_str());
+              c.label.c_str(), c.worst_position, c.worst_rotation, c.final_error, c.iterations,
+              c.detail.substr(0, 90).c_str());
   std::fflush(stdout);
 }
 
@@ -270,10 +275,14 @@ int main(int argc, char** argv) {
   std::string yaml_dir;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string key = argv[i], value = argv[i + 1];
-    if (key == "--cases") cases = std::stoi(value);
-    else if (key == "--seed") seed = std::stoul(value);
-    else if (key == "--write-yaml") yaml_dir = value;
-    else if (key == "--scenario") scenarios.push_back(value);
+    if (key == "--cases")
+      cases = std::stoi(value);
+    else if (key == "--seed")
+      seed = std::stoul(value);
+    else if (key == "--write-yaml")
+      yaml_dir = value;
+    else if (key == "--scenario")
+      scenarios.push_back(value);
     else if (key == "--methods") {
       methods.clear();
       std::stringstream list(value);

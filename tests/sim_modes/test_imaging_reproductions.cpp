@@ -42,14 +42,18 @@ void expectBothEggTargetsReached(const std::string& name) {
     EXPECT_EQ(target.exact_desired_features.size(), 0);
     const Eigen::VectorXd floor = tailRms(r, t, 100);
     EXPECT_LT(floor.head<2>().maxCoeff(), 1.0e-4);  // centroid within 0.1 mm RMS (start: 1-4 mm)
-    EXPECT_LT(floor[2], 0.02);                       // alpha (rad)
+    EXPECT_LT(floor[2], 0.02);                      // alpha (rad)
     EXPECT_LT(floor.tail<2>().maxCoeff(), 2.0e-4);  // sqrt_a, l1 within 0.2 mm RMS (start: up to 7.5 mm)
   }
   for (const auto& row : r.trace) ASSERT_TRUE(row.velocity.allFinite());
 }
 
-TEST(ImagingReproduction, EggCurvedLineReachesBothTargets_U1) { expectBothEggTargetsReached("egg_curved_line_two_targets"); }
-TEST(ImagingReproduction, EggStraightLineReachesBothTargets_U2) { expectBothEggTargetsReached("egg_straight_line_two_targets"); }
+TEST(ImagingReproduction, EggCurvedLineReachesBothTargets_U1) {
+  expectBothEggTargetsReached("egg_curved_line_two_targets");
+}
+TEST(ImagingReproduction, EggStraightLineReachesBothTargets_U2) {
+  expectBothEggTargetsReached("egg_straight_line_two_targets");
+}
 
 // V1 on binary images: s* captured from the target image agrees with the exact section, and the
 // excitation sees every frame.
@@ -62,9 +66,9 @@ TEST(ImagingReproduction, BinaryAsymmetricObjectCapturesSixFeaturesFromImages_V1
   const auto& t = r.targets.at(0);
   ASSERT_EQ(t.exact_desired_features.size(), 6);
   const Eigen::VectorXd d = t.desired_features - t.exact_desired_features;
-  EXPECT_LT(d.head<2>().norm(), 2e-5);                      // centroid, m
-  EXPECT_LT(std::abs(d[2]), 5e-3);                          // alpha, rad
-  EXPECT_LT(d.segment<2>(3).cwiseAbs().maxCoeff(), 5e-5);   // sqrt_a, l1, m
+  EXPECT_LT(d.head<2>().norm(), 2e-5);                                      // centroid, m
+  EXPECT_LT(std::abs(d[2]), 5e-3);                                          // alpha, rad
+  EXPECT_LT(d.segment<2>(3).cwiseAbs().maxCoeff(), 5e-5);                   // sqrt_a, l1, m
   EXPECT_LT(std::abs(d[5]), 0.05 * std::abs(t.exact_desired_features[5]));  // phi2, the fragile one
   for (const auto& row : r.trace)
     if (row.phase == Phase::Excitation) {  // braces: EXPECT_* is an if/else (-Wdangling-else)

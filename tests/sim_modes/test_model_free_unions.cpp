@@ -44,9 +44,7 @@ TEST(ModelFreeUnions, CurvedLineRecoversThePoseOnTheTiltedUnion) {
   expectPoseRecovered("union_tilted_lobe_curved_line");
 }
 
-TEST(ModelFreeUnions, CurvedLineRecoversThePoseOnATwoLobedUnion) {
-  expectPoseRecovered("union_two_lobes_curved_line");
-}
+TEST(ModelFreeUnions, CurvedLineRecoversThePoseOnATwoLobedUnion) { expectPoseRecovered("union_two_lobes_curved_line"); }
 
 }  // namespace
 }  // namespace sonoservo::sim

@@ -126,7 +126,8 @@ TEST(ImagingSources, MissingVolumeWithAGenerateSpecIsWrittenOnceThenReused) {
   registerModes();
   ScratchDir dir("generate");
   const auto yaml = dir.write(
-      "s.yaml", labelVolumeScenario("{file: cache/asym.mha, kind: labels, generate: {shape: asymmetric, spacing: 4.0e-4}}"));
+      "s.yaml",
+      labelVolumeScenario("{file: cache/asym.mha, kind: labels, generate: {shape: asymmetric, spacing: 4.0e-4}}"));
   const Scenario s = loadScenarioFile(yaml.string());
   (void)makeDefaultPerception(s);
   ASSERT_TRUE(fs::exists(dir.path() / "cache/asym.mha"));
@@ -144,8 +145,9 @@ TEST(ImagingSources, BadVolumeFilesFailWithExitStatusTwoAndNameTheProblem) {
     bytes.assign(std::istreambuf_iterator<char>(in), {});
   }
   std::ofstream(dir.path() / "truncated.mha", std::ios::binary) << bytes.substr(0, bytes.size() - 1000);
-  dir.write("bad_header.mha", "ObjectType = Image\nNDims = 3\nDimSize = 10 ten 10\nElementType = MET_UCHAR\n"
-                              "ElementDataFile = LOCAL\n");
+  dir.write("bad_header.mha",
+            "ObjectType = Image\nNDims = 3\nDimSize = 10 ten 10\nElementType = MET_UCHAR\n"
+            "ElementDataFile = LOCAL\n");
   const struct {
     std::string volume, expected;
   } cases[] = {
@@ -158,7 +160,8 @@ TEST(ImagingSources, BadVolumeFilesFailWithExitStatusTwoAndNameTheProblem) {
   };
   for (const auto& c : cases) {
     const auto yaml = dir.write("s.yaml", labelVolumeScenario(c.volume));
-    const RunResult r = runCli("sim --scenario " + yaml.string() + " --out " + (dir.path() / "out").string() + " --no-plots");
+    const RunResult r =
+        runCli("sim --scenario " + yaml.string() + " --out " + (dir.path() / "out").string() + " --no-plots");
     EXPECT_EQ(r.status, 2) << c.volume << "\n" << r.out;
     EXPECT_NE(r.out.find("volume"), std::string::npos) << c.volume << "\n" << r.out;
     EXPECT_NE(r.out.find(c.expected), std::string::npos) << c.volume << "\n" << r.out;
@@ -175,19 +178,23 @@ TEST(ImagingSources, BadProbeImageGeometryAndSeedsFailWithExitStatusTwo) {
       {"probe_image: {width: 0.04, depth: 0.04, pixels: [8, 8]}\n", "probe_image.pixels"},
       {"probe_image: {width: -0.04, depth: 0.04, pixels: [200, 200]}\n", "probe_image.width"},
       {"probe_image: {width: 0.04, depth: 0.04, pixels: [200]}\n", "probe_image.pixels"},
-      {"probe_image: {width: 0.04, depth: 0.04, pixels: [200, 200], origin: [-0.02, 0.005], zoom: 2}\n", "probe_image.zoom"},
+      {"probe_image: {width: 0.04, depth: 0.04, pixels: [200, 200], origin: [-0.02, 0.005], zoom: 2}\n",
+       "probe_image.zoom"},
       {"probe_image: {width: 0.04, depth: 0.04, pixels: [200, 200], edge_px: -1}\n", "probe_image.edge_px"},
       // Edge ramps are drawn from the phantom's field; a label volume has none.
-      {"probe_image: {width: 0.04, depth: 0.04, pixels: [200, 200], origin: [-0.02, 0.005], edge_px: 3}\n", "probe_image.edge_px"},
+      {"probe_image: {width: 0.04, depth: 0.04, pixels: [200, 200], origin: [-0.02, 0.005], edge_px: 3}\n",
+       "probe_image.edge_px"},
       // Seed outside the object: at the image corner, far from the section.
-      {"probe_image: {width: 0.04, depth: 0.04, pixels: [200, 200], origin: [-0.02, 0.005], seed_point: [-0.019, 0.006]}\n",
+      {"probe_image: {width: 0.04, depth: 0.04, pixels: [200, 200], origin: [-0.02, 0.005], seed_point: [-0.019, "
+       "0.006]}\n",
        "seed outside the object"},
   };
   for (const auto& c : cases) {
     std::string text = labelVolumeScenario(volume);
     text = text.substr(0, text.find("probe_image:")) + c.yaml;
     const auto yaml = dir.write("s.yaml", text);
-    const RunResult r = runCli("sim --scenario " + yaml.string() + " --out " + (dir.path() / "out").string() + " --no-plots");
+    const RunResult r =
+        runCli("sim --scenario " + yaml.string() + " --out " + (dir.path() / "out").string() + " --no-plots");
     EXPECT_EQ(r.status, 2) << c.yaml << r.out;
     EXPECT_NE(r.out.find(c.expected), std::string::npos) << c.yaml << r.out;
   }
@@ -308,8 +315,9 @@ TEST(ImagingSources, FramesOptionWritesOnePicturePerFrame) {
   EXPECT_GT(pngs, 60u);
   EXPECT_TRUE(fs::exists(dir.path() / "frames/frame_00000.png"));
   EXPECT_GT(fs::file_size(dir.path() / "frames/frame_00000.png"), 2000u);
-  const RunResult contour = runCli("sim --scenario " + source("bringup/scenarios/ellipsoid_model_l1.yaml") + " --out " +
-                                   (dir.path() / "out2").string() + " --no-plots --frames " + (dir.path() / "f2").string());
+  const RunResult contour =
+      runCli("sim --scenario " + source("bringup/scenarios/ellipsoid_model_l1.yaml") + " --out " +
+             (dir.path() / "out2").string() + " --no-plots --frames " + (dir.path() / "f2").string());
   EXPECT_EQ(contour.status, 2) << contour.out;
   EXPECT_NE(contour.out.find("--frames"), std::string::npos) << contour.out;
   (void)summary;

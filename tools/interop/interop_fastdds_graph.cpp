@@ -77,11 +77,12 @@ int main(int argc, char** argv) {
     return 2;
   }
   Subscriber* subscriber = participant->create_subscriber(SUBSCRIBER_QOS_DEFAULT);
-  DataReader* images = makeReader(participant, subscriber, new sensor_msgs::msg::dds_::Image_PubSubType(), "rt/probe/image", false);
-  DataReader* commands =
-      makeReader(participant, subscriber, new geometry_msgs::msg::dds_::TwistStamped_PubSubType(), "rt/robot/cmd_twist", false);
-  DataReader* status =
-      makeReader(participant, subscriber, new sonoservo_msgs::msg::dds_::ServoStatus_PubSubType(), "rt/servo/status", true);
+  DataReader* images =
+      makeReader(participant, subscriber, new sensor_msgs::msg::dds_::Image_PubSubType(), "rt/probe/image", false);
+  DataReader* commands = makeReader(participant, subscriber, new geometry_msgs::msg::dds_::TwistStamped_PubSubType(),
+                                    "rt/robot/cmd_twist", false);
+  DataReader* status = makeReader(participant, subscriber, new sonoservo_msgs::msg::dds_::ServoStatus_PubSubType(),
+                                  "rt/servo/status", true);
 
   TypeSupport targetType(new sonoservo_msgs::msg::dds_::ServoTarget_PubSubType());
   targetType.register_type(participant);
@@ -121,7 +122,8 @@ int main(int argc, char** argv) {
     SampleInfo info;
     while (status->take_next_sample(&state, &info) == ReturnCode_t::RETCODE_OK)
       // STATE_CONVERGED = 2, STATE_FINISHED = 5 (sonoservo_msgs.idl)
-      if (info.valid_data && state.target_id() == targetId && (state.state() == 2 || state.state() == 5)) reached = true;
+      if (info.valid_data && state.target_id() == targetId && (state.state() == 2 || state.state() == 5))
+        reached = true;
   }
   std::printf("interop_fastdds_graph: images %d commands %d target %u reached %d\n", imageCount, commandCount, targetId,
               reached ? 1 : 0);

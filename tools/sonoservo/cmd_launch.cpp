@@ -70,8 +70,9 @@ class Graph {
         containers_.push_back({&c, startContainer(c, file_.domain, network)});
         continue;
       }
-      std::vector<std::string> argv{selfExecutable(), "container", file_.file.string(), "--name", c.name,
-                                    "--scenario", file_.scenario.string(), "--domain", std::to_string(file_.domain)};
+      std::vector<std::string> argv{
+          selfExecutable(),        "container", file_.file.string(),         "--name", c.name, "--scenario",
+          file_.scenario.string(), "--domain",  std::to_string(file_.domain)};
       if (network.interfaceAddress) argv.insert(argv.end(), {"--interface", *network.interfaceAddress});
       for (const auto& p : network.peers) argv.insert(argv.end(), {"--peer", p});
       children_.push_back({&c, launch::ChildProcess::spawn(argv), argv});
@@ -109,7 +110,8 @@ class Graph {
     for (auto& c : children_)
       if (cli::stopRank(*c.entry) == rank) {
         const int status = c.process.stop(5s);
-        if (status != 0) std::cerr << "sonoservo launch: container '" << c.entry->name << "' ended with status " << status << "\n";
+        if (status != 0)
+          std::cerr << "sonoservo launch: container '" << c.entry->name << "' ended with status " << status << "\n";
       }
     for (auto& c : containers_)
       if (c.container && cli::stopRank(*c.entry) == rank) {
@@ -157,15 +159,18 @@ int runLaunch(const LaunchOptions& o) {
   auto missionContainer = startContainer(missionEntry, file.domain, network);
   auto& mission = dynamic_cast<launch::MissionComponent&>(missionContainer->component("mission"));
   const double timeout =
-      o.timeout > 0 ? o.timeout : file.mission.timeout.value_or(defaultTimeout(sim::loadScenarioFile(file.scenario.string())));
+      o.timeout > 0 ? o.timeout
+                    : file.mission.timeout.value_or(defaultTimeout(sim::loadScenarioFile(file.scenario.string())));
 
   Graph graph(file, o);
   graph.start();
   const auto begin = Clock::now();
   std::string failure;
   while (mission.outcome() == launch::MissionAction::None) {
-    if (stopRequested().load()) failure = "interrupted";
-    else if (auto dead = graph.deadContainer(); !dead.empty()) failure = dead;
+    if (stopRequested().load())
+      failure = "interrupted";
+    else if (auto dead = graph.deadContainer(); !dead.empty())
+      failure = dead;
     else if (std::chrono::duration<double>(Clock::now() - begin).count() > timeout)
       failure = "timeout after " + std::to_string(timeout) + " s (last servo status: " + mission.lastStatus() + ")";
     if (!failure.empty()) {

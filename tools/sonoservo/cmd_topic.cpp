@@ -28,13 +28,16 @@ struct TopicOptions {
 };
 
 runtime::TransportOptions transportOf(const TopicOptions& o) {
-  return transportFor(o.vendor, o.domain, "sonoservo/topic", o.interfaceAddress.empty() ? std::nullopt : std::optional(o.interfaceAddress), o.peers);
+  return transportFor(o.vendor, o.domain, "sonoservo/topic",
+                      o.interfaceAddress.empty() ? std::nullopt : std::optional(o.interfaceAddress), o.peers);
 }
 
 std::chrono::milliseconds ms(double seconds) { return std::chrono::milliseconds(static_cast<long>(seconds * 1000)); }
 
 /// "robot/cmd_twist", "/robot/cmd_twist" or "rt/robot/cmd_twist" -> "rt/robot/cmd_twist".
-std::string ddsName(const std::string& topic) { return topic.starts_with("rt/") ? topic : runtime::ddsTopicName(topic); }
+std::string ddsName(const std::string& topic) {
+  return topic.starts_with("rt/") ? topic : runtime::ddsTopicName(topic);
+}
 
 const runtime::MessageType& typeOf(const TopicOptions& o, const std::string& topic) {
   std::string typeName = o.type;
@@ -42,8 +45,9 @@ const runtime::MessageType& typeOf(const TopicOptions& o, const std::string& top
     for (const auto& t : runtime::discoverTopics(transportOf(o), ms(o.discovery)))
       if (t.name == topic) typeName = t.typeName;
     if (typeName.empty())
-      throw std::runtime_error("topic '" + topic + "' not seen on domain " + std::to_string(o.domain) + " (" + o.vendor +
-                               ") within " + std::to_string(o.discovery) + " s; give --type to skip discovery");
+      throw std::runtime_error("topic '" + topic + "' not seen on domain " + std::to_string(o.domain) + " (" +
+                               o.vendor + ") within " + std::to_string(o.discovery) +
+                               " s; give --type to skip discovery");
   }
   const auto* type = runtime::findMessageType(typeName);
   if (!type) throw std::runtime_error("type '" + typeName + "' of topic '" + topic + "' is not one of idl/");

@@ -47,8 +47,10 @@ Contour parseContourCsv(std::istream& in, const std::string& path) {
       if (columns == 0 && c.points.empty() && number == 1) continue;  // header line
       throw std::invalid_argument(where + "not a row of numbers: '" + line + "'");
     }
-    if (v.size() != 2 && v.size() != 5) throw std::invalid_argument(where + "expected 2 (x,y) or 5 (x,y,fx,fy,fz) columns");
-    if (columns != 0 && v.size() != columns) throw std::invalid_argument(where + "column count differs from earlier lines");
+    if (v.size() != 2 && v.size() != 5)
+      throw std::invalid_argument(where + "expected 2 (x,y) or 5 (x,y,fx,fy,fz) columns");
+    if (columns != 0 && v.size() != columns)
+      throw std::invalid_argument(where + "column count differs from earlier lines");
     for (double x : v)
       if (!std::isfinite(x)) throw std::invalid_argument(where + "value is not finite");
     if (c.points.size() == kMaxCsvVertices)

@@ -26,7 +26,8 @@ std::unique_ptr<runtime::Container> startContainer(const launch::ContainerEntry&
                                                    const NetworkOverride& network) {
   const auto& address = network.interfaceAddress ? network.interfaceAddress : entry.interfaceAddress;
   const auto& peers = network.peers.empty() ? entry.peers : network.peers;
-  runtime::ContainerOptions options{entry.name, transportFor(entry.vendor, domain, "sonoservo/" + entry.name, address, peers)};
+  runtime::ContainerOptions options{entry.name,
+                                    transportFor(entry.vendor, domain, "sonoservo/" + entry.name, address, peers)};
   auto container = std::make_unique<runtime::Container>(options);
   for (const auto& c : entry.components) container->load({c.type, c.name, c.parameters, c.realtime, c.faults});
   container->configureAll();

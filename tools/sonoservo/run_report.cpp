@@ -12,7 +12,8 @@ namespace {
 /// free along the rest: the distance to the capture pose is then not an error of the servo, and
 /// the line says so instead of printing it as "pose error".
 void printPoseDistance(const sim::TargetResult& t, std::size_t feature_rows) {
-  const int dofs = t.constrained_dofs >= 0 ? t.constrained_dofs : static_cast<int>(std::min<std::size_t>(feature_rows, 6));
+  const int dofs =
+      t.constrained_dofs >= 0 ? t.constrained_dofs : static_cast<int>(std::min<std::size_t>(feature_rows, 6));
   if (dofs >= 6) {
     std::cout << ", pose error " << t.position_error << " m / " << t.rotation_error << " rad";
     return;

@@ -19,7 +19,8 @@ int main(int argc, char** argv) {
   double spacing = 0.2e-3;
   std::uint64_t seed = 1;
   bool gzip = false;
-  auto* egg = app.add_subcommand("egg", "intensity volume: egg-shaped hypoechoic object in speckled tissue (thesis 5.3)");
+  auto* egg =
+      app.add_subcommand("egg", "intensity volume: egg-shaped hypoechoic object in speckled tissue (thesis 5.3)");
   auto* asym = app.add_subcommand("asymmetric", "label volume (0/1): asymmetric union of ellipsoids (thesis 5.4)");
   auto* info = app.add_subcommand("info", "print a volume's size, spacing, pose and value range");
   for (auto* cmd : {egg, asym}) {

@@ -41,7 +41,8 @@ class CommandStreamer : public runtime::Component {
               shaper_.setCommand(graph::fromTwistMsg(t->twist()), seconds(Clock::now()));
             })) {
     timer_ = context().createTimer(
-        std::chrono::duration_cast<runtime::Nanoseconds>(std::chrono::duration<double>(1.0 / rate_)), [this] { tick(); });
+        std::chrono::duration_cast<runtime::Nanoseconds>(std::chrono::duration<double>(1.0 / rate_)),
+        [this] { tick(); });
   }
 
  protected:

@@ -24,7 +24,8 @@ std::vector<double> values(const Eigen::VectorXd& v) { return std::vector<double
 }  // namespace
 
 msgs::ServoFeatures_ toFeaturesMessage(const ServoStep& step, const std::vector<std::string>& labels,
-                                       std::uint32_t frame_sequence, const builtin_interfaces::msg::dds_::Time_& stamp) {
+                                       std::uint32_t frame_sequence,
+                                       const builtin_interfaces::msg::dds_::Time_& stamp) {
   msgs::ServoFeatures_ m;
   m.header().stamp(stamp);
   m.header().frame_id("probe");

@@ -45,8 +45,8 @@ class Servo : public runtime::Component {
                                                              runtime::check::positive<double>())),
         frame_timeout_(options.parameters.declare<double>("frame_timeout", 5.0 * scenario_.control.period,
                                                           runtime::check::positive<double>())),
-        abandon_after_silence_(options.parameters.declare<double>("abandon_after_silence", 5.0,
-                                                                  runtime::check::positive<double>())),
+        abandon_after_silence_(
+            options.parameters.declare<double>("abandon_after_silence", 5.0, runtime::check::positive<double>())),
         machine_(servoSettingsFromScenario(scenario_)),
         labels_(machine_.settings().features.labels()),
         command_(context().createPublisher<geometry::TwistStamped_>("servo/cmd_twist", runtime::qos::stream())),
@@ -84,11 +84,13 @@ class Servo : public runtime::Component {
     if (t.tolerance() > 0) spec.tolerance = t.tolerance();
     try {
       if (!t.s_star().empty()) {
-        spec.s_star = Eigen::Map<const Eigen::VectorXd>(t.s_star().data(), static_cast<Eigen::Index>(t.s_star().size()));
+        spec.s_star =
+            Eigen::Map<const Eigen::VectorXd>(t.s_star().data(), static_cast<Eigen::Index>(t.s_star().size()));
       } else if (t.has_pose()) {
         // s* from a pose: the exact section of the scenario's phantom there (as the simulated loop).
         spec.s_star = captureTarget(scenario_.phantom, graph::fromPoseMsg(t.pose()), machine_.settings().features,
-                                    scenario_.contour_points).s_star;
+                                    scenario_.contour_points)
+                          .s_star;
       } else {
         throw std::invalid_argument("target " + std::to_string(spec.id) + " has neither s_star nor a pose");
       }
@@ -137,8 +139,8 @@ class Servo : public runtime::Component {
     if (static_cast<int>(field.section_id()) >= machine_.settings().features.sections()) return;  // not servoed on
     if (pending_.empty() || field.frame_sequence() != pending_sequence_) {
       if (!pending_.empty())
-        publish(machine_.onBadFrame("frame " + std::to_string(pending_sequence_) + " incomplete: " +
-                                    std::to_string(pending_.size()) + " of " +
+        publish(machine_.onBadFrame("frame " + std::to_string(pending_sequence_) +
+                                    " incomplete: " + std::to_string(pending_.size()) + " of " +
                                     std::to_string(machine_.settings().features.sections()) + " sections"),
                 pending_sequence_, pending_stamp_);
       pending_.clear();
@@ -171,7 +173,8 @@ class Servo : public runtime::Component {
   }
 
   void publishStatus(const ServoStep& step) {
-    if (published_ && step.state == last_.state && step.target_id == last_.target_id && step.reason == last_.reason) return;
+    if (published_ && step.state == last_.state && step.target_id == last_.target_id && step.reason == last_.reason)
+      return;
     status_.publish(toStatusMessage(step));
     last_ = step;
     published_ = true;

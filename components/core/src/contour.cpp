@@ -103,15 +103,16 @@ double validateContour(const Contour& contour) {
     if (!contour.points[k].allFinite()) throw InvalidContour("contour point " + std::to_string(k) + " is not finite");
   if (contour.hasNormals()) {
     if (contour.normals.size() != n)
-      throw InvalidContour("contour has " + std::to_string(n) + " points but " + std::to_string(contour.normals.size()) +
-                           " normals");
+      throw InvalidContour("contour has " + std::to_string(n) + " points but " +
+                           std::to_string(contour.normals.size()) + " normals");
     for (std::size_t k = 0; k < n; ++k) {
       const Eigen::Vector3d& f = contour.normals[k];
       if (!f.allFinite()) throw InvalidContour("normal " + std::to_string(k) + " is not finite");
       // METHOD 3.3: K is singular when the normal is parallel to Z (plane tangent to the surface).
       const double in_plane = f.x() * f.x() + f.y() * f.y();
       if (!(in_plane > 1e-24 * f.squaredNorm()))
-        throw InvalidContour("normal " + std::to_string(k) + " is parallel to the probe Z axis (plane tangent to the surface)");
+        throw InvalidContour("normal " + std::to_string(k) +
+                             " is parallel to the probe Z axis (plane tangent to the surface)");
     }
   }
   if (isSelfIntersecting(contour.points)) throw InvalidContour("contour is self-intersecting");

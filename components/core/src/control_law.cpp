@@ -65,8 +65,8 @@ ControlCommand ControlLaw::compute(const Eigen::MatrixXd& L, const Eigen::Vector
   out.condition_number = equilibratedConditionNumber(L);
   if (!(sigma_max > 0.0) || !(sigma_min > 0.0) || !(out.condition_number <= parameters_.max_condition)) {
     std::ostringstream why;
-    why << "interaction matrix is rank deficient or ill-conditioned (condition number " << out.condition_number
-        << " > " << parameters_.max_condition << ")";
+    why << "interaction matrix is rank deficient or ill-conditioned (condition number " << out.condition_number << " > "
+        << parameters_.max_condition << ")";
     ControlCommand fault = holdStill(why.str());
     fault.condition_number = out.condition_number;
     return fault;

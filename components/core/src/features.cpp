@@ -7,8 +7,8 @@
 namespace sonoservo {
 namespace {
 
-constexpr std::array<std::string_view, kFeatureCount> kNames = {"xg", "yg", "alpha", "sqrt_a",
-                                                                 "l1", "l1_over_sqrt_a", "phi1", "phi2"};
+constexpr std::array<std::string_view, kFeatureCount> kNames = {
+    "xg", "yg", "alpha", "sqrt_a", "l1", "l1_over_sqrt_a", "phi1", "phi2"};
 // Relative thresholds below which a feature's denominator is treated as zero (METHOD 12.3).
 constexpr double kIsotropyTolerance = 1e-9;   // D / (mu20 + mu02): alpha, l1 rows, phi1
 constexpr double kSymmetryTolerance = 1e-12;  // I4 / a^5: phi2 (third-order moments ~ 0)
@@ -42,9 +42,18 @@ struct MomentInvariants {
   double A3, B3, C3, D3, I3, I4;         // third order (5.8)
 
   explicit MomentInvariants(const CentralMoments& c)
-      : mu20(c(2, 0)), mu02(c(0, 2)), mu11(c(1, 1)), diff(mu20 - mu02), I2(diff * diff + 4 * mu11 * mu11),
-        D(std::sqrt(I2)), A3(c(3, 0) - 3 * c(1, 2)), B3(3 * c(2, 1) - c(0, 3)), C3(c(3, 0) + c(1, 2)),
-        D3(c(2, 1) + c(0, 3)), I3(A3 * A3 + B3 * B3), I4(C3 * C3 + D3 * D3) {}
+      : mu20(c(2, 0)),
+        mu02(c(0, 2)),
+        mu11(c(1, 1)),
+        diff(mu20 - mu02),
+        I2(diff * diff + 4 * mu11 * mu11),
+        D(std::sqrt(I2)),
+        A3(c(3, 0) - 3 * c(1, 2)),
+        B3(3 * c(2, 1) - c(0, 3)),
+        C3(c(3, 0) + c(1, 2)),
+        D3(c(2, 1) + c(0, 3)),
+        I3(A3 * A3 + B3 * B3),
+        I4(C3 * C3 + D3 * D3) {}
 };
 
 void setValues(SectionFeatures& out, const MomentInvariants& m, double a) {
@@ -73,13 +82,13 @@ void setRows(SectionFeatures& out, const MomentInvariants& m, double a, const Ce
   const double l1 = out.value[4];
   const RowVector6d dDiff = r.mu20 - r.mu02;
   auto& L = out.interaction;
-  L[0] = r.xg;                                                                   // (3.48)
+  L[0] = r.xg;  // (3.48)
   L[1] = r.yg;
-  L[2] = (m.diff * r.mu11 - m.mu11 * dDiff) / m.I2;                              // METHOD 5.3
-  L[3] = L00 / (2 * std::sqrt(a));                                               // METHOD 5.4
-  const RowVector6d LD = (m.diff * dDiff + 4 * m.mu11 * r.mu11) / m.D;           // METHOD 5.5
+  L[2] = (m.diff * r.mu11 - m.mu11 * dDiff) / m.I2;                     // METHOD 5.3
+  L[3] = L00 / (2 * std::sqrt(a));                                      // METHOD 5.4
+  const RowVector6d LD = (m.diff * dDiff + 4 * m.mu11 * r.mu11) / m.D;  // METHOD 5.5
   L[4] = ((2 / a) * (r.mu20 + r.mu02 + LD) - (l1 * l1 / a) * L00) / (2 * l1);
-  L[5] = L[4] / std::sqrt(a) - l1 / (2 * std::pow(a, 1.5)) * L00;                // METHOD 5.6
+  L[5] = L[4] / std::sqrt(a) - l1 / (2 * std::pow(a, 1.5)) * L00;                   // METHOD 5.6
   const RowVector6d LI1 = 2 * m.mu11 * r.mu11 - m.mu02 * r.mu20 - m.mu20 * r.mu02;  // METHOD 5.7
   const RowVector6d LI2 = 8 * m.mu11 * r.mu11 + 2 * m.diff * dDiff;
   L[6] = (LI1 - out.value[6] * LI2) / m.I2;

@@ -4,7 +4,8 @@ namespace sonoservo {
 
 ContourIntegrals contourIntegrals(const Contour& c) { return contourIntegrals(c.points, c.normals); }
 
-ContourIntegrals contourIntegrals(const std::vector<Eigen::Vector2d>& points, const std::vector<Eigen::Vector3d>& normals) {
+ContourIntegrals contourIntegrals(const std::vector<Eigen::Vector2d>& points,
+                                  const std::vector<Eigen::Vector3d>& normals) {
   constexpr int N = ContourIntegrals::kMaxOrder;
   // acc[p][q] = (xm_pq, ym_pq): both integrals share the monomial, so they ride in one SIMD pair.
   Eigen::Array2d acc[N + 1][N + 1];
@@ -38,12 +39,12 @@ MomentInteraction momentInteraction(const RawMoments& m, const ContourIntegrals&
   for (int i = 0; i <= RawMoments::kMaxOrder; ++i)
     for (int j = 0; i + j <= RawMoments::kMaxOrder; ++j) {
       RowVector6d& L = out.L[i][j];
-      L[0] = -i * m(i - 1, j);                                  // m_vx  (3.34)
-      L[1] = -j * m(i, j - 1);                                  // m_vy
-      L[2] = ci.xm[i][j] - ci.ym[i][j];                         // m_vz
-      L[3] = ci.xm[i][j + 1] - ci.ym[i][j + 1];                 // m_wx
-      L[4] = -ci.xm[i + 1][j] + ci.ym[i + 1][j];                // m_wy
-      L[5] = i * m(i - 1, j + 1) - j * m(i + 1, j - 1);         // m_wz
+      L[0] = -i * m(i - 1, j);                           // m_vx  (3.34)
+      L[1] = -j * m(i, j - 1);                           // m_vy
+      L[2] = ci.xm[i][j] - ci.ym[i][j];                  // m_vz
+      L[3] = ci.xm[i][j + 1] - ci.ym[i][j + 1];          // m_wx
+      L[4] = -ci.xm[i + 1][j] + ci.ym[i + 1][j];         // m_wy
+      L[5] = i * m(i - 1, j + 1) - j * m(i + 1, j - 1);  // m_wz
     }
   return out;
 }

@@ -90,8 +90,9 @@ class BatchedEstimator final : public NormalEstimator {
     double worst = 0.0;
     for (const Square& state : recursive_state_) {
       const Eigen::SelfAdjointEigenSolver<Square> eigen(state, Eigen::EigenvaluesOnly);
-      const double value = recursion_ == Recursion::Kalman ? eigen.eigenvalues().maxCoeff()
-                                                           : 1.0 / eigen.eigenvalues().minCoeff();  // |F| = 1/min eig F^-1
+      const double value = recursion_ == Recursion::Kalman
+                               ? eigen.eigenvalues().maxCoeff()
+                               : 1.0 / eigen.eigenvalues().minCoeff();  // |F| = 1/min eig F^-1
       worst = std::max(worst, value);
     }
     return worst;
@@ -163,12 +164,14 @@ class BatchedEstimator final : public NormalEstimator {
   void storeNormal(Eigen::Index i, const Eigen::Matrix3Xd& points, const EstimationFrame& frame) {
     const Eigen::Vector3d direction = model_.direction(theta_[i], points, i);
     const Eigen::Vector2d t = frame.image_tangents.col(i);
-    Eigen::Vector3d normal = Model::kSurfaceGradient
-                                 ? Eigen::Vector3d(frame.probe_R_initial * direction)
-                                 : Eigen::Vector3d(Eigen::Vector3d(t.x(), t.y(), 0.0).cross(frame.probe_R_initial * direction));
+    Eigen::Vector3d normal =
+        Model::kSurfaceGradient
+            ? Eigen::Vector3d(frame.probe_R_initial * direction)
+            : Eigen::Vector3d(Eigen::Vector3d(t.x(), t.y(), 0.0).cross(frame.probe_R_initial * direction));
     if (normal.x() * t.y() - normal.y() * t.x() < 0.0) normal = -normal;  // outward = (ty, -tx)
     const double length = normal.norm();
-    normals_.col(i) = length > 0.0 && std::isfinite(length) ? Eigen::Vector3d(normal / length) : Eigen::Vector3d::Zero();
+    normals_.col(i) =
+        length > 0.0 && std::isfinite(length) ? Eigen::Vector3d(normal / length) : Eigen::Vector3d::Zero();
     const double direction_length = direction.norm();
     directions_.col(i) = direction_length > 0.0 && std::isfinite(direction_length)
                              ? Eigen::Vector3d(direction / direction_length)

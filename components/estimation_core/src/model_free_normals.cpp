@@ -10,7 +10,8 @@ void HealthLimits::validate() const {
     throw std::invalid_argument("health limit 'max_point_jump' must be finite and >= 0");
   if (!(min_probe_motion >= 0.0) || !std::isfinite(min_probe_motion))
     throw std::invalid_argument("health limit 'min_probe_motion' must be finite and >= 0");
-  if (still_frames_for_degraded < 1) throw std::invalid_argument("health limit 'still_frames_for_degraded' must be >= 1");
+  if (still_frames_for_degraded < 1)
+    throw std::invalid_argument("health limit 'still_frames_for_degraded' must be >= 1");
   if (!(max_guarded_fraction >= 0.0 && max_guarded_fraction <= 1.0))
     throw std::invalid_argument("health limit 'max_guarded_fraction' must lie in [0, 1]");
 }
@@ -134,7 +135,8 @@ ModelFreeResult ModelFreeNormals::update(const Contour& contour, const Pose& wor
   status.frames_used = estimator_->framesUsed();
   status.repaired_points = estimator_->repairedPoints();
   if (status.repaired_points > 0)
-    status.downgrade(Health::Degraded, std::to_string(status.repaired_points) + " point updates were non-finite and undone");
+    status.downgrade(Health::Degraded,
+                     std::to_string(status.repaired_points) + " point updates were non-finite and undone");
   if (!estimator_->stateFinite()) {
     status.downgrade(Health::Fault, "estimator state is not finite");
     return result;
@@ -144,7 +146,8 @@ ModelFreeResult ModelFreeNormals::update(const Contour& contour, const Pose& wor
                                             std::to_string(config_.estimator.n_ls));
 
   Eigen::Matrix3Xd normals = estimator_->normals();
-  status.outlier_points = replaceNormalOutliers(normals, config_.outliers);  // before |K|: the guard sees the repaired normals
+  status.outlier_points =
+      replaceNormalOutliers(normals, config_.outliers);  // before |K|: the guard sees the repaired normals
   status.guarded_points = guard_.apply(normals, frame.image_tangents);
   if (status.guarded_points > config_.health.max_guarded_fraction * static_cast<double>(normals.cols()))
     status.downgrade(Health::Degraded, std::to_string(status.guarded_points) + " points hit the |K| guard");

@@ -15,7 +15,8 @@ const Pose& InitialFrame::worldTInitial() const {
   return *world_T_initial_;
 }
 
-Eigen::Matrix3Xd imagePointsInInitialFrame(const std::vector<Eigen::Vector2d>& image_points, const Pose& initial_T_probe) {
+Eigen::Matrix3Xd imagePointsInInitialFrame(const std::vector<Eigen::Vector2d>& image_points,
+                                           const Pose& initial_T_probe) {
   Eigen::Matrix3Xd out(3, static_cast<Eigen::Index>(image_points.size()));
   for (std::size_t i = 0; i < image_points.size(); ++i)
     out.col(static_cast<Eigen::Index>(i)) =

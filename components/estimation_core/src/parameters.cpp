@@ -85,7 +85,8 @@ void EstimatorParameters::validate(int dimension) const {
   if (!(epsilon0 >= 0.0) || !std::isfinite(epsilon0)) reject("epsilon0", epsilon0, "must be finite and >= 0");
   if (n_ls < 1 || n_ls < dimension) reject("n_ls", n_ls, "must be >= dim Theta = " + std::to_string(dimension));
   if (segment_points < 7 || segment_points % 2 == 0) reject("segment_points", segment_points, "must be odd and >= 7");
-  if (!(length_scale > 0.0) || !std::isfinite(length_scale)) reject("length_scale", length_scale, "must be finite and > 0");
+  if (!(length_scale > 0.0) || !std::isfinite(length_scale))
+    reject("length_scale", length_scale, "must be finite and > 0");
   if (!(kalman_measurement_sigma > 0.0) || !std::isfinite(kalman_measurement_sigma))
     reject("kalman_measurement_sigma", kalman_measurement_sigma, "must be finite and > 0");
   if (!(kalman_process_sigma >= 0.0) || !std::isfinite(kalman_process_sigma))

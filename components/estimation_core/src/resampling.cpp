@@ -17,7 +17,8 @@ void checkInput(const Contour& contour) {
     throw InvalidContour("resampleContour: contour has " + std::to_string(contour.points.size()) +
                          " points, need at least 3 (section lost?)");
   for (std::size_t k = 0; k < contour.points.size(); ++k)
-    if (!contour.points[k].allFinite()) throw InvalidContour("resampleContour: point " + std::to_string(k) + " is not finite");
+    if (!contour.points[k].allFinite())
+      throw InvalidContour("resampleContour: point " + std::to_string(k) + " is not finite");
   if (contour.hasNormals()) {
     if (contour.normals.size() != contour.points.size())
       throw InvalidContour("resampleContour: " + std::to_string(contour.normals.size()) + " normals for " +
@@ -56,7 +57,8 @@ void castEdge(const Eigen::Vector2d& centre, const Eigen::Vector2d& a, const Eig
   const double sweep = std::atan2(cross(da, db), da.dot(db));
   const double lo = std::min(start_angle, start_angle + sweep), hi = std::max(start_angle, start_angle + sweep);
   const long count = static_cast<long>(hits.size());
-  for (long j = static_cast<long>(std::ceil(lo / step - 1e-9)); j <= static_cast<long>(std::floor(hi / step + 1e-9)); ++j) {
+  for (long j = static_cast<long>(std::ceil(lo / step - 1e-9)); j <= static_cast<long>(std::floor(hi / step + 1e-9));
+       ++j) {
     const long ray = ((j % count) + count) % count;
     const double theta = step * static_cast<double>(ray);
     const Eigen::Vector2d u(std::cos(theta), std::sin(theta));
@@ -77,7 +79,8 @@ void castEdge(const Eigen::Vector2d& centre, const Eigen::Vector2d& a, const Eig
 }  // namespace
 
 void ResamplingOptions::validate() const {
-  if (point_count < 8) throw std::invalid_argument("resampling point_count must be >= 8, got " + std::to_string(point_count));
+  if (point_count < 8)
+    throw std::invalid_argument("resampling point_count must be >= 8, got " + std::to_string(point_count));
   if (fourier_harmonics < 1 || 2 * fourier_harmonics >= point_count)
     throw std::invalid_argument("resampling fourier_harmonics must be in [1, point_count/2), got " +
                                 std::to_string(fourier_harmonics));

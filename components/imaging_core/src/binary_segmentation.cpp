@@ -71,20 +71,22 @@ double signedAreaOf(const std::vector<Eigen::Vector2d>& points) {
   return 0.5 * twice;
 }
 
-SegmentedSection toSection(const cv::Mat& object_level, const std::vector<cv::Point>& ring, const ImageGeometry& geometry,
-                           const BinarySegmentationOptions& options) {
+SegmentedSection toSection(const cv::Mat& object_level, const std::vector<cv::Point>& ring,
+                           const ImageGeometry& geometry, const BinarySegmentationOptions& options) {
   SegmentedSection section;
   std::size_t refined = 0;
   double contrast = 0.0;
   section.contour.points.reserve(ring.size());
   for (std::size_t i = 0; i < ring.size(); ++i) {
-    const Refinement r = options.subpixel ? refineVertex(object_level, ring, i) : Refinement{cv::Point2d(ring[i]), true, 1.0};
+    const Refinement r =
+        options.subpixel ? refineVertex(object_level, ring, i) : Refinement{cv::Point2d(ring[i]), true, 1.0};
     refined += r.refined ? 1 : 0;
     contrast += std::clamp(r.contrast, 0.0, 1.0);
     section.contour.points.push_back(geometry.pixelToProbe(r.point.x, r.point.y));
   }
   // Image rows grow with +Y, columns with +X: the pixel grid is not mirrored, but check the sign.
-  if (signedAreaOf(section.contour.points) < 0.0) std::reverse(section.contour.points.begin(), section.contour.points.end());
+  if (signedAreaOf(section.contour.points) < 0.0)
+    std::reverse(section.contour.points.begin(), section.contour.points.end());
   if (options.resample_points > 0)
     section.contour.points =
         resamplePolar(section.contour.points, polygonCentroid(section.contour.points), options.resample_points);

@@ -34,7 +34,9 @@ cv::Mat psfKernel(double sigma_px, double carrier_period_px, int phase /*0: none
   return k;
 }
 
-std::uint64_t frameSeed(std::uint64_t seed, std::uint64_t frame) { return seed * 0x9E3779B97F4A7C15ULL ^ (frame + 0x632BE59BD9B4E019ULL); }
+std::uint64_t frameSeed(std::uint64_t seed, std::uint64_t frame) {
+  return seed * 0x9E3779B97F4A7C15ULL ^ (frame + 0x632BE59BD9B4E019ULL);
+}
 
 }  // namespace
 
@@ -64,9 +66,10 @@ BModeRenderer::BModeRenderer(const ImageGeometry& geometry, const BModeParameter
   // laterally: the axial I/Q filtering and compression run on every d-th column (d = decimation_)
   // and the result is interpolated back. The scatterers are still sampled at every pixel, so the
   // speckle follows sub-column probe motion.
-  decimation_ = parameters_.lateral_decimation > 0
-                    ? parameters_.lateral_decimation
-                    : std::max(1, static_cast<int>(std::floor(parameters_.psf_sigma_lateral / (1.5 * geometry_.spacing_x))));
+  decimation_ =
+      parameters_.lateral_decimation > 0
+          ? parameters_.lateral_decimation
+          : std::max(1, static_cast<int>(std::floor(parameters_.psf_sigma_lateral / (1.5 * geometry_.spacing_x))));
   work_geometry_ = geometry_;
   work_geometry_.width_px = (geometry_.width_px - 1) / decimation_ + 1;
   work_geometry_.spacing_x = geometry_.spacing_x * decimation_;
@@ -86,8 +89,9 @@ BModeRenderer::BModeRenderer(const ImageGeometry& geometry, const BModeParameter
   row_offset_.resize(geometry_.height_px);
   for (int r = 0; r < geometry_.height_px; ++r) {
     const double depth = std::max(0.0, geometry_.pixelToProbe(0, r).y());
-    row_offset_[r] = static_cast<float>(grey_per_db * (-parameters_.attenuation_db_per_m * depth - 20.0 * std::log10(reference_envelope_) +
-                                                       parameters_.gain_db + parameters_.dynamic_range_db - kHeadroomDb));
+    row_offset_[r] = static_cast<float>(grey_per_db * (-parameters_.attenuation_db_per_m * depth -
+                                                       20.0 * std::log10(reference_envelope_) + parameters_.gain_db +
+                                                       parameters_.dynamic_range_db - kHeadroomDb));
   }
 }
 
@@ -184,11 +188,13 @@ double BModeRenderer::calibrateReferenceEnvelope() const {
   cv::Mat patch(std::min(geometry_.height_px, 128), std::min(geometry_.width_px, 128), CV_32F);
   const ImagePlane plane(Pose::identity(), geometry_);
   for (int r = 0; r < patch.rows; ++r)
-    scatterers_.sampleLine(plane.rowStart(r) + Eigen::Vector3d(0.5, 0.5, 0.5), plane.column_step, patch.cols, patch.ptr<float>(r));
+    scatterers_.sampleLine(plane.rowStart(r) + Eigen::Vector3d(0.5, 0.5, 0.5), plane.column_step, patch.cols,
+                           patch.ptr<float>(r));
   cv::Mat lateral, in_phase, quadrature, env;
   cv::sepFilter2D(patch, lateral, CV_32F, lateral_kernel_.t(), unit_kernel_, cv::Point(-1, -1), 0, cv::BORDER_REFLECT);
   cv::sepFilter2D(lateral, in_phase, CV_32F, unit_kernel_, axial_cos_kernel_, cv::Point(-1, -1), 0, cv::BORDER_REFLECT);
-  cv::sepFilter2D(lateral, quadrature, CV_32F, unit_kernel_, axial_sin_kernel_, cv::Point(-1, -1), 0, cv::BORDER_REFLECT);
+  cv::sepFilter2D(lateral, quadrature, CV_32F, unit_kernel_, axial_sin_kernel_, cv::Point(-1, -1), 0,
+                  cv::BORDER_REFLECT);
   cv::magnitude(in_phase, quadrature, env);
   const double mean = cv::mean(env)[0];
   return mean > 0.0 ? mean : 1.0;
@@ -199,9 +205,11 @@ cv::Mat BModeRenderer::render(const ObjectField& field, const Pose& world_T_prob
   return renderFromMask(sectionMask(field, world_T_probe, geometry_, parameters_.mask), world_T_probe, frame_index);
 }
 
-cv::Mat BModeRenderer::renderFromMask(const cv::Mat& inside_mask, const Pose& world_T_probe, std::uint64_t frame_index) const {
+cv::Mat BModeRenderer::renderFromMask(const cv::Mat& inside_mask, const Pose& world_T_probe,
+                                      std::uint64_t frame_index) const {
   if (!world_T_probe.allFinite()) throw std::invalid_argument("B-mode render: probe pose is not finite");
-  if (inside_mask.type() != CV_8UC1 || inside_mask.cols != geometry_.width_px || inside_mask.rows != geometry_.height_px)
+  if (inside_mask.type() != CV_8UC1 || inside_mask.cols != geometry_.width_px ||
+      inside_mask.rows != geometry_.height_px)
     throw InvalidImage("B-mode render: the inside mask must be CV_8UC1 of the geometry's size");
   cv::Mat binary;
   cv::compare(inside_mask, 0, binary, cv::CMP_GT);  // any nonzero label -> 255

@@ -29,7 +29,8 @@ void drawContours(cv::Mat& canvas, const std::vector<Contour>& contours, const I
     if (contour.points.empty()) continue;
     const auto points = toFixedPoint(contour, geometry);
     cv::polylines(canvas, points, true, colour, style.thickness, cv::LINE_AA, kShift);
-    if (style.mark_first_point) cv::circle(canvas, points.front(), 3 << kShift, colour, cv::FILLED, cv::LINE_AA, kShift);
+    if (style.mark_first_point)
+      cv::circle(canvas, points.front(), 3 << kShift, colour, cv::FILLED, cv::LINE_AA, kShift);
   }
 }
 

@@ -10,7 +10,8 @@ FourierContour::FourierContour(const Eigen::Vector2d& centre, const Eigen::Vecto
     : centre_(centre), coefficients_(coefficients) {
   if (coefficients.size() < 1 || coefficients.size() % 2 == 0)
     throw std::invalid_argument("FourierContour: coefficients must be (a0, a1, b1, ..., aK, bK)");
-  if (!centre.allFinite() || !coefficients.allFinite()) throw std::invalid_argument("FourierContour: non-finite values");
+  if (!centre.allFinite() || !coefficients.allFinite())
+    throw std::invalid_argument("FourierContour: non-finite values");
 }
 
 FourierContour FourierContour::circle(const Eigen::Vector2d& centre, double radius, int harmonics) {
@@ -48,7 +49,8 @@ Eigen::Vector2d FourierContour::tangent(double theta) const {
 }
 
 double FourierContour::area() const {
-  return M_PI * (coefficients_[0] * coefficients_[0] + 0.5 * coefficients_.tail(coefficients_.size() - 1).squaredNorm());
+  return M_PI *
+         (coefficients_[0] * coefficients_[0] + 0.5 * coefficients_.tail(coefficients_.size() - 1).squaredNorm());
 }
 
 Eigen::Vector2d FourierContour::centroid(int samples) const {

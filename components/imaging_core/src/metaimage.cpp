@@ -79,7 +79,8 @@ Eigen::Vector3i parseDimSize(const std::string& text, const std::string& path) {
   for (int a = 0; a < 3; ++a) {
     // Range first: casting a double beyond int's range is undefined.
     if (!(dims[a] >= 1 && dims[a] <= std::numeric_limits<int>::max()) || dims[a] != std::floor(dims[a]))
-      throw VolumeFormatError(path + ": bad MetaImage header: DimSize must hold 3 positive integers, got '" + text + "'");
+      throw VolumeFormatError(path + ": bad MetaImage header: DimSize must hold 3 positive integers, got '" + text +
+                              "'");
     size[a] = static_cast<int>(dims[a]);
   }
   return size;

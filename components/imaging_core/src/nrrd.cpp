@@ -91,7 +91,8 @@ void parseGeometry(const NrrdHeader& header, double unit, const std::string& pat
     const auto axes = parseVectors(directions->second, 3, path + ": space directions");
     for (int a = 0; a < 3; ++a) {
       spacing[a] = axes[a].norm() * unit;
-      if (!(spacing[a] > 0.0)) throw VolumeFormatError(path + ": space directions: axis " + std::to_string(a) + " is zero");
+      if (!(spacing[a] > 0.0))
+        throw VolumeFormatError(path + ": space directions: axis " + std::to_string(a) + " is zero");
       pose.rotation.col(a) = axes[a].normalized();
     }
     if (!(pose.rotation.transpose() * pose.rotation).isIdentity(1e-5) || pose.rotation.determinant() < 0.0)
@@ -103,7 +104,8 @@ void parseGeometry(const NrrdHeader& header, double unit, const std::string& pat
     spacing = Eigen::Vector3d(s[0], s[1], s[2]) * unit;
   }
   const auto origin = header.fields.find("space origin");
-  if (origin != header.fields.end()) pose.translation = parseVectors(origin->second, 1, path + ": space origin")[0] * unit;
+  if (origin != header.fields.end())
+    pose.translation = parseVectors(origin->second, 1, path + ": space origin")[0] * unit;
 }
 
 }  // namespace
@@ -115,7 +117,8 @@ Volume loadNrrd(const std::string& path, const VolumeFileOptions& options) {
 Volume parseNrrd(const std::string& file, const std::string& path, const VolumeFileOptions& options) {
   const NrrdHeader header = parseNrrdHeader(file, path);
   const std::string& dimension = requireField(header, "dimension", path);
-  if (dimension != "3") throw VolumeFormatError(path + ": dimension: " + dimension + ", only 3-D volumes are supported");
+  if (dimension != "3")
+    throw VolumeFormatError(path + ": dimension: " + dimension + ", only 3-D volumes are supported");
   const auto sizes = parseNumbers(requireField(header, "sizes", path), 3, path + ": sizes");
   Eigen::Vector3i size;
   for (int a = 0; a < 3; ++a) {

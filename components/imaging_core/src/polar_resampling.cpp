@@ -38,7 +38,8 @@ std::vector<Eigen::Vector2d> resamplePolar(const std::vector<Eigen::Vector2d>& p
       const double s = (a.x() * u.y() - a.y() * u.x()) / denom;
       if (t > 0.0 && s >= 0.0 && s <= 1.0) best = std::max(best, t);
     }
-    if (best < 0.0) throw std::invalid_argument("resamplePolar: a ray from the centre misses the polygon (centre outside it)");
+    if (best < 0.0)
+      throw std::invalid_argument("resamplePolar: a ray from the centre misses the polygon (centre outside it)");
     out[j] = centre + best * u;
   }
   return out;

@@ -31,7 +31,8 @@ double median(std::vector<double> values) {
 
 void PolarSnakeOptions::validate() const {
   auto positive = [](double v, const char* name) {
-    if (!(v > 0.0) || !std::isfinite(v)) throw std::invalid_argument(std::string("polar snake: ") + name + " must be positive");
+    if (!(v > 0.0) || !std::isfinite(v))
+      throw std::invalid_argument(std::string("polar snake: ") + name + " must be positive");
   };
   if (harmonics < 1 || harmonics > 32) throw std::invalid_argument("polar snake: harmonics must be in 1..32");
   if (rays < 4 * harmonics + 2) throw std::invalid_argument("polar snake: rays must be at least 4 * harmonics + 2");
@@ -87,7 +88,8 @@ class PolarSnake::SmoothedImage {
     const Eigen::Vector2d px = geometry_.probeToPixel(probe_point);
     const double col = px.x() - region_.x, row = px.y() - region_.y;
     if (!(col >= 0.0 && row >= 0.0 && col <= smoothed_.cols - 1.0 && row <= smoothed_.rows - 1.0)) return false;
-    const int c = std::min(static_cast<int>(col), smoothed_.cols - 2), r = std::min(static_cast<int>(row), smoothed_.rows - 2);
+    const int c = std::min(static_cast<int>(col), smoothed_.cols - 2),
+              r = std::min(static_cast<int>(row), smoothed_.rows - 2);
     const double fc = col - c, fr = row - r;
     const float* top = smoothed_.ptr<float>(r);
     const float* bottom = smoothed_.ptr<float>(r + 1);
@@ -109,7 +111,7 @@ PolarSnake::PolarSnake(const ImageGeometry& geometry, const PolarSnakeOptions& o
 }
 
 PolarSnake::RayEdges PolarSnake::searchEdges(const SmoothedImage& image, const FourierContour& model, double band,
-                                              int polarity_sign, EdgeChoice choice) const {
+                                             int polarity_sign, EdgeChoice choice) const {
   const double step = std::min(geometry_.spacing_x, geometry_.spacing_y);
   const int window = std::max(2, static_cast<int>(std::lround(options_.edge_window / step)));
   const int half_band = std::max(1, static_cast<int>(std::ceil(band / step)));
@@ -198,7 +200,8 @@ PolarSnake::RayEdges PolarSnake::searchEdges(const SmoothedImage& image, const F
         value[t][m] = best + scores[i][m];
       }
     }
-    int m = static_cast<int>(std::max_element(value[laps - 1].begin(), value[laps - 1].end()) - value[laps - 1].begin());
+    int m =
+        static_cast<int>(std::max_element(value[laps - 1].begin(), value[laps - 1].end()) - value[laps - 1].begin());
     for (int t = laps - 1; t >= 0; --t) {
       if (t >= n / 2 && t < n / 2 + n) chosen[usable[(t + n / 2) % n]] = m;
       m = from[t][m];
@@ -227,7 +230,8 @@ std::optional<FourierContour> PolarSnake::fitToEdges(const RayEdges& edges, cons
   const int k = model.harmonics();
   std::vector<double> weight(edges.theta.size(), 0.0);
   for (std::size_t i = 0; i < weight.size(); ++i)
-    weight[i] = edges.valid[i] ? std::min(edges.score[i], 3.0 * options_.min_edge_score) / options_.min_edge_score : 0.0;
+    weight[i] =
+        edges.valid[i] ? std::min(edges.score[i], 3.0 * options_.min_edge_score) / options_.min_edge_score : 0.0;
   const Eigen::VectorXd prior = use_prior ? model.coefficients() : Eigen::VectorXd();
   const double prior_weight = use_prior ? options_.temporal_weight : 0.0;
   Eigen::VectorXd x = fitFourierRadius(edges.theta, edges.radius, weight, k, options_.smoothness, prior, prior_weight);
@@ -235,13 +239,15 @@ std::optional<FourierContour> PolarSnake::fitToEdges(const RayEdges& edges, cons
   for (int round = 0; round < 2; ++round) {
     std::vector<double> residual;
     for (std::size_t i = 0; i < weight.size(); ++i)
-      if (weight[i] > 0.0) residual.push_back(std::abs(edges.radius[i] - FourierContour::basis(edges.theta[i], k).dot(x)));
+      if (weight[i] > 0.0)
+        residual.push_back(std::abs(edges.radius[i] - FourierContour::basis(edges.theta[i], k).dot(x)));
     if (static_cast<int>(residual.size()) < 2 * k + 1) return std::nullopt;
     const double sigma = std::max(1.4826 * median(residual), std::min(geometry_.spacing_x, geometry_.spacing_y));
     int kept = 0;
     for (std::size_t i = 0; i < weight.size(); ++i) {
       if (weight[i] <= 0.0) continue;
-      if (std::abs(edges.radius[i] - FourierContour::basis(edges.theta[i], k).dot(x)) > options_.outlier_threshold * sigma)
+      if (std::abs(edges.radius[i] - FourierContour::basis(edges.theta[i], k).dot(x)) >
+          options_.outlier_threshold * sigma)
         weight[i] = 0.0;
       else
         ++kept;
@@ -258,7 +264,8 @@ double PolarSnake::outsideFraction(const FourierContour& model) const {
   int outside = 0;
   for (const auto& p : model.samplePoints(kSamples)) {
     const Eigen::Vector2d px = geometry_.probeToPixel(p);
-    if (px.x() < 0.0 || px.y() < 0.0 || px.x() > geometry_.width_px - 1.0 || px.y() > geometry_.height_px - 1.0) ++outside;
+    if (px.x() < 0.0 || px.y() < 0.0 || px.x() > geometry_.width_px - 1.0 || px.y() > geometry_.height_px - 1.0)
+      ++outside;
   }
   return static_cast<double>(outside) / kSamples;
 }
@@ -282,7 +289,8 @@ cv::Rect regionAround(const FourierContour& model, double margin, const ImageGeo
   }
   const Eigen::Vector2d a = geometry.probeToPixel(lo - Eigen::Vector2d::Constant(margin));
   const Eigen::Vector2d b = geometry.probeToPixel(hi + Eigen::Vector2d::Constant(margin));
-  const int x0 = static_cast<int>(std::floor(std::max(a.x(), -1.0))), y0 = static_cast<int>(std::floor(std::max(a.y(), -1.0)));
+  const int x0 = static_cast<int>(std::floor(std::max(a.x(), -1.0))),
+            y0 = static_cast<int>(std::floor(std::max(a.y(), -1.0)));
   const int x1 = static_cast<int>(std::ceil(std::min(b.x(), geometry.width_px + 1.0)));
   const int y1 = static_cast<int>(std::ceil(std::min(b.y(), geometry.height_px + 1.0)));
   return {x0, y0, std::max(0, x1 - x0 + 1), std::max(0, y1 - y0 + 1)};
@@ -399,8 +407,10 @@ SnakeResult PolarSnake::initialiseFromSeed(const cv::Mat& image, const Eigen::Ve
   const double r_max = std::max(options_.seed_search_radius, 2.0 * r_min);
   const FourierContour probe_circle = FourierContour::circle(seed, 0.5 * (r_min + r_max), 2);
   const double band = 0.5 * (r_max - r_min);
-  const SmoothedImage smoothed(image, geometry_, regionAround(probe_circle, band + options_.edge_window + 3.0 * options_.smoothing_sigma, geometry_),
-                               options_.smoothing_sigma);
+  const SmoothedImage smoothed(
+      image, geometry_,
+      regionAround(probe_circle, band + options_.edge_window + 3.0 * options_.smoothing_sigma, geometry_),
+      options_.smoothing_sigma);
   RayEdges edges;
   if (options_.polarity == ObjectPolarity::Auto) {
     const RayEdges dark = searchEdges(smoothed, probe_circle, band, 1, EdgeChoice::Anywhere);
@@ -416,7 +426,8 @@ SnakeResult PolarSnake::initialiseFromSeed(const cv::Mat& image, const Eigen::Ve
                             percent(edges.validFraction()) + " of the rays found an edge (seed outside the object?)");
   const auto coarse = fitToEdges(edges, probe_circle, false);
   if (!coarse || coarse->minimumRadius() <= 0.0)
-    throw SegmentationError("polar snake: the edges around the seed " + describePoint(seed) + " do not form a closed contour");
+    throw SegmentationError("polar snake: the edges around the seed " + describePoint(seed) +
+                            " do not form a closed contour");
   // Lift the low-order fit to the full model, then refine on the same image.
   Eigen::VectorXd full = Eigen::VectorXd::Zero(2 * options_.harmonics + 1);
   const int shared = std::min<int>(static_cast<int>(coarse->coefficients().size()), static_cast<int>(full.size()));
@@ -432,7 +443,8 @@ SnakeResult PolarSnake::initialiseFromSeed(const cv::Mat& image, const Eigen::Ve
   }
   const Eigen::Vector2d d = seed - model.centre();
   if (d.norm() >= model.radius(std::atan2(d.y(), d.x())))
-    throw SegmentationError("polar snake: the seed " + describePoint(seed) + " is not inside the contour found near it");
+    throw SegmentationError("polar snake: the seed " + describePoint(seed) +
+                            " is not inside the contour found near it");
   return result;
 }
 

@@ -45,7 +45,8 @@ float ScattererField::amplitude(const Eigen::Vector3d& world_point) const {
   return value;
 }
 
-void ScattererField::sampleLine(const Eigen::Vector3d& start, const Eigen::Vector3d& step, int count, float* out) const {
+void ScattererField::sampleLine(const Eigen::Vector3d& start, const Eigen::Vector3d& step, int count,
+                                float* out) const {
   const Eigen::Vector3d s = start / spacing_, d = step / spacing_;
   std::int64_t ci = INT64_MIN, cj = 0, ck = 0;
   float n[8] = {};
@@ -56,7 +57,8 @@ void ScattererField::sampleLine(const Eigen::Vector3d& start, const Eigen::Vecto
     if (i != ci || j != cj || k != ck) {
       if (i == ci + 1 && j == cj && k == ck) {  // one cell along x: reuse the shared face
         n[0] = n[1], n[2] = n[3], n[4] = n[5], n[6] = n[7];
-        n[1] = node(i + 1, j, k), n[3] = node(i + 1, j + 1, k), n[5] = node(i + 1, j, k + 1), n[7] = node(i + 1, j + 1, k + 1);
+        n[1] = node(i + 1, j, k), n[3] = node(i + 1, j + 1, k), n[5] = node(i + 1, j, k + 1),
+        n[7] = node(i + 1, j + 1, k + 1);
       } else {
         for (int c = 0; c < 8; ++c) n[c] = node(i + (c & 1), j + ((c >> 1) & 1), k + (c >> 2));
       }

@@ -51,7 +51,8 @@ cv::Mat sectionMask(const ObjectField& field, const Pose& world_T_probe, const I
       const bool uniform = a == corner.at<unsigned char>(i, j + 1) && a == corner.at<unsigned char>(i + 1, j) &&
                            a == corner.at<unsigned char>(i + 1, j + 1);
       if (uniform)
-        for (int r = r0; r < r1; ++r) std::memset(mask.ptr<unsigned char>(r) + c0, a, static_cast<std::size_t>(c1 - c0));
+        for (int r = r0; r < r1; ++r)
+          std::memset(mask.ptr<unsigned char>(r) + c0, a, static_cast<std::size_t>(c1 - c0));
       else
         evaluateBlock(field, plane, c0, r0, c1, r1, mask);
     }

@@ -62,7 +62,8 @@ float Volume::sampleIndex(const Eigen::Vector3d& index, float outside) const {
   const int j = std::min(static_cast<int>(y), std::max(size_.y() - 2, 0));
   const int k = std::min(static_cast<int>(z), std::max(size_.z() - 2, 0));
   const float fx = static_cast<float>(x - i), fy = static_cast<float>(y - j), fz = static_cast<float>(z - k);
-  const int i1 = std::min(i + 1, size_.x() - 1), j1 = std::min(j + 1, size_.y() - 1), k1 = std::min(k + 1, size_.z() - 1);
+  const int i1 = std::min(i + 1, size_.x() - 1), j1 = std::min(j + 1, size_.y() - 1),
+            k1 = std::min(k + 1, size_.z() - 1);
   auto lerp = [](float a, float b, float t) { return a + (b - a) * t; };
   const float c00 = lerp(at(i, j, k), at(i1, j, k), fx);
   const float c10 = lerp(at(i, j1, k), at(i1, j1, k), fx);

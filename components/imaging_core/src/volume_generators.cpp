@@ -7,9 +7,11 @@ namespace sonoservo::imaging {
 namespace {
 
 Eigen::Vector3i voxelCount(const VolumeBox& box) {
-  if (!(box.spacing > 0.0) || !std::isfinite(box.spacing)) throw std::invalid_argument("volume box: spacing must be positive");
+  if (!(box.spacing > 0.0) || !std::isfinite(box.spacing))
+    throw std::invalid_argument("volume box: spacing must be positive");
   const Eigen::Vector3d extent = box.max_corner - box.min_corner;
-  if (!(extent.array() > 0.0).all()) throw std::invalid_argument("volume box: max_corner must exceed min_corner on every axis");
+  if (!(extent.array() > 0.0).all())
+    throw std::invalid_argument("volume box: max_corner must exceed min_corner on every axis");
   return (extent / box.spacing).array().floor().cast<int>() + 1;
 }
 
@@ -38,9 +40,9 @@ std::shared_ptr<ObjectField> makeAsymmetricField(const Eigen::Vector3d& centre) 
     return Pose::fromVector(v);
   };
   const std::vector<Lobe> lobes = {
-      {{0.011, 0.007, 0.009}, at(0, 0, 0, 0, 0, 0.2)},                       // body
-      {{0.006, 0.005, 0.005}, at(0.009, -0.005, 0.003, 0.3, 0, 0)},          // bulge, up and right
-      {{0.007, 0.0035, 0.004}, at(-0.007, 0.006, -0.002, 0, 0.4, -0.6)},     // tilted lower-left arm
+      {{0.011, 0.007, 0.009}, at(0, 0, 0, 0, 0, 0.2)},                    // body
+      {{0.006, 0.005, 0.005}, at(0.009, -0.005, 0.003, 0.3, 0, 0)},       // bulge, up and right
+      {{0.007, 0.0035, 0.004}, at(-0.007, 0.006, -0.002, 0, 0.4, -0.6)},  // tilted lower-left arm
   };
   return std::make_shared<FunctionField>([lobes](const Eigen::Vector3d& world_point) {
     double f = std::numeric_limits<double>::infinity();

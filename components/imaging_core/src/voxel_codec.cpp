@@ -36,8 +36,7 @@ std::size_t expectedDataBytes(const Eigen::Vector3i& size, VoxelType type, const
 void requireDataBytes(std::size_t present, std::size_t expected, VoxelType type, const std::string& source) {
   if (present < expected)
     throw VolumeFormatError(source + ": truncated data: the header's dimensions need " + std::to_string(expected) +
-                            " bytes of " + toString(type) + " but only " + std::to_string(present) +
-                            " are present");
+                            " bytes of " + toString(type) + " but only " + std::to_string(present) + " are present");
   if (present > expected)
     throw VolumeFormatError(source + ": the data holds " + std::to_string(present) + " bytes but the header's " +
                             "dimensions need " + std::to_string(expected) + " (wrong dimensions or voxel type?)");
@@ -112,9 +111,8 @@ std::string gunzip(const std::string& compressed, std::size_t expected_bytes, co
   // the announced size is refused before the output is allocated.
   constexpr std::size_t kMaxDeflateRatio = 1032;
   if (expected_bytes / kMaxDeflateRatio > compressed.size() + 64)
-    throw VolumeFormatError(source + ": gzip data of " + std::to_string(compressed.size()) +
-                            " bytes cannot hold the " + std::to_string(expected_bytes) +
-                            " bytes the header's dimensions need (truncated)");
+    throw VolumeFormatError(source + ": gzip data of " + std::to_string(compressed.size()) + " bytes cannot hold the " +
+                            std::to_string(expected_bytes) + " bytes the header's dimensions need (truncated)");
   z_stream stream{};
   // 32 + MAX_WBITS: accept both gzip (NRRD) and zlib (MetaIO CompressedData) streams.
   if (inflateInit2(&stream, 32 + MAX_WBITS) != Z_OK) throw VolumeFormatError(source + ": cannot start gzip decoder");

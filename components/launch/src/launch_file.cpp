@@ -45,7 +45,8 @@ YAML::Node substituteAll(const YAML::Node& node, const LaunchFile& launch, const
   }
   if (node.IsSequence()) {
     YAML::Node out(YAML::NodeType::Sequence);
-    for (std::size_t i = 0; i < node.size(); ++i) out.push_back(substituteAll(node[i], launch, where + "[" + std::to_string(i) + "]"));
+    for (std::size_t i = 0; i < node.size(); ++i)
+      out.push_back(substituteAll(node[i], launch, where + "[" + std::to_string(i) + "]"));
     return out;
   }
   if (node.IsMap()) {
@@ -109,10 +110,15 @@ std::string substitute(const std::string& text, const LaunchFile& launch, const 
     if (close == std::string::npos) throw LaunchError(where + ": unterminated substitution in '" + text + "'");
     out += text.substr(at, open - at);
     const std::string name = text.substr(open + 2, close - open - 2);
-    if (name == "scenario") out += launch.scenario.string();
-    else if (name == "domain") out += std::to_string(launch.domain);
-    else if (name == "launch_dir") out += launch.file.parent_path().string();
-    else throw LaunchError(where + ": unknown substitution $(" + name + ") (known: $(scenario), $(domain), $(launch_dir))");
+    if (name == "scenario")
+      out += launch.scenario.string();
+    else if (name == "domain")
+      out += std::to_string(launch.domain);
+    else if (name == "launch_dir")
+      out += launch.file.parent_path().string();
+    else
+      throw LaunchError(where + ": unknown substitution $(" + name +
+                        ") (known: $(scenario), $(domain), $(launch_dir))");
     at = close + 1;
   }
   return out + text.substr(at);
@@ -120,7 +126,8 @@ std::string substitute(const std::string& text, const LaunchFile& launch, const 
 
 LaunchFile parseLaunchFile(const YAML::Node& root, const std::filesystem::path& file, const LaunchOverrides& overrides,
                            const std::vector<std::string>& knownTypes) {
-  if (!root || !root.IsMap()) throw LaunchError(file.string() + ": a launch file is a map (scenario, domain, containers)");
+  if (!root || !root.IsMap())
+    throw LaunchError(file.string() + ": a launch file is a map (scenario, domain, containers)");
   allowOnly(root, "", {"scenario", "domain", "mission", "containers"});
   LaunchFile launch;
   launch.file = std::filesystem::absolute(file).lexically_normal();
@@ -134,10 +141,12 @@ LaunchFile parseLaunchFile(const YAML::Node& root, const std::filesystem::path& 
   // filesystem_error escaping the parser (found by fuzz_launch_yaml).
   std::error_code error;
   if (!std::filesystem::exists(launch.scenario, error))
-    throw LaunchError("scenario: no file '" + launch.scenario.string() + "'" + (error ? " (" + error.message() + ")" : ""));
+    throw LaunchError("scenario: no file '" + launch.scenario.string() + "'" +
+                      (error ? " (" + error.message() + ")" : ""));
   launch.domain = root["domain"] ? scalar<int>(root["domain"], "domain", "an integer") : 0;
   if (overrides.domain) launch.domain = *overrides.domain;
-  if (launch.domain < 0 || launch.domain > 232) throw LaunchError("domain: must be in [0, 232] (got " + std::to_string(launch.domain) + ")");
+  if (launch.domain < 0 || launch.domain > 232)
+    throw LaunchError("domain: must be in [0, 232] (got " + std::to_string(launch.domain) + ")");
   if (const auto m = root["mission"]) {
     allowOnly(m, "mission", {"vendor", "timeout", "capture"});
     if (m["capture"]) launch.mission.capture = requiredText(m, "mission", "capture");
@@ -156,34 +165,42 @@ LaunchFile parseLaunchFile(const YAML::Node& root, const std::filesystem::path& 
   std::set<std::string> containerNames, componentNames;
   for (std::size_t i = 0; i < containers.size(); ++i) {
     const std::string where = "containers[" + std::to_string(i) + "]";
-    allowOnly(containers[i], where, {"name", "vendor", "components", "interface", "peers", "respawn", "respawn_delay", "respawn_max"});
+    allowOnly(containers[i], where,
+              {"name", "vendor", "components", "interface", "peers", "respawn", "respawn_delay", "respawn_max"});
     ContainerEntry c;
     c.name = requiredText(containers[i], where, "name");
-    if (!containerNames.insert(c.name).second) throw LaunchError(path(where, "name") + ": container '" + c.name + "' is named twice");
+    if (!containerNames.insert(c.name).second)
+      throw LaunchError(path(where, "name") + ": container '" + c.name + "' is named twice");
     c.vendor = requiredText(containers[i], where, "vendor");
     checkVendor(c.vendor, path(where, "vendor"));
     if (containers[i]["interface"]) c.interfaceAddress = requiredText(containers[i], where, "interface");
     if (const auto peers = containers[i]["peers"]) {
       if (!peers.IsSequence()) throw LaunchError(path(where, "peers") + ": expected a list of IPv4 addresses");
       for (std::size_t k = 0; k < peers.size(); ++k)
-        c.peers.push_back(scalar<std::string>(peers[k], path(where, "peers") + "[" + std::to_string(k) + "]", "an IPv4 address"));
+        c.peers.push_back(
+            scalar<std::string>(peers[k], path(where, "peers") + "[" + std::to_string(k) + "]", "an IPv4 address"));
     }
-    if (containers[i]["respawn"]) c.respawn = scalar<bool>(containers[i]["respawn"], path(where, "respawn"), "true or false");
+    if (containers[i]["respawn"])
+      c.respawn = scalar<bool>(containers[i]["respawn"], path(where, "respawn"), "true or false");
     if (containers[i]["respawn_delay"]) {
       c.respawn_delay = scalar<double>(containers[i]["respawn_delay"], path(where, "respawn_delay"), "a number (s)");
-      if (!(c.respawn_delay >= 0 && c.respawn_delay <= 60)) throw LaunchError(path(where, "respawn_delay") + ": must be in [0, 60] s");
+      if (!(c.respawn_delay >= 0 && c.respawn_delay <= 60))
+        throw LaunchError(path(where, "respawn_delay") + ": must be in [0, 60] s");
     }
     if (containers[i]["respawn_max"]) {
       c.respawn_max = scalar<int>(containers[i]["respawn_max"], path(where, "respawn_max"), "an integer");
-      if (c.respawn_max < 1 || c.respawn_max > 100) throw LaunchError(path(where, "respawn_max") + ": must be in [1, 100]");
+      if (c.respawn_max < 1 || c.respawn_max > 100)
+        throw LaunchError(path(where, "respawn_max") + ": must be in [1, 100]");
     }
     const YAML::Node list = containers[i]["components"];
-    if (!list || !list.IsSequence() || list.size() == 0) throw LaunchError(path(where, "components") + ": expected a non-empty list");
+    if (!list || !list.IsSequence() || list.size() == 0)
+      throw LaunchError(path(where, "components") + ": expected a non-empty list");
     for (std::size_t k = 0; k < list.size(); ++k) {
       auto entry = parseComponent(list[k], where + ".components[" + std::to_string(k) + "]", launch, knownTypes);
       // Names are unique graph-wide: they name nodes and their log lines.
       if (!componentNames.insert(entry.name).second)
-        throw LaunchError(where + ".components[" + std::to_string(k) + "].name: component '" + entry.name + "' is named twice");
+        throw LaunchError(where + ".components[" + std::to_string(k) + "].name: component '" + entry.name +
+                          "' is named twice");
       c.components.push_back(std::move(entry));
     }
     launch.containers.push_back(std::move(c));

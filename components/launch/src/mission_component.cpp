@@ -1,13 +1,12 @@
 #include "sonoservo/launch/mission_component.hpp"
 
 #include <atomic>
+#include <optional>
 #include <iostream>
 
 #include <sonoservo/runtime/component_registry.hpp>
 #include <sonoservo/runtime/messages.hpp>
 #include <sonoservo/graph/message_conversions.hpp>
-
-#include <iostream>
 
 #ifdef SONOSERVO_HAVE_GRAPH_CAPTURE
 #include <sonoservo/perception/graph_probe.hpp>
@@ -30,18 +29,17 @@ Eigen::VectorXd vector(const std::vector<double>& v) {
 /// sizes agree (the message comes from outside: its sizes are checked, not trusted).
 Eigen::MatrixXd interactionOf(const msgs::ServoFeatures_& m) {
   const auto& data = m.interaction_matrix();
-  if (m.cols() != 6 || m.rows() == 0 || data.size() != static_cast<std::size_t>(m.rows()) * 6 || m.rows() != m.s().size())
+  if (m.cols() != 6 || m.rows() == 0 || data.size() != static_cast<std::size_t>(m.rows()) * 6 ||
+      m.rows() != m.s().size())
     return {};
   return Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 6, Eigen::RowMajor>>(data.data(), m.rows(), 6);
 }
 
-
-sim::Scenario scenarioParameter(runtime::Parameters& parameters) {
-  const std::string path = parameters.declare<std::string>("scenario", "", runtime::check::notEmpty());
+sim::Scenario loadScenario(const std::string& component, const std::string& path) {
   try {
     return sim::loadScenarioFile(path);
   } catch (const std::exception& e) {
-    throw runtime::ParameterError("component '" + parameters.componentName() + "': parameter 'scenario': " + e.what());
+    throw runtime::ParameterError("component '" + component + "': parameter 'scenario': " + e.what());
   }
 }
 
@@ -53,11 +51,13 @@ SectionCapture captureFor(const std::string& mode) {
 #ifdef SONOSERVO_HAVE_GRAPH_CAPTURE
   return [](const sim::Scenario& scenario, const Pose& pose, int index) {
     auto imager = perception::makeGraphImager(scenario);
-    perception::ImageSegmenter segmenter(imager->geometry(), perception::segmenterSettingsFor(scenario), &scenario.phantom);
+    perception::ImageSegmenter segmenter(imager->geometry(), perception::segmenterSettingsFor(scenario),
+                                         &scenario.phantom);
     const cv::Mat image = imager->image(pose, 1000000u + static_cast<std::uint64_t>(index));
     std::vector<Contour> sections;
     for (auto& s : segmenter.segment(image, pose)) sections.push_back(std::move(s.contour));
-    if (sections.empty()) throw std::runtime_error("no section segmented at the target pose: " + segmenter.lastProblem());
+    if (sections.empty())
+      throw std::runtime_error("no section segmented at the target pose: " + segmenter.lastProblem());
     return sections;
   };
 #else
@@ -77,7 +77,8 @@ std::string defaultCapture() {
 
 struct MissionComponent::Impl {
   mutable std::mutex mutex;
-  MissionRecorder recorder;
+  std::string scenario_path, capture;
+  std::optional<MissionRecorder> recorder;  ///< from onConfigure: the scenario and its captured targets
   MissionAction outcome = MissionAction::None;
   int sent = -1;
   std::string last_status = "no servo status yet";
@@ -89,39 +90,31 @@ struct MissionComponent::Impl {
   runtime::Subscription<geometry::PoseStamped_> poses;
   runtime::TimerHandle timer;
 
-  Impl(sim::Scenario scenario, const std::string& capture) : recorder(std::move(scenario), captureFor(capture)) {}
-
   void sendCurrentTarget() {  // with the mutex held
-    const int index = recorder.currentTarget();
+    if (!recorder) return;
+    const int index = recorder->currentTarget();
     if (index < 0 || index == sent) return;
     msgs::ServoTarget_ t;
     t.header().stamp().sec(static_cast<std::int32_t>(std::time(nullptr)));
     t.header().frame_id("world");
     t.target_id(static_cast<std::uint32_t>(index));
     std::string names;
-    for (const auto& n : recorder.scenario().feature_names) names += (names.empty() ? "" : ",") + n;
+    for (const auto& n : recorder->scenario().feature_names) names += (names.empty() ? "" : ",") + n;
     t.feature_set(names);
-    const auto& s_star = recorder.target(index).s_star;
+    const auto& s_star = recorder->target(index).s_star;
     t.s_star(std::vector<double>(s_star.data(), s_star.data() + s_star.size()));
     t.has_pose(true);  // informational: the servo uses s_star when it is given
-    t.pose(graph::toPoseMsg(recorder.scenario().targets[index].pose));
-    t.tolerance(recorder.scenario().control.tolerance);
+    t.pose(graph::toPoseMsg(recorder->scenario().targets[index].pose));
+    t.tolerance(recorder->scenario().control.tolerance);
     if (target.publish(t)) sent = index;
   }
 };
 
 MissionComponent::MissionComponent(const runtime::ComponentOptions& options)
-    : Component(options) {
-  sim::Scenario scenario = scenarioParameter(options.parameters);
-  const std::string capture = options.parameters.declare<std::string>("capture", defaultCapture(),
-                                                                      runtime::check::oneOf({"graph", "scenario"}));
-  try {
-    impl_ = std::make_unique<Impl>(std::move(scenario), capture);
-  } catch (const runtime::ParameterError&) {
-    throw;
-  } catch (const std::exception& e) {
-    throw runtime::ParameterError("component '" + name() + "': cannot capture the targets: " + e.what());
-  }
+    : Component(options), impl_(std::make_unique<Impl>()) {
+  impl_->scenario_path = options.parameters.declare<std::string>("scenario", "", runtime::check::notEmpty());
+  impl_->capture = options.parameters.declare<std::string>("capture", defaultCapture(),
+                                                           runtime::check::oneOf({"graph", "scenario"}));
   auto& ctx = context();
   Impl* impl = impl_.get();
   impl->target = ctx.createPublisher<msgs::ServoTarget_>("servo/target", runtime::qos::latched());
@@ -136,25 +129,28 @@ MissionComponent::MissionComponent(const runtime::ComponentOptions& options)
         s.reason = m->fault_reason();
         impl->last_status = std::string(control::toString(s.state)) + " target " + std::to_string(s.target_id) +
                             (s.reason.empty() ? "" : " (" + s.reason + ")");
-        const MissionAction action = impl->recorder.onStatus(s);
+        if (!impl->recorder) return;
+        const MissionAction action = impl->recorder->onStatus(s);
         if (action == MissionAction::SendTarget) impl->sendCurrentTarget();
         if (action == MissionAction::Done || action == MissionAction::Failed) impl->outcome = action;
       });
   impl->features = ctx.createSubscription<msgs::ServoFeatures_>(
       "servo/features", runtime::qos::stream(), [impl](const std::shared_ptr<const msgs::ServoFeatures_>& m) {
         std::lock_guard lock(impl->mutex);
-        impl->recorder.onFeatures(
-            FeatureSample{seconds(m->header().stamp()), static_cast<int>(m->target_id()), vector(m->s()), vector(m->s_star()),
-                          vector(m->error()), interactionOf(*m)});
+        if (!impl->recorder) return;
+        impl->recorder->onFeatures(FeatureSample{seconds(m->header().stamp()), static_cast<int>(m->target_id()),
+                                                 vector(m->s()), vector(m->s_star()), vector(m->error()),
+                                                 interactionOf(*m)});
       });
   impl->commands = ctx.createSubscription<geometry::TwistStamped_>(
       "servo/cmd_twist", runtime::qos::stream(), [impl](const std::shared_ptr<const geometry::TwistStamped_>& m) {
         const Twist v = graph::fromTwistMsg(m->twist());
         std::lock_guard lock(impl->mutex);
-        impl->recorder.onCommand(CommandSample{seconds(m->header().stamp()), v});
+        if (impl->recorder) impl->recorder->onCommand(CommandSample{seconds(m->header().stamp()), v});
       });
   impl->poses = ctx.createSubscription<geometry::PoseStamped_>(
-      "robot/probe_pose", runtime::qos::robotState(), [impl, log = &ctx.logger()](const std::shared_ptr<const geometry::PoseStamped_>& m) {
+      "robot/probe_pose", runtime::qos::robotState(),
+      [impl, log = &ctx.logger()](const std::shared_ptr<const geometry::PoseStamped_>& m) {
         Pose pose;
         try {
           pose = graph::fromPoseMsg(m->pose());
@@ -165,7 +161,7 @@ MissionComponent::MissionComponent(const runtime::ComponentOptions& options)
           return;
         }
         std::lock_guard lock(impl->mutex);
-        impl->recorder.onPose(PoseSample{seconds(m->header().stamp()), pose});
+        if (impl->recorder) impl->recorder->onPose(PoseSample{seconds(m->header().stamp()), pose});
       });
   // The first target once active (publishers open after onActivate); latched, so a servo that
   // starts later still gets it.
@@ -177,22 +173,46 @@ MissionComponent::MissionComponent(const runtime::ComponentOptions& options)
 
 MissionComponent::~MissionComponent() = default;
 
+// The scenario is read and every target's s* captured here, not at construction (a capture from
+// images renders and segments one frame per target).
+void MissionComponent::onConfigure() {
+  sim::Scenario scenario = loadScenario(name(), impl_->scenario_path);
+  std::optional<MissionRecorder> recorder;
+  try {
+    recorder.emplace(std::move(scenario), captureFor(impl_->capture));
+  } catch (const runtime::ParameterError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw runtime::ParameterError("component '" + name() + "': cannot capture the targets: " + e.what());
+  }
+  std::lock_guard lock(impl_->mutex);
+  impl_->recorder = std::move(recorder);
+  impl_->sent = -1;
+  impl_->outcome = MissionAction::None;
+}
+
+void MissionComponent::onCleanup() {
+  std::lock_guard lock(impl_->mutex);
+  impl_->recorder.reset();
+}
+
 MissionAction MissionComponent::outcome() const {
   std::lock_guard lock(impl_->mutex);
   return impl_->outcome;
 }
 void MissionComponent::abort(const std::string& reason) {
   std::lock_guard lock(impl_->mutex);
-  impl_->recorder.abort(reason);
+  if (impl_->recorder) impl_->recorder->abort(reason);
   if (impl_->outcome == MissionAction::None) impl_->outcome = MissionAction::Failed;
 }
 sim::SimulationResult MissionComponent::result() const {
   std::lock_guard lock(impl_->mutex);
-  return impl_->recorder.result();
+  if (!impl_->recorder) throw std::logic_error("mission '" + name() + "': no result before configure");
+  return impl_->recorder->result();
 }
 bool MissionComponent::robotAtRest(double window) const {
   std::lock_guard lock(impl_->mutex);
-  return impl_->recorder.atRest(window, 1e-6, 1e-5);
+  return impl_->recorder && impl_->recorder->atRest(window, 1e-6, 1e-5);
 }
 std::string MissionComponent::lastStatus() const {
   std::lock_guard lock(impl_->mutex);

@@ -46,7 +46,8 @@ MissionRecorder::MissionRecorder(sim::Scenario scenario, SectionCapture capture)
     exact_.push_back(exact);
     try {
       if (capture) {
-        targets_.push_back(control::targetFromSections(capture(scenario_, pose, static_cast<int>(i)), set_, "the target image"));
+        targets_.push_back(
+            control::targetFromSections(capture(scenario_, pose, static_cast<int>(i)), set_, "the target image"));
         continue;
       }
       targets_.push_back(control::captureScenarioTarget(scenario_, static_cast<int>(i), sensor.get()));
@@ -147,7 +148,8 @@ bool MissionRecorder::atRest(double window, double max_translation, double max_r
 Pose MissionRecorder::poseAt(double stamp) const {
   if (poses_.empty()) return scenario_.start_pose;
   // Poses arrive in stamp order from one robot; take the last one not after the frame.
-  auto it = std::upper_bound(poses_.begin(), poses_.end(), stamp, [](double t, const PoseSample& p) { return t < p.stamp; });
+  auto it =
+      std::upper_bound(poses_.begin(), poses_.end(), stamp, [](double t, const PoseSample& p) { return t < p.stamp; });
   if (it == poses_.begin()) return it->pose;
   return std::prev(it)->pose;
 }

@@ -18,13 +18,14 @@ constexpr std::size_t kMaxPendingContours = 16;
 // One estimator per section id, and ids come from outside: bounded like segmentation's `sections`
 // (1..16), so a stream of made-up ids cannot grow the estimator map without end.
 constexpr std::uint32_t kMaxSectionId = 15;
-}
+}  // namespace
 
 EstimationComponent::EstimationComponent(const runtime::ComponentOptions& options)
     : Component(options),
       scenario_path_(options.parameters.declare<std::string>("scenario", "", runtime::check::notEmpty())),
       method_(options.parameters.declare<std::string>(
-          "normals", "", [](const std::string& v) -> std::optional<std::string> {
+          "normals", "",
+          [](const std::string& v) -> std::optional<std::string> {
             if (v.empty() || v == "model" || v == "straight_line" || v == "curved_line" || v == "quadric" ||
                 v == "kalman")
               return std::nullopt;
@@ -35,8 +36,8 @@ EstimationComponent::EstimationComponent(const runtime::ComponentOptions& option
       pose_sub_(context().createSubscription<gm::PoseStamped_>(
           "probe/pose", runtime::qos::stream(),
           [this](const std::shared_ptr<const gm::PoseStamped_>& pose) { onPose(*pose); })),
-      contour_sub_(context().createSubscription<so::Contour_>(
-          "segmentation/contour", runtime::qos::stream(), [this](const ContourPtr& c) { onContour(c); })) {}
+      contour_sub_(context().createSubscription<so::Contour_>("segmentation/contour", runtime::qos::stream(),
+                                                              [this](const ContourPtr& c) { onContour(c); })) {}
 
 EstimationComponent::~EstimationComponent() = default;
 
@@ -81,7 +82,8 @@ void EstimationComponent::onContour(const ContourPtr& contour) {
   if (pending_.size() > kMaxPendingContours) {
     pending_.pop_front();
     logger().throttled(runtime::LogLevel::Warn, "contour dropped",
-                      std::string("contour dropped: no probe/pose with its stamp arrived (") + std::to_string(++unmatched_) + " so far)");
+                       std::string("contour dropped: no probe/pose with its stamp arrived (") +
+                           std::to_string(++unmatched_) + " so far)");
   }
 }
 
@@ -98,8 +100,8 @@ bool EstimationComponent::tryProcess(const ContourPtr& contour) {
 void EstimationComponent::process(const so::Contour_& msg, const Pose& world_T_probe) {
   if (msg.section_id() > kMaxSectionId) {
     logger().throttled(runtime::LogLevel::Warn, "contour rejected",
-                      "contour rejected: section_id " + std::to_string(msg.section_id()) + " > " +
-                                        std::to_string(kMaxSectionId) + " (" + std::to_string(++rejected_) + " so far)");
+                       "contour rejected: section_id " + std::to_string(msg.section_id()) + " > " +
+                           std::to_string(kMaxSectionId) + " (" + std::to_string(++rejected_) + " so far)");
     return;
   }
   Contour contour;
@@ -109,8 +111,9 @@ void EstimationComponent::process(const so::Contour_& msg, const Pose& world_T_p
     validateContour(contour);
     contour = counterClockwise(std::move(contour));
   } catch (const InvalidContour& e) {
-    logger().throttled(runtime::LogLevel::Warn, "contour rejected",
-                      std::string("contour rejected, no normals: ") + e.what() + " (" + std::to_string(++rejected_) + " so far)");
+    logger().throttled(
+        runtime::LogLevel::Warn, "contour rejected",
+        std::string("contour rejected, no normals: ") + e.what() + " (" + std::to_string(++rejected_) + " so far)");
     return;
   }
   so::NormalField_ field;
@@ -128,8 +131,9 @@ void EstimationComponent::process(const so::Contour_& msg, const Pose& world_T_p
       return;
     }
     if (!r.status.usable()) {
-      logger().throttled(runtime::LogLevel::Warn, "normal estimation fault",
-                      "normal estimation fault, no normals: " + r.status.reason + " (" + std::to_string(++faults_) + " so far)");
+      logger().throttled(
+          runtime::LogLevel::Warn, "normal estimation fault",
+          "normal estimation fault, no normals: " + r.status.reason + " (" + std::to_string(++faults_) + " so far)");
       return;
     }
     field.points(graph::toPointMsgs(r.points));

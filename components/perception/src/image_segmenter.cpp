@@ -44,12 +44,15 @@ ImageSegmenter::ImageSegmenter(const ImageGeometry& geometry, const SegmenterSet
 
 ImageSegmenter::~ImageSegmenter() = default;
 
-bool ImageSegmenter::needsPoseToStart() const { return settings_.method == "snake" && !snake_ && !settings_.seed_point; }
+bool ImageSegmenter::needsPoseToStart() const {
+  return settings_.method == "snake" && !snake_ && !settings_.seed_point;
+}
 
 std::vector<SegmentedContour> ImageSegmenter::segment(const cv::Mat& image, const std::optional<Pose>& world_T_probe) {
   problem_.clear();
   imaging::requireMono8Image(image, geometry_, "segmentation");
-  std::vector<SegmentedContour> found = settings_.method == "snake" ? segmentSnake(image, world_T_probe) : segmentBinary(image);
+  std::vector<SegmentedContour> found =
+      settings_.method == "snake" ? segmentSnake(image, world_T_probe) : segmentBinary(image);
   // Never hand out a polygon the method cannot use.
   std::vector<SegmentedContour> usable;
   for (auto& s : found) {
@@ -80,8 +83,9 @@ std::vector<SegmentedContour> ImageSegmenter::segmentBinary(const cv::Mat& image
   }
   if (all.empty()) problem_ = "no object in the image";
   if (settings_.seed_point) {
-    const auto seeded = std::find_if(all.begin(), all.end(),
-                                     [&](const SegmentedContour& c) { return imaging::insidePolygon(c.contour.points, *settings_.seed_point); });
+    const auto seeded = std::find_if(all.begin(), all.end(), [&](const SegmentedContour& c) {
+      return imaging::insidePolygon(c.contour.points, *settings_.seed_point);
+    });
     if (seeded != all.end()) std::rotate(all.begin(), seeded, seeded + 1);
   }
   if (static_cast<int>(all.size()) > settings_.sections) all.resize(settings_.sections);
@@ -90,7 +94,8 @@ std::vector<SegmentedContour> ImageSegmenter::segmentBinary(const cv::Mat& image
 
 // The snake starts once (the user's click in the thesis's interface: the seed point, or the exact
 // section at this image's pose, as `sonoservo sim` does), then tracks.
-std::vector<SegmentedContour> ImageSegmenter::segmentSnake(const cv::Mat& image, const std::optional<Pose>& world_T_probe) {
+std::vector<SegmentedContour> ImageSegmenter::segmentSnake(const cv::Mat& image,
+                                                           const std::optional<Pose>& world_T_probe) {
   imaging::SnakeResult r;
   if (!snake_) {
     auto snake = std::make_unique<imaging::PolarSnake>(geometry_, settings_.snake);

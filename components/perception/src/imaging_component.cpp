@@ -38,15 +38,17 @@ std::string ImagingComponent::probeName() const { return probe_ ? probe_->name()
 void ImagingComponent::onConfigure() {
   scenario_ = loadScenarioParameter(name(), scenario_path_);  // kept: the imager points to its phantom
   try {
-    probe_ = std::make_unique<hardware::simulated::SimulatedProbe>(makeGraphImager(*scenario_), [this] { return latestPose(); });
+    probe_ = std::make_unique<hardware::simulated::SimulatedProbe>(makeGraphImager(*scenario_),
+                                                                   [this] { return latestPose(); });
   } catch (const std::exception& e) {
     throw runtime::ParameterError("component '" + name() + "': parameter 'scenario': " + e.what());
   }
-  if (const hardware::Status s = probe_->configure(); !s.ok()) throw std::runtime_error("component '" + name() + "': " + s.error);
+  if (const hardware::Status s = probe_->configure(); !s.ok())
+    throw std::runtime_error("component '" + name() + "': " + s.error);
   publishGeometry();
   const ImageGeometry g = probe_->geometry();
   logger().info(probe_->name() + " probe, " + std::to_string(g.width_px) + "x" + std::to_string(g.height_px) +
-                      " pixels of " + std::to_string(g.spacing_x * 1e3) + " mm at " + std::to_string(rate_) + " Hz");
+                " pixels of " + std::to_string(g.spacing_x * 1e3) + " mm at " + std::to_string(rate_) + " Hz");
 }
 
 void ImagingComponent::publishGeometry() {
@@ -72,7 +74,8 @@ void ImagingComponent::publishGeometry() {
 // look stale only because it was never delivered. So the timer only queues the frame behind the
 // deliveries already waiting (at most one frame queued).
 void ImagingComponent::onActivate() {
-  if (const hardware::Status s = probe_->activate(); !s.ok()) throw std::runtime_error("component '" + name() + "': " + s.error);
+  if (const hardware::Status s = probe_->activate(); !s.ok())
+    throw std::runtime_error("component '" + name() + "': " + s.error);
   timer_ = context().createTimer(std::chrono::nanoseconds(static_cast<std::int64_t>(1e9 / rate_)), [this] {
     if (frame_queued_) return;
     frame_queued_ = true;
@@ -119,8 +122,9 @@ void ImagingComponent::tick() {
   if (reporting_stale_) logger().info("fresh probe pose: imaging again");
   reporting_stale_ = false;
   if (a.outcome == hardware::Acquisition::Outcome::Failed) {
-    logger().throttled(runtime::LogLevel::Warn, "probe failed",
-                       "probe failed, frame skipped: " + a.problem + " (" + std::to_string(++failed_frames_) + " so far)");
+    logger().throttled(
+        runtime::LogLevel::Warn, "probe failed",
+        "probe failed, frame skipped: " + a.problem + " (" + std::to_string(++failed_frames_) + " so far)");
     return;
   }
   publish(a.frame);

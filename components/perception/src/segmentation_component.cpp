@@ -104,15 +104,14 @@ void SegmentationComponent::onPose(const gm::PoseStamped_& msg) {
 
 void SegmentationComponent::reject(const std::string& why) {
   logger().throttled(runtime::LogLevel::Warn, "image rejected",
-                      "image rejected, no contour: " + why + " (" + std::to_string(++rejected_images_) + " so far)");
+                     "image rejected, no contour: " + why + " (" + std::to_string(++rejected_images_) + " so far)");
 }
 
 void SegmentationComponent::onImage(const sm::Image_& image) {
   if (!segmenter_) return reject("no probe/geometry received yet");
   if (image.encoding() != "mono8") return reject("encoding '" + image.encoding() + "' (expected mono8)");
   if (image.width() == 0 || image.height() == 0 || image.data().empty()) return reject("empty image");
-  if (image.step() < image.width() ||
-      image.data().size() != static_cast<std::size_t>(image.step()) * image.height())
+  if (image.step() < image.width() || image.data().size() != static_cast<std::size_t>(image.step()) * image.height())
     return reject("data size " + std::to_string(image.data().size()) + " does not match step x height");
   // A header over the message's bytes: no copy (OpenCV only reads it).
   const cv::Mat pixels(static_cast<int>(image.height()), static_cast<int>(image.width()), CV_8UC1,
@@ -133,8 +132,9 @@ void SegmentationComponent::onImage(const sm::Image_& image) {
   }
   ++frames_segmented_;
   if (found.empty()) {
-    logger().throttled(runtime::LogLevel::Warn, "no object",
-                      segmenter_->lastProblem() + ": no contour" + " (" + std::to_string(++frames_without_object_) + " so far)");
+    logger().throttled(
+        runtime::LogLevel::Warn, "no object",
+        segmenter_->lastProblem() + ": no contour" + " (" + std::to_string(++frames_without_object_) + " so far)");
     return;
   }
   if (!segmenter_->needsPoseToStart()) poses_.clear();

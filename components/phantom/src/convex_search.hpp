@@ -45,8 +45,7 @@ struct PlaneMinimum {
 template <class Function>
 PlaneMinimum minimiseOnBox(const Function& f, const Box2& box, int iterations = 36) {
   auto row_minimum = [&](double x) {
-    return minimiseOnSegment([&](double y) { return f(Eigen::Vector2d(x, y)); }, box.low.y(), box.high.y(),
-                             iterations);
+    return minimiseOnSegment([&](double y) { return f(Eigen::Vector2d(x, y)); }, box.low.y(), box.high.y(), iterations);
   };
   const LineMinimum best_x =
       minimiseOnSegment([&](double x) { return row_minimum(x).value; }, box.low.x(), box.high.x(), iterations);

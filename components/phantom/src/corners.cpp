@@ -11,7 +11,8 @@ constexpr int kBracketingBisections = 30;  // bracket down to ~1e-9 of the sampl
 constexpr int kFinalBisections = 34;       // if Newton fails: on to rounding (2^-64 of the spacing)
 constexpr int kMaxCornersBetweenSamples = 4;
 constexpr double kOnSurface = 1e-12;
-constexpr double kNeighbourWindow = 8.0;  // W: samples moved on each side of a corner (continuity)  // |F| at a corner (F is dimensionless, O(1) across a shape)
+constexpr double kNeighbourWindow = 8.0;  // W: samples moved on each side of a corner (continuity)  // |F| at a corner
+                                          // (F is dimensionless, O(1) across a shape)
 
 struct Corner {
   std::size_t interval;  ///< the corner lies between sample `interval` and the next one
@@ -82,8 +83,8 @@ bool normalJumps(const Corner& corner) {
 }
 
 /// Every corner between two consecutive samples with different owners, in contour order.
-void cornersBetween(const PlaneUnion& section, const BoundaryBetweenSamples& between, std::size_t k,
-                    ContourPoint from, const ContourPoint& to, std::vector<Corner>& corners) {
+void cornersBetween(const PlaneUnion& section, const BoundaryBetweenSamples& between, std::size_t k, ContourPoint from,
+                    const ContourPoint& to, std::vector<Corner>& corners) {
   for (int found = 0; found < kMaxCornersBetweenSamples && !(from.owner == to.owner); ++found) {
     const auto located = locateCorner(section, between, k, from, to);
     if (!located) return;  // the path cannot trace the boundary here: leave these samples as they are

@@ -129,8 +129,9 @@ std::vector<Eigen::Vector2d> projectAlongNormals(const PlaneUnion& field, const 
   for (std::size_t k = 0; k < n; ++k) {
     const Eigen::Vector2d tangent = polyline[(k + 1) % n] - polyline[(k + n - 1) % n];
     const auto on_line =
-        tangent.norm() > 0.0 ? boundaryAlongLine(field, polyline[k], Eigen::Vector2d(-tangent.y(), tangent.x()).normalized(), reach)
-                             : std::nullopt;
+        tangent.norm() > 0.0
+            ? boundaryAlongLine(field, polyline[k], Eigen::Vector2d(-tangent.y(), tangent.x()).normalized(), reach)
+            : std::nullopt;
     projected.push_back(on_line ? *on_line : nearestBoundaryPoint(field, polyline[k], reach));
   }
   return projected;

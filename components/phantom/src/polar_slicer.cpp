@@ -106,9 +106,8 @@ std::optional<RayInterval> unionExit(const PlaneUnion& section, const std::vecto
 }
 
 auto polarFraction(const Eigen::Vector2d& centre, const RayAngles& angles) {
-  return [centre, &angles](std::size_t k, const Eigen::Vector2d& p) {
-    return fractionBetweenRays(angles, k, centre, p);
-  };
+  return
+      [centre, &angles](std::size_t k, const Eigen::Vector2d& p) { return fractionBetweenRays(angles, k, centre, p); };
 }
 
 /// Where the ray from a centre inside the convex shape leaves it (warm-started from `guess`).
@@ -147,8 +146,8 @@ std::optional<SectionSamples> castPolarSingleConvex(const PlaneUnion& section, c
 
 /// Where the ray c + t u leaves the union for good, F sampled along it to count crossings
 /// (kSamplesPerRay, so thin features between samples can be missed); nullopt unless exactly one.
-std::optional<double> sampledRayExit(const PlaneUnion& section, const Eigen::Vector2d& centre,
-                                     const Eigen::Vector2d& u, double ray_length) {
+std::optional<double> sampledRayExit(const PlaneUnion& section, const Eigen::Vector2d& centre, const Eigen::Vector2d& u,
+                                     double ray_length) {
   constexpr int kSamplesPerRay = 96;
   int crossings = 0;
   double t_inside = 0.0, t_outside = 0.0;
@@ -178,10 +177,9 @@ std::optional<SectionSamples> castRays(const PlaneUnion& section, const Eigen::V
     samples.points.push_back(*p);
   }
   if (with_corners) {
-    attachOwnersAndCorners(
-        section, samples,
-        {[&](std::size_t k, double s) { return exit_along(direction(angleBetween(angles, k, s))); },
-         polarFraction(centre, angles)});
+    attachOwnersAndCorners(section, samples,
+                           {[&](std::size_t k, double s) { return exit_along(direction(angleBetween(angles, k, s))); },
+                            polarFraction(centre, angles)});
   }
   return samples;
 }
@@ -258,14 +256,16 @@ RayAngles arcLengthAngles(const std::vector<Eigen::Vector2d>& dense, const Eigen
   // dθ/ds at knot j: the centred secant (Catmull-Rom), so the interpolant is C¹ in s and the
   // vertex angles are C¹ in the pose (a piecewise-linear inverse would put kinks into the
   // finite differences of the moments whenever a target crosses a knot).
-  auto slope = [&](std::ptrdiff_t j) { return (angle_at(j + 1) - angle_at(j - 1)) / (length_at(j + 1) - length_at(j - 1)); };
+  auto slope = [&](std::ptrdiff_t j) {
+    return (angle_at(j + 1) - angle_at(j - 1)) / (length_at(j + 1) - length_at(j - 1));
+  };
   // The +X ray (angle 0, i.e. 2π k) may fall between knots (a corner's window moves the first
   // dense vertex): its arc length, by linear interpolation in angle.
   std::ptrdiff_t j = 0;
   const double origin_angle = full_turn * std::ceil(knot_angle[0] / full_turn - 1e-15);
   while (angle_at(j + 1) <= origin_angle) ++j;
-  const double origin = length_at(j) + (origin_angle - angle_at(j)) / (angle_at(j + 1) - angle_at(j)) *
-                                           (length_at(j + 1) - length_at(j));
+  const double origin =
+      length_at(j) + (origin_angle - angle_at(j)) / (angle_at(j + 1) - angle_at(j)) * (length_at(j + 1) - length_at(j));
   RayAngles angles(points, 0.0);
   for (int i = 1; i < points; ++i) {
     const double target = origin + perimeter * i / points;

@@ -41,9 +41,9 @@ std::optional<SectionSamples> castPolarSampled(const PlaneUnion& section, const 
 
 /// `points` vertices at uniform arc length about `centre`, P_0 on its +X ray: a dense uniform-angle
 /// pass (kArcLengthOversampling × points rays, with its exact corners) gives the cumulative arc
-/// length as a function of the angle; each target arc length s_i = S i / L is turned into an angle and cast exactly, with the
-/// corners. Every step is continuous in the pose (fixed ray counts, interpolation), so the vertices
-/// stay smooth functions of it. nullopt if a cast fails (not star-shaped).
+/// length as a function of the angle; each target arc length s_i = S i / L is turned into an angle and cast exactly,
+/// with the corners. Every step is continuous in the pose (fixed ray counts, interpolation), so the vertices stay
+/// smooth functions of it. nullopt if a cast fails (not star-shaped).
 std::optional<SectionSamples> arcLengthSection(const PlaneUnion& section, const Eigen::Vector2d& centre, int points,
                                                bool convex_shapes);
 

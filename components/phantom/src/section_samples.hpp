@@ -59,8 +59,8 @@ double rayRoot(const Field& field, const Eigen::Vector2d& c, const Eigen::Vector
     (f < 0.0 ? t_inside : t_outside) = t;
     const double slope = gradient.dot(u);
     const double newton = t - f / slope;
-    const bool inside_bracket = std::isfinite(newton) && newton > std::min(t_inside, t_outside) &&
-                                newton < std::max(t_inside, t_outside);
+    const bool inside_bracket =
+        std::isfinite(newton) && newton > std::min(t_inside, t_outside) && newton < std::max(t_inside, t_outside);
     const double next = inside_bracket ? newton : 0.5 * (t_inside + t_outside);
     const double scale = std::max({std::abs(t_inside), std::abs(t_outside), 1e-300});
     if (std::abs(next - t) <= 4e-16 * scale) return next;

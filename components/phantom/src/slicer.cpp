@@ -120,17 +120,16 @@ std::vector<SectionSamples> convexSections(const std::vector<ShapeInPlane>& in_p
                                            bool& used_polar_centre) {
   std::vector<ConvexPiece> pieces;
   for (const auto& shape : in_plane) {
-    const auto deepest = detail::minimiseOnBox([&](const Eigen::Vector2d& p) { return shape.value(p); },
-                                               shape.diskBox());
+    const auto deepest =
+        detail::minimiseOnBox([&](const Eigen::Vector2d& p) { return shape.value(p); }, shape.diskBox());
     if (deepest.value < 0.0) pieces.push_back({&shape, deepest});
   }
   std::vector<SectionSamples> sections;
   for (const auto& group : groupTouchingPieces(pieces)) {
     PlaneUnion section;
     for (const auto& piece : group) section.shapes.push_back(piece.shape);
-    const auto deepest = std::min_element(group.begin(), group.end(), [](const auto& a, const auto& b) {
-      return a.deepest.value < b.deepest.value;
-    });
+    const auto deepest = std::min_element(
+        group.begin(), group.end(), [](const auto& a, const auto& b) { return a.deepest.value < b.deepest.value; });
     sections.push_back(sampleSection(section, deepest->deepest.point, options, true, used_polar_centre));
   }
   return sections;

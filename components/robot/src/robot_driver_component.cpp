@@ -56,7 +56,8 @@ RobotDriverComponent::RobotDriverComponent(const runtime::ComponentOptions& opti
 RobotDriverComponent::~RobotDriverComponent() = default;
 
 void RobotDriverComponent::require(const hardware::Status& status, const char* transition) {
-  if (!status.ok()) throw std::runtime_error("component '" + name() + "': robot " + transition + " failed: " + status.error);
+  if (!status.ok())
+    throw std::runtime_error("component '" + name() + "': robot " + transition + " failed: " + status.error);
 }
 
 void RobotDriverComponent::onConfigure() {
@@ -103,7 +104,8 @@ void RobotDriverComponent::onCommand(const gm::TwistStamped_& command) {
     return;
   }
   // A command may be neither older nor further ahead than the watchdog's timeout.
-  if (const auto problem = graph::stampProblem(command.header().stamp(), settings_.command_timeout, settings_.command_timeout)) {
+  if (const auto problem =
+          graph::stampProblem(command.header().stamp(), settings_.command_timeout, settings_.command_timeout)) {
     logger().throttled(runtime::LogLevel::Warn, "rejected command",
                        "rejected a command: " + *problem + " (" + std::to_string(++stale_) + " so far)");
     return;

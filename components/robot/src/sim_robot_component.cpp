@@ -34,14 +34,15 @@ SimRobotParameters declareParameters(const runtime::ComponentOptions& options) {
   SimRobotParameters out;
   const std::string scenario = p.declare<std::string>("scenario", "");
   const auto pose_parameter = [&](const char* key) -> std::optional<Pose> {
-    const std::vector<double> v = p.declare<std::vector<double>>(
-        key, {}, [](const std::vector<double>& v) -> std::optional<std::string> {
+    const std::vector<double> v =
+        p.declare<std::vector<double>>(key, {}, [](const std::vector<double>& v) -> std::optional<std::string> {
           if (v.empty() || v.size() == 6) return std::nullopt;
           return "expected [x, y, z, tux, tuy, tuz] (m, rad)";
         });
     if (v.empty()) return std::nullopt;
     for (double x : v)
-      if (!std::isfinite(x)) throw runtime::ParameterError("component '" + options.name + "': parameter '" + key + "': must be finite");
+      if (!std::isfinite(x))
+        throw runtime::ParameterError("component '" + options.name + "': parameter '" + key + "': must be finite");
     return Pose::fromVector(Vector6d(Eigen::Map<const Vector6d>(v.data())));
   };
   const std::optional<Pose> start = pose_parameter("start_pose");

@@ -39,7 +39,7 @@ void ComponentContext::setActive(bool active) {
   active_.store(active);
   if (!active) return;
   for (auto& entry : subscriptions_) entry.reschedule();  // deliver what arrived while inactive
-  for (const StallFault& stall : faults_.stalls)  // injected: the whole component stops responding
+  for (const StallFault& stall : faults_.stalls)          // injected: the whole component stops responding
     executor_->postAfter(std::chrono::nanoseconds(static_cast<std::int64_t>(stall.at * 1e9)),
                          [this, duration = stall.duration] {
                            logger_.warn("injected stall of " + std::to_string(duration) + " s");

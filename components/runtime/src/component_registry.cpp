@@ -24,8 +24,8 @@ std::unique_ptr<Component> ComponentRegistry::create(const std::string& typeName
   if (found == factories_.end()) {
     std::string known;
     for (const auto& [name, factory] : factories_) known += (known.empty() ? "" : ", ") + name;
-    throw std::invalid_argument("unknown component type '" + typeName + "' (registered: " +
-                                (known.empty() ? std::string("none") : known) + ")");
+    throw std::invalid_argument("unknown component type '" + typeName +
+                                "' (registered: " + (known.empty() ? std::string("none") : known) + ")");
   }
   return found->second(options);
 }

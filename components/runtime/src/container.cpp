@@ -11,7 +11,8 @@ namespace sonoservo::runtime {
 
 Container::Container(ContainerOptions options) : options_(std::move(options)) {
   // A container is a component process: its frame-rate buffers must not page-fault every frame.
-  if (!useSteadyAllocator()) runtimeLogger().warn("container " + options_.name + ": glibc refused the malloc thresholds");
+  if (!useSteadyAllocator())
+    runtimeLogger().warn("container " + options_.name + ": glibc refused the malloc thresholds");
   transport_ = makeTransport(options_.transport);
 }
 
@@ -34,10 +35,12 @@ Component& Container::load(const ComponentSpec& spec) {
     throw std::invalid_argument("container '" + options_.name + "': component name '" + name + "' is used twice");
   Loaded loaded;
   FaultPlan faults = faultPlanFromYaml(spec.faults, "component '" + name + "': faults");
-  if (!faults.empty()) runtimeLogger().warn("container " + options_.name + ": component '" + name + "' runs with injected faults");
+  if (!faults.empty())
+    runtimeLogger().warn("container " + options_.name + ": component '" + name + "' runs with injected faults");
   loaded.context = std::make_unique<ComponentContext>(name, *transport_, bus_, spec.realtime, std::move(faults));
   Parameters parameters(name, spec.parameters);
-  loaded.component = ComponentRegistry::instance().create(spec.type, ComponentOptions{name, parameters, *loaded.context});
+  loaded.component =
+      ComponentRegistry::instance().create(spec.type, ComponentOptions{name, parameters, *loaded.context});
   parameters.rejectUndeclared();  // a typo in a launch file is an error, not a silent default
   components_.push_back(std::move(loaded));
   return *components_.back().component;

@@ -11,13 +11,15 @@ std::string cycloneConfig(const NetworkOptions& network) {
   for (const auto& peer : network.discoveryPeers()) peers += "<Peer address=\"" + peer + "\"/>";
   return R"(<CycloneDDS xmlns="https://cdds.io/config"><Domain Id="any">
   <General>
-    <Interfaces><NetworkInterface address=")" + network.interfaceAddress + R"("/></Interfaces>
+    <Interfaces><NetworkInterface address=")" +
+         network.interfaceAddress + R"("/></Interfaces>
     <AllowMulticast>false</AllowMulticast>
   </General>
   <Discovery>
     <ParticipantIndex>auto</ParticipantIndex>
     <MaxAutoParticipantIndex>50</MaxAutoParticipantIndex>
-    <Peers>)" + peers + R"(</Peers>
+    <Peers>)" +
+         peers + R"(</Peers>
   </Discovery>
 </Domain></CycloneDDS>)";
 }

@@ -21,8 +21,9 @@ struct EntityDeleter {
 };
 using ScopedEntity = std::unique_ptr<dds_entity_t, EntityDeleter>;
 ScopedEntity scoped(dds_entity_t entity, const char* what) {
-  if (entity < 0) throw std::runtime_error(std::string("Cyclone sertype probe: cannot create ") + what + ": " +
-                                           dds_strretcode(entity));
+  if (entity < 0)
+    throw std::runtime_error(std::string("Cyclone sertype probe: cannot create ") + what + ": " +
+                             dds_strretcode(entity));
   return ScopedEntity(new dds_entity_t(entity));
 }
 }  // namespace
@@ -46,7 +47,8 @@ ddsi_sertype* probeCycloneSertype(dds_entity_t participant, const dds_topic_desc
   void* sample = std::calloc(1, descriptor.m_size);
   const dds_return_t written = dds_write(*writer, sample);
   std::free(sample);
-  if (written < 0) throw std::runtime_error(std::string("Cyclone sertype probe: write failed: ") + dds_strretcode(written));
+  if (written < 0)
+    throw std::runtime_error(std::string("Cyclone sertype probe: write failed: ") + dds_strretcode(written));
 
   // Local delivery is synchronous in dds_write, so the sample is already in the reader.
   ddsi_serdata* serdata = nullptr;

@@ -32,10 +32,10 @@ struct QosDeleter {
 };
 std::unique_ptr<dds_qos_t, QosDeleter> makeQos(const QosProfile& profile) {
   std::unique_ptr<dds_qos_t, QosDeleter> qos(dds_create_qos());
-  dds_qset_reliability(qos.get(),
-                       profile.reliability == QosProfile::Reliability::Reliable ? DDS_RELIABILITY_RELIABLE
-                                                                                : DDS_RELIABILITY_BEST_EFFORT,
-                       DDS_MSECS(100));
+  dds_qset_reliability(
+      qos.get(),
+      profile.reliability == QosProfile::Reliability::Reliable ? DDS_RELIABILITY_RELIABLE : DDS_RELIABILITY_BEST_EFFORT,
+      DDS_MSECS(100));
   dds_qset_durability(qos.get(), profile.durability == QosProfile::Durability::TransientLocal
                                      ? DDS_DURABILITY_TRANSIENT_LOCAL
                                      : DDS_DURABILITY_VOLATILE);
@@ -84,7 +84,8 @@ class CycloneWriter final : public RawWriter {
     writer_ = dds_create_writer(participant, topic, makeQos(profile).get(), listener);
     dds_delete_listener(listener);
     if (writer_ < 0)
-      throw std::runtime_error("Cyclone refused to create a writer on '" + sink_.topic + "': " + dds_strretcode(writer_));
+      throw std::runtime_error("Cyclone refused to create a writer on '" + sink_.topic +
+                               "': " + dds_strretcode(writer_));
   }
   ~CycloneWriter() override { dds_delete(writer_); }
 
@@ -134,19 +135,24 @@ class CycloneReader final : public RawReader {
         onSample_(std::move(onSample)),
         sink_(std::move(sink)) {
     dds_listener_t* listener = dds_create_listener(this);
-    dds_lset_data_available(listener, [](dds_entity_t reader, void* arg) { static_cast<CycloneReader*>(arg)->drain(reader); });
+    dds_lset_data_available(listener,
+                            [](dds_entity_t reader, void* arg) { static_cast<CycloneReader*>(arg)->drain(reader); });
     dds_lset_subscription_matched(listener, [](dds_entity_t, dds_subscription_matched_status_t s, void* arg) {
       static_cast<CycloneReader*>(arg)->sink_.emit(TransportEvent::Kind::Matched, static_cast<int>(s.current_count));
     });
     dds_lset_requested_deadline_missed(listener, [](dds_entity_t, dds_requested_deadline_missed_status_t s, void* arg) {
-      static_cast<CycloneReader*>(arg)->sink_.emit(TransportEvent::Kind::DeadlineMissed, static_cast<int>(s.total_count));
+      static_cast<CycloneReader*>(arg)->sink_.emit(TransportEvent::Kind::DeadlineMissed,
+                                                   static_cast<int>(s.total_count));
     });
-    dds_lset_requested_incompatible_qos(listener, [](dds_entity_t, dds_requested_incompatible_qos_status_t s, void* arg) {
-      static_cast<CycloneReader*>(arg)->sink_.emit(TransportEvent::Kind::IncompatibleQos, static_cast<int>(s.total_count),
-                                                   qosPolicyName(static_cast<int>(s.last_policy_id)));
-    });
+    dds_lset_requested_incompatible_qos(
+        listener, [](dds_entity_t, dds_requested_incompatible_qos_status_t s, void* arg) {
+          static_cast<CycloneReader*>(arg)->sink_.emit(TransportEvent::Kind::IncompatibleQos,
+                                                       static_cast<int>(s.total_count),
+                                                       qosPolicyName(static_cast<int>(s.last_policy_id)));
+        });
     dds_lset_liveliness_changed(listener, [](dds_entity_t, dds_liveliness_changed_status_t s, void* arg) {
-      static_cast<CycloneReader*>(arg)->sink_.emit(TransportEvent::Kind::LivelinessChanged, static_cast<int>(s.alive_count));
+      static_cast<CycloneReader*>(arg)->sink_.emit(TransportEvent::Kind::LivelinessChanged,
+                                                   static_cast<int>(s.alive_count));
     });
     dds_lset_sample_lost(listener, [](dds_entity_t, dds_sample_lost_status_t s, void* arg) {
       static_cast<CycloneReader*>(arg)->sink_.emit(TransportEvent::Kind::SampleLost, static_cast<int>(s.total_count));
@@ -155,7 +161,8 @@ class CycloneReader final : public RawReader {
     dds_delete_listener(listener);
     if (reader_ < 0) {
       typeSupport_->deleteData(scratch_);
-      throw std::runtime_error("Cyclone refused to create a reader on '" + sink_.topic + "': " + dds_strretcode(reader_));
+      throw std::runtime_error("Cyclone refused to create a reader on '" + sink_.topic +
+                               "': " + dds_strretcode(reader_));
     }
   }
   ~CycloneReader() override {
@@ -183,8 +190,8 @@ class CycloneReader final : public RawReader {
     const uint32_t size = ddsi_serdata_size(&serdata);
     if (size > maxPayloadBytes_) {  // bounded before the buffer is sized for it (message_type.hpp)
       runtimeLogger().throttled(LogLevel::Warn, "oversized " + sink_.topic,
-                                "dropped a sample of " + std::to_string(size) + " bytes on '" + sink_.topic + "' (limit " +
-                                    std::to_string(maxPayloadBytes_) + ")");
+                                "dropped a sample of " + std::to_string(size) + " bytes on '" + sink_.topic +
+                                    "' (limit " + std::to_string(maxPayloadBytes_) + ")");
       return;
     }
     if (payload_.max_size < size) payload_.reserve(size);
@@ -192,8 +199,9 @@ class CycloneReader final : public RawReader {
     payload_.length = size;
     payload_.pos = 0;
     if (!typeSupport_->deserialize(&payload_, scratch_)) {
-      runtimeLogger().throttled(LogLevel::Warn, "undecodable " + sink_.topic,
-                                "dropped an undecodable sample on '" + sink_.topic + "' (" + std::to_string(size) + " bytes)");
+      runtimeLogger().throttled(
+          LogLevel::Warn, "undecodable " + sink_.topic,
+          "dropped an undecodable sample on '" + sink_.topic + "' (" + std::to_string(size) + " bytes)");
       return;
     }
     SampleMeta meta;

@@ -38,8 +38,8 @@ class CycloneTransport final : public Transport {
     dds_entity_t handle;
     std::string typeName;
   };
-  std::map<std::string, TopicEntry> topics_;          // topic name -> topic (deleted with the participant)
-  std::map<std::string, ddsi_sertype*> sertypes_;    // DDS type name -> sertype reference
+  std::map<std::string, TopicEntry> topics_;       // topic name -> topic (deleted with the participant)
+  std::map<std::string, ddsi_sertype*> sertypes_;  // DDS type name -> sertype reference
 };
 
 }  // namespace sonoservo::runtime

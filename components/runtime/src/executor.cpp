@@ -105,8 +105,10 @@ void SerialExecutor::runGuarded(const std::function<void()>& task) {
   try {
     task();
   } catch (const std::exception& error) {
-    if (options_.onError) options_.onError(error.what());
-    else runtimeLogger().error("[" + options_.name + "] callback threw: " + error.what());
+    if (options_.onError)
+      options_.onError(error.what());
+    else
+      runtimeLogger().error("[" + options_.name + "] callback threw: " + error.what());
   }
 }
 
@@ -153,8 +155,10 @@ void SerialExecutor::run() {
     }
     auto next = Clock::time_point::max();
     for (const auto& [id, timer] : timers_) next = std::min(next, timer.next);
-    if (next == Clock::time_point::max()) wake_.wait(lock);
-    else wake_.wait_until(lock, next);
+    if (next == Clock::time_point::max())
+      wake_.wait(lock);
+    else
+      wake_.wait_until(lock, next);
   }
 }
 

@@ -201,7 +201,7 @@ class FastReader final : public RawReader, private dds::DataReaderListener {
   std::string topicName_;
   std::unique_ptr<dds::TopicDataType> typeSupport_;
   void* scratch_;
-  std::mutex takeMutex_;  // guards scratch_: held by the one thread that drains
+  std::mutex takeMutex_;              // guards scratch_: held by the one thread that drains
   std::atomic<bool> pending_{false};  // a notification not yet drained
   SampleHandler onSample_;
   EventHandler onEvent_;

@@ -54,7 +54,8 @@ InputFault parseInput(const YAML::Node& node, const std::string& where) {
 StallFault parseStall(const YAML::Node& node, const std::string& where) {
   allowOnly(node, where, {"at", "duration"});
   if (!node["at"] || !node["duration"]) throw std::invalid_argument(where + ": needs at and duration (s)");
-  return {number(node["at"], where + ".at", 0, kMaxSeconds), number(node["duration"], where + ".duration", 0, kMaxSeconds)};
+  return {number(node["at"], where + ".at", 0, kMaxSeconds),
+          number(node["duration"], where + ".duration", 0, kMaxSeconds)};
 }
 
 }  // namespace

@@ -52,7 +52,8 @@ void Logger::log(LogLevel level, std::string_view message) {
   write(level, message);
 }
 
-void Logger::throttled(LogLevel level, std::string_view key, std::string_view message, std::chrono::nanoseconds period) {
+void Logger::throttled(LogLevel level, std::string_view key, std::string_view message,
+                       std::chrono::nanoseconds period) {
   if (level < minimum_) return;
   std::lock_guard lock(mutex_);
   const auto now = clock_();

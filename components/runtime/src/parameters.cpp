@@ -15,8 +15,7 @@ void Parameters::rejectUndeclared() const {
     const auto key = entry.first.as<std::string>();
     if (!declared_.count(key)) unknown += (unknown.empty() ? "'" : ", '") + key + "'";
   }
-  if (!unknown.empty())
-    throw ParameterError("component '" + componentName_ + "': unknown parameter(s) " + unknown);
+  if (!unknown.empty()) throw ParameterError("component '" + componentName_ + "': unknown parameter(s) " + unknown);
 }
 
 void Parameters::fail(const std::string& name, const std::string& problem) const {

@@ -92,10 +92,12 @@ void readEndpoints(dds_entity_t reader, TopicTable& table, bool writers) {
 
 void discoverWithCyclone(const TransportOptions& options, std::chrono::milliseconds listenFor, TopicTable& table) {
   ensureCycloneDomain(options.domain, options.network);
-  const dds_entity_t participant = dds_create_participant(static_cast<dds_domainid_t>(options.domain), nullptr, nullptr);
+  const dds_entity_t participant =
+      dds_create_participant(static_cast<dds_domainid_t>(options.domain), nullptr, nullptr);
   if (participant < 0) throw std::runtime_error(std::string("Cyclone: no participant: ") + dds_strretcode(participant));
   const dds_entity_t publications = dds_create_reader(participant, DDS_BUILTIN_TOPIC_DCPSPUBLICATION, nullptr, nullptr);
-  const dds_entity_t subscriptions = dds_create_reader(participant, DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION, nullptr, nullptr);
+  const dds_entity_t subscriptions =
+      dds_create_reader(participant, DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION, nullptr, nullptr);
   std::this_thread::sleep_for(listenFor);
   readEndpoints(publications, table, true);
   readEndpoints(subscriptions, table, false);
@@ -107,8 +109,10 @@ void discoverWithCyclone(const TransportOptions& options, std::chrono::milliseco
 std::vector<DiscoveredTopic> discoverTopics(const TransportOptions& options, std::chrono::milliseconds listenFor) {
   options.validate();
   TopicTable table;
-  if (options.vendor == Vendor::FastDds) discoverWithFastDds(options, listenFor, table);
-  else discoverWithCyclone(options, listenFor, table);
+  if (options.vendor == Vendor::FastDds)
+    discoverWithFastDds(options, listenFor, table);
+  else
+    discoverWithCyclone(options, listenFor, table);
   return table.sorted();
 }
 

@@ -10,9 +10,13 @@ namespace sonoservo::runtime {
 
 const MessageType* findMessageType(std::string_view ddsTypeName) {
   const MessageType* found = nullptr;
-  std::apply([&](auto... messages) {
-    ((messageType<decltype(messages)>().ddsTypeName == ddsTypeName ? (found = &messageType<decltype(messages)>()) : found), ...);
-  }, AllMessages{});
+  std::apply(
+      [&](auto... messages) {
+        ((messageType<decltype(messages)>().ddsTypeName == ddsTypeName ? (found = &messageType<decltype(messages)>())
+                                                                       : found),
+         ...);
+      },
+      AllMessages{});
   return found;
 }
 

@@ -29,10 +29,10 @@ bool isIPv4Address(const std::string& text) {
 
 void NetworkOptions::validate() const {
   if (!isIPv4Address(interfaceAddress))
-    throw std::invalid_argument("DDS interface must be an IPv4 address (e.g. 127.0.0.1), got '" + interfaceAddress + "'");
+    throw std::invalid_argument("DDS interface must be an IPv4 address (e.g. 127.0.0.1), got '" + interfaceAddress +
+                                "'");
   for (const auto& peer : peers)
-    if (!isIPv4Address(peer))
-      throw std::invalid_argument("DDS peer must be an IPv4 address, got '" + peer + "'");
+    if (!isIPv4Address(peer)) throw std::invalid_argument("DDS peer must be an IPv4 address, got '" + peer + "'");
 }
 
 std::vector<std::string> NetworkOptions::discoveryPeers() const {
@@ -45,11 +45,13 @@ std::vector<std::string> NetworkOptions::discoveryPeers() const {
 }
 
 void validateTopicName(const std::string& topic) {
-  const bool wellFormed =
-      !topic.empty() && !std::isdigit(static_cast<unsigned char>(topic[0])) &&
-      std::all_of(topic.begin(), topic.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '/'; });
+  const bool wellFormed = !topic.empty() && !std::isdigit(static_cast<unsigned char>(topic[0])) &&
+                          std::all_of(topic.begin(), topic.end(), [](char c) {
+                            return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '/';
+                          });
   if (!wellFormed)
-    throw std::invalid_argument("invalid topic name '" + topic + "' (use letters, digits, '_' and '/', e.g. rt/probe/image)");
+    throw std::invalid_argument("invalid topic name '" + topic +
+                                "' (use letters, digits, '_' and '/', e.g. rt/probe/image)");
 }
 
 std::string_view eventKindName(TransportEvent::Kind kind) {
@@ -66,20 +68,38 @@ std::string_view eventKindName(TransportEvent::Kind kind) {
 
 std::string qosPolicyName(int policyId) {
   // DDS 1.4 QosPolicyId_t numbering; both vendors use it (checked by static_asserts in their TUs).
-  static const char* const names[] = {"INVALID", "USER_DATA", "DURABILITY", "PRESENTATION", "DEADLINE",
-                                      "LATENCY_BUDGET", "OWNERSHIP", "OWNERSHIP_STRENGTH", "LIVELINESS",
-                                      "TIME_BASED_FILTER", "PARTITION", "RELIABILITY", "DESTINATION_ORDER",
-                                      "HISTORY", "RESOURCE_LIMITS", "ENTITY_FACTORY", "WRITER_DATA_LIFECYCLE",
-                                      "READER_DATA_LIFECYCLE", "TOPIC_DATA", "GROUP_DATA", "TRANSPORT_PRIORITY",
-                                      "LIFESPAN", "DURABILITY_SERVICE", "DATA_REPRESENTATION",
+  static const char* const names[] = {"INVALID",
+                                      "USER_DATA",
+                                      "DURABILITY",
+                                      "PRESENTATION",
+                                      "DEADLINE",
+                                      "LATENCY_BUDGET",
+                                      "OWNERSHIP",
+                                      "OWNERSHIP_STRENGTH",
+                                      "LIVELINESS",
+                                      "TIME_BASED_FILTER",
+                                      "PARTITION",
+                                      "RELIABILITY",
+                                      "DESTINATION_ORDER",
+                                      "HISTORY",
+                                      "RESOURCE_LIMITS",
+                                      "ENTITY_FACTORY",
+                                      "WRITER_DATA_LIFECYCLE",
+                                      "READER_DATA_LIFECYCLE",
+                                      "TOPIC_DATA",
+                                      "GROUP_DATA",
+                                      "TRANSPORT_PRIORITY",
+                                      "LIFESPAN",
+                                      "DURABILITY_SERVICE",
+                                      "DATA_REPRESENTATION",
                                       "TYPE_CONSISTENCY_ENFORCEMENT"};
   if (policyId >= 0 && policyId < static_cast<int>(std::size(names))) return names[policyId];
   return "POLICY_" + std::to_string(policyId);
 }
 
 void reportIncompatibleQos(Vendor vendor, const TransportEvent& event) {
-  runtimeLogger().error("*** INCOMPATIBLE QoS on topic '" + event.topic + "' (" + std::string(vendorName(vendor)) + " " +
-                        (event.onReader ? "reader" : "writer") + "): policy " + event.policy + ", " +
+  runtimeLogger().error("*** INCOMPATIBLE QoS on topic '" + event.topic + "' (" + std::string(vendorName(vendor)) +
+                        " " + (event.onReader ? "reader" : "writer") + "): policy " + event.policy + ", " +
                         std::to_string(event.count) +
                         " incompatible peer(s) - this endpoint will NOT receive/deliver data from/to them ***");
 }

@@ -17,7 +17,7 @@ struct Series {
 };
 
 // Colour map 0 entries 1..8: distinguishable on white.
-constexpr int kPalette[][3] = {{0, 0, 0},     {214, 39, 40},  {31, 119, 180}, {44, 160, 44}, {255, 127, 14},
+constexpr int kPalette[][3] = {{0, 0, 0},       {214, 39, 40}, {31, 119, 180}, {44, 160, 44},  {255, 127, 14},
                                {148, 103, 189}, {140, 86, 75}, {23, 190, 207}, {127, 127, 127}};
 
 void setUp(plstream& pls, const std::filesystem::path& file, int rows, int width = 1100, int height = 420) {

@@ -102,12 +102,12 @@ std::vector<std::string> supportedImagingModes() { return {"contour", "bmode", "
 Scenario scenarioFromYaml(const YAML::Node& root, const std::string& name) {
   const YamlFields f(root, "");
   f.allowOnly({"phantom", "probe", "targets", "features", "sections", "normals", "estimator", "excitation",
-               "contour_points", "control", "noise", "imaging", "probe_image", "volume", "capture",
-               "description"});
+               "contour_points", "control", "noise", "imaging", "probe_image", "volume", "capture", "description"});
   Scenario s;
   s.name = name;
   if (f.has("volume")) s.volume = f.node("volume");
-  if (!f.has("phantom") && !f.has("volume")) throw ConfigError("phantom: missing (required unless a volume is the image source)");
+  if (!f.has("phantom") && !f.has("volume"))
+    throw ConfigError("phantom: missing (required unless a volume is the image source)");
   if (f.has("phantom")) {
     try {
       s.phantom = phantom::phantomFromYaml(f.node("phantom"));
@@ -131,7 +131,8 @@ Scenario scenarioFromYaml(const YAML::Node& root, const std::string& name) {
   if (s.normals == "model" && !s.hasPhantom())
     throw ConfigError("normals: 'model' needs the analytic phantom (a volume has no model normals; use an estimator)");
   if (f.has("estimator")) s.estimator = f.node("estimator");
-  if (f.has("estimator") && s.normals == "model") throw ConfigError("estimator: only used when normals is a model-free estimator");
+  if (f.has("estimator") && s.normals == "model")
+    throw ConfigError("estimator: only used when normals is a model-free estimator");
   s.excitation = parseExcitation(f.has("excitation") ? f.node("excitation") : YAML::Node());
   if (s.normals != "model" && (s.excitation.iterations == 0 || s.excitation.velocity.isZero()))
     throw ConfigError("excitation: model-free normals (normals: " + s.normals +
@@ -143,12 +144,14 @@ Scenario scenarioFromYaml(const YAML::Node& root, const std::string& name) {
   s.imaging = f.text("imaging", "contour");
   requireOneOf(s.imaging, supportedImagingModes(), "imaging");
   if (f.has("probe_image")) s.probe_image = f.node("probe_image");
-  if (f.has("probe_image") && s.imaging == "contour") throw ConfigError("probe_image: only used with imaging: bmode or binary");
+  if (f.has("probe_image") && s.imaging == "contour")
+    throw ConfigError("probe_image: only used with imaging: bmode or binary");
   if (f.has("volume") && s.imaging == "contour")
     throw ConfigError("volume: a volume is imaged; use imaging: bmode (intensity or labels) or binary (labels)");
   s.capture = f.text("capture", s.imaging == "contour" ? "exact" : "image");
   requireOneOf(s.capture, {"image", "exact"}, "capture");
-  if (s.capture == "image" && s.imaging == "contour") throw ConfigError("capture: 'image' needs an imaging mode (bmode or binary)");
+  if (s.capture == "image" && s.imaging == "contour")
+    throw ConfigError("capture: 'image' needs an imaging mode (bmode or binary)");
   if (s.capture == "exact" && !s.hasPhantom()) throw ConfigError("capture: 'exact' needs the analytic phantom");
   return s;
 }

@@ -178,7 +178,8 @@ class Loop {
       r.status = std::string(kFaultPrefix) + e.what();
       return false;
     }
-    if (perception_.on_frame) perception_.on_frame(frame_, pose_, obs.sections, current_desired_);  // outside: not a bad frame
+    if (perception_.on_frame)
+      perception_.on_frame(frame_, pose_, obs.sections, current_desired_);  // outside: not a bad frame
     return true;
   }
 
@@ -242,7 +243,8 @@ class Loop {
         }
       }
       r.velocity = command.velocity;
-      r.status = command.status == ControlStatus::Fault ? std::string(kFaultPrefix) + command.reason : std::string(toString(command.status));
+      r.status = command.status == ControlStatus::Fault ? std::string(kFaultPrefix) + command.reason
+                                                        : std::string(toString(command.status));
       result_.trace.push_back(r);
       faults = command.status == ControlStatus::Fault ? faults + 1 : 0;
       if (faults >= kMaxConsecutiveFaults) {
@@ -288,8 +290,12 @@ std::string_view toString(Phase phase) {
   return "servo";
 }
 
-void registerNormalSource(const std::string& name, NormalFactory factory) { normalFactories()[name] = std::move(factory); }
-void registerImagingMode(const std::string& name, ImagingFactory factory) { imagingFactories()[name] = std::move(factory); }
+void registerNormalSource(const std::string& name, NormalFactory factory) {
+  normalFactories()[name] = std::move(factory);
+}
+void registerImagingMode(const std::string& name, ImagingFactory factory) {
+  imagingFactories()[name] = std::move(factory);
+}
 
 Perception makeDefaultPerception(const Scenario& s) {
   Perception p;
@@ -320,8 +326,8 @@ SimulationResult runScenario(const Scenario& scenario, Perception& perception) {
   return Loop(scenario, perception).run();
 }
 
-std::vector<std::string> writeSnapshots(const Scenario& scenario, const SimulationResult& result,
-                                        SectionSensor& sensor, const std::string& dir) {
+std::vector<std::string> writeSnapshots(const Scenario& scenario, const SimulationResult& result, SectionSensor& sensor,
+                                        const std::string& dir) {
   std::vector<std::string> files;
   auto write = [&](const Pose& pose, const std::vector<Contour>& current, const std::vector<Contour>& desired,
                    const std::string& name) {

@@ -68,7 +68,8 @@ std::vector<double> YamlFields::numbers(const std::string& key, std::size_t expe
   if (!n.IsSequence() || n.size() != expected_size)
     throw ConfigError(keyPath(key) + ": expected a list of " + std::to_string(expected_size) + " numbers");
   std::vector<double> out;
-  for (std::size_t i = 0; i < n.size(); ++i) out.push_back(toNumber(n[i], keyPath(key) + "[" + std::to_string(i) + "]"));
+  for (std::size_t i = 0; i < n.size(); ++i)
+    out.push_back(toNumber(n[i], keyPath(key) + "[" + std::to_string(i) + "]"));
   return out;
 }
 
@@ -84,7 +85,8 @@ std::vector<std::string> YamlFields::texts(const std::string& key) const {
 }
 
 std::array<double, 6> sixVector(const YAML::Node& n, const std::string& path) {
-  if (!n.IsSequence() || n.size() != 6) throw ConfigError(path + ": expected a list of 6 numbers [x, y, z, tux, tuy, tuz]");
+  if (!n.IsSequence() || n.size() != 6)
+    throw ConfigError(path + ": expected a list of 6 numbers [x, y, z, tux, tuy, tuz]");
   std::array<double, 6> out{};
   for (std::size_t i = 0; i < 6; ++i) out[i] = toNumber(n[i], path + "[" + std::to_string(i) + "]");
   return out;

@@ -13,10 +13,18 @@ std::string deviceStateName(DeviceState state) {
 
 Status Status::failure(std::string what) { return {what.empty() ? "unspecified device error" : std::move(what)}; }
 
-Status Device::configure() { return transition(DeviceState::Unconfigured, DeviceState::Inactive, &Device::onConfigure, "configure"); }
-Status Device::activate() { return transition(DeviceState::Inactive, DeviceState::Active, &Device::onActivate, "activate"); }
-Status Device::deactivate() { return transition(DeviceState::Active, DeviceState::Inactive, &Device::onDeactivate, "deactivate"); }
-Status Device::cleanup() { return transition(DeviceState::Inactive, DeviceState::Unconfigured, &Device::onCleanup, "clean up"); }
+Status Device::configure() {
+  return transition(DeviceState::Unconfigured, DeviceState::Inactive, &Device::onConfigure, "configure");
+}
+Status Device::activate() {
+  return transition(DeviceState::Inactive, DeviceState::Active, &Device::onActivate, "activate");
+}
+Status Device::deactivate() {
+  return transition(DeviceState::Active, DeviceState::Inactive, &Device::onDeactivate, "deactivate");
+}
+Status Device::cleanup() {
+  return transition(DeviceState::Inactive, DeviceState::Unconfigured, &Device::onCleanup, "clean up");
+}
 
 void Device::fail(const std::string& why) {
   last_error_ = why.empty() ? "unspecified device error" : why;
@@ -26,8 +34,8 @@ void Device::fail(const std::string& why) {
 
 Status Device::transition(DeviceState from, DeviceState to, Status (Device::*hook)(), const char* verb) {
   if (state_ != from)
-    return Status::failure(name() + ": cannot " + verb + " a device that is " + deviceStateName(state_) + " (it must be " +
-                           deviceStateName(from) + ")");
+    return Status::failure(name() + ": cannot " + verb + " a device that is " + deviceStateName(state_) +
+                           " (it must be " + deviceStateName(from) + ")");
   Status status = (this->*hook)();
   if (!status.ok()) {
     last_error_ = status.error;

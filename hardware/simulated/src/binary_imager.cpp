@@ -8,7 +8,7 @@
 namespace sonoservo::hardware::simulated {
 
 BinaryImager::BinaryImager(std::shared_ptr<const imaging::ObjectField> object, const ImageGeometry& geometry,
-                         const BinaryImagerOptions& options)
+                           const BinaryImagerOptions& options)
     : object_(std::move(object)), geometry_(geometry), options_(options) {
   if (!object_) throw std::invalid_argument("binary imager: no object");
   geometry_.validate();
@@ -20,9 +20,10 @@ BinaryImager::BinaryImager(std::shared_ptr<const imaging::ObjectField> object, c
 }
 
 cv::Mat BinaryImager::image(const Pose& world_T_probe, std::uint64_t /*frame_index: noise-free*/) {
-  const cv::Mat coverage = options_.edge_px > 0.0
-                               ? imaging::antiAliasedSection(*object_, world_T_probe, geometry_, {options_.edge_px, options_.mask})
-                               : imaging::sectionMask(*object_, world_T_probe, geometry_, options_.mask);
+  const cv::Mat coverage =
+      options_.edge_px > 0.0
+          ? imaging::antiAliasedSection(*object_, world_T_probe, geometry_, {options_.edge_px, options_.mask})
+          : imaging::sectionMask(*object_, world_T_probe, geometry_, options_.mask);
   // grey = background + (object - background) * coverage / 255
   const double contrast = (static_cast<double>(options_.object_level) - options_.background_level) / 255.0;
   cv::Mat image;

@@ -5,7 +5,7 @@
 namespace sonoservo::hardware::simulated {
 
 BModeImager::BModeImager(std::shared_ptr<const imaging::ObjectField> object, const ImageGeometry& geometry,
-                       const imaging::BModeParameters& parameters)
+                         const imaging::BModeParameters& parameters)
     : object_(std::move(object)), renderer_(geometry, parameters) {
   if (!object_) throw std::invalid_argument("B-mode imager: no object");
 }

@@ -7,12 +7,15 @@ namespace sonoservo::hardware::simulated {
 
 namespace {
 std::int64_t systemNanoseconds() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
+      .count();
 }
 }  // namespace
 
 SimulatedProbe::SimulatedProbe(std::shared_ptr<Imager> imager, PoseSource pose_source, Clock clock)
-    : imager_(std::move(imager)), pose_source_(std::move(pose_source)), clock_(clock ? std::move(clock) : Clock(systemNanoseconds)) {
+    : imager_(std::move(imager)),
+      pose_source_(std::move(pose_source)),
+      clock_(clock ? std::move(clock) : Clock(systemNanoseconds)) {
   if (!imager_) throw std::invalid_argument("simulated probe: no imager");
   if (!pose_source_) throw std::invalid_argument("simulated probe: no pose source");
 }

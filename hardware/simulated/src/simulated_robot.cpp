@@ -8,7 +8,8 @@ namespace sonoservo::hardware::simulated {
 
 void SimulatedRobotOptions::validate() const {
   auto positive = [](double value, const char* name) {
-    if (!(std::isfinite(value) && value > 0)) throw std::invalid_argument(std::string(name) + " must be a finite number > 0");
+    if (!(std::isfinite(value) && value > 0))
+      throw std::invalid_argument(std::string(name) + " must be a finite number > 0");
   };
   positive(step, "step");
   positive(max_linear_velocity, "max_linear_velocity");
@@ -108,8 +109,10 @@ void SimulatedRobot::stepOnce() {
   twist_.head<3>() += clampNorm(change.head<3>(), options_.max_linear_acceleration * dt);
   twist_.tail<3>() += clampNorm(change.tail<3>(), options_.max_angular_acceleration * dt);
   ++steps_;
-  if (!twist_.isZero(0.0)) world_T_flange_ = applyBodyTwist(world_T_flange_, transformBodyTwist(options_.flange_T_probe, twist_), dt);
-  else if (was_moving) last_stop_time_ = simulatedTime();
+  if (!twist_.isZero(0.0))
+    world_T_flange_ = applyBodyTwist(world_T_flange_, transformBodyTwist(options_.flange_T_probe, twist_), dt);
+  else if (was_moving)
+    last_stop_time_ = simulatedTime();
 }
 
 void SimulatedRobot::updateReading() {

@@ -35,7 +35,8 @@ Twist CommandShaper::step(double now) {
   const Twist change = goal - output_;
   const double linear = change.head<3>().norm(), angular = change.tail<3>().norm();
   double scale = 1.0;
-  if (linear > settings_.max_linear_acceleration * dt) scale = std::min(scale, settings_.max_linear_acceleration * dt / linear);
+  if (linear > settings_.max_linear_acceleration * dt)
+    scale = std::min(scale, settings_.max_linear_acceleration * dt / linear);
   if (angular > settings_.max_angular_acceleration * dt)
     scale = std::min(scale, settings_.max_angular_acceleration * dt / angular);
   output_ += scale * change;

@@ -33,7 +33,8 @@ ServoStateMachine::ServoStateMachine(ServoSettings settings)
   if (settings_.max_iterations < 1) throw std::invalid_argument("servo: max_iterations must be >= 1");
   if (settings_.target_count < 1) throw std::invalid_argument("servo: target_count must be >= 1");
   if (settings_.max_consecutive_faults < 1) throw std::invalid_argument("servo: max_consecutive_faults must be >= 1");
-  if (!settings_.excitation_velocity.allFinite()) throw std::invalid_argument("servo: excitation velocity is not finite");
+  if (!settings_.excitation_velocity.allFinite())
+    throw std::invalid_argument("servo: excitation velocity is not finite");
 }
 
 void ServoStateMachine::setTarget(const ServoTargetSpec& target) {
@@ -144,8 +145,8 @@ ServoStep ServoStateMachine::onSilence(double silent, double timeout, double aba
   if (!targetInProgress() || !(silent > timeout)) return step;
   // The reason names the limit, not the running duration: the status changes once, not every tick.
   const bool abandon = silent >= abandon_after;
-  const std::string what = "no frames for " + std::to_string(abandon ? abandon_after : timeout) +
-                           " s or more (perception stopped or lost?)";
+  const std::string what =
+      "no frames for " + std::to_string(abandon ? abandon_after : timeout) + " s or more (perception stopped or lost?)";
   step.state = ServoState::Fault;
   step.command = Twist::Zero();
   step.reason = what;

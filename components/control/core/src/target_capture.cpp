@@ -6,7 +6,8 @@
 
 namespace sonoservo::control {
 
-CapturedTarget targetFromSections(std::vector<Contour> sections, const FeatureSet& features, const std::string& source) {
+CapturedTarget targetFromSections(std::vector<Contour> sections, const FeatureSet& features,
+                                  const std::string& source) {
   if (static_cast<int>(sections.size()) < features.sections())
     throw std::runtime_error(source + " shows " + std::to_string(sections.size()) + " section(s), " +
                              std::to_string(features.sections()) + " needed");

@@ -61,7 +61,8 @@ gm::Pose_ toPoseMsg(const Pose& pose) {
 }
 
 Pose fromPoseMsg(const gm::Pose_& msg) {
-  const Eigen::Quaterniond q(msg.orientation().w(), msg.orientation().x(), msg.orientation().y(), msg.orientation().z());
+  const Eigen::Quaterniond q(msg.orientation().w(), msg.orientation().x(), msg.orientation().y(),
+                             msg.orientation().z());
   const Eigen::Vector3d t(msg.position().x(), msg.position().y(), msg.position().z());
   if (!t.allFinite() || !q.coeffs().allFinite()) throw std::invalid_argument("pose message is not finite");
   if (std::abs(q.norm() - 1.0) > 1e-3) throw std::invalid_argument("pose message: quaternion is not unit");

@@ -54,7 +54,8 @@ std::vector<Contour> BinarySensor::observe(const Pose& world_T_probe) {
   return sections;
 }
 
-std::vector<Contour> BinarySensor::capture(const Pose& world_T_probe, const std::optional<Eigen::Vector2d>& seed_point) {
+std::vector<Contour> BinarySensor::capture(const Pose& world_T_probe,
+                                           const std::optional<Eigen::Vector2d>& seed_point) {
   std::vector<Contour> sections = segment(probe_->image(world_T_probe, 0));
   if (seed_point) seedFirst(sections, *seed_point, "targets[].seed_point");
   return sections;

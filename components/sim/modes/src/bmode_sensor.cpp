@@ -34,9 +34,9 @@ cv::Mat SnakeSensor::acquire(const Pose& world_T_probe) {
 
 std::vector<Contour> SnakeSensor::observe(const Pose& world_T_probe) {
   const cv::Mat image = acquire(world_T_probe);
-  imaging::SnakeResult r = snake_.initialised() ? snake_.track(image)
-                                                : start(snake_, image, world_T_probe, settings_.seed_point,
-                                                        "probe_image.seed_point");
+  imaging::SnakeResult r = snake_.initialised()
+                               ? snake_.track(image)
+                               : start(snake_, image, world_T_probe, settings_.seed_point, "probe_image.seed_point");
   if (r.status == imaging::TrackStatus::Lost) throw sim::SectionLost("snake lost the section: " + r.reason);
   return {r.contour};
 }

@@ -16,7 +16,8 @@ namespace sonoservo::imaging_sim {
 class SnakeSensor : public sim::SectionSensor {
  public:
   /// Throws sim::ConfigError when there is neither a seed point nor a phantom to start from.
-  SnakeSensor(const sim::Scenario& scenario, const ImagingSettings& settings, std::unique_ptr<hardware::simulated::Imager> probe);
+  SnakeSensor(const sim::Scenario& scenario, const ImagingSettings& settings,
+              std::unique_ptr<hardware::simulated::Imager> probe);
   std::vector<Contour> observe(const Pose& world_T_probe) override;
   std::vector<Contour> capture(const Pose& world_T_probe, const std::optional<Eigen::Vector2d>& seed_point) override;
   bool writeSnapshot(const Pose& world_T_probe, const std::vector<Contour>& current,
@@ -40,7 +41,8 @@ class SnakeSensor : public sim::SectionSensor {
 /// by decreasing area, resampled to contour_points at uniform arc length (METHOD 9.2).
 class BinarySensor : public sim::SectionSensor {
  public:
-  BinarySensor(const sim::Scenario& scenario, const ImagingSettings& settings, std::unique_ptr<hardware::simulated::Imager> probe);
+  BinarySensor(const sim::Scenario& scenario, const ImagingSettings& settings,
+               std::unique_ptr<hardware::simulated::Imager> probe);
   std::vector<Contour> observe(const Pose& world_T_probe) override;
   std::vector<Contour> capture(const Pose& world_T_probe, const std::optional<Eigen::Vector2d>& seed_point) override;
   bool writeSnapshot(const Pose& world_T_probe, const std::vector<Contour>& current,

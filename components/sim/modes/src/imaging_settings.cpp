@@ -79,8 +79,9 @@ imaging::Volume loadOrGenerate(const sim::Scenario& s, const sim::YamlFields& f,
   description = "volume file '" + path.string() + "'";
   if (!std::filesystem::exists(path)) {
     if (!generator)
-      throw ConfigError("volume.file: '" + path.string() +
-                        "' does not exist (write it with `sonoservo_volume egg|asymmetric FILE`, or add volume.generate)");
+      throw ConfigError(
+          "volume.file: '" + path.string() +
+          "' does not exist (write it with `sonoservo_volume egg|asymmetric FILE`, or add volume.generate)");
     imaging::Volume v = generate(*generator);  // written once, then reused
     try {
       if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
@@ -143,7 +144,8 @@ std::optional<VolumeSource> volumeSourceFromYaml(const sim::Scenario& s) {
   if (kind != "intensity" && kind != "labels")
     throw ConfigError("volume.kind: '" + kind + "' is not supported (use intensity or labels)");
   out.kind = kind == "labels" ? imaging::VolumeContent::Labels : imaging::VolumeContent::Intensity;
-  if (f.has("pose")) v.setWorldTVolume(Pose::fromVector(sim::sixVector(f.node("pose"), "volume.pose")) * v.worldTVolume());
+  if (f.has("pose"))
+    v.setWorldTVolume(Pose::fromVector(sim::sixVector(f.node("pose"), "volume.pose")) * v.worldTVolume());
   if (f.has("window")) {
     if (out.kind != imaging::VolumeContent::Intensity) throw ConfigError("volume.window: only for kind: intensity");
     const auto w = f.numbers("window", 2);
@@ -156,7 +158,7 @@ std::optional<VolumeSource> volumeSourceFromYaml(const sim::Scenario& s) {
 }
 
 std::unique_ptr<hardware::simulated::Imager> makeScenarioImager(const sim::Scenario& s, const ImagingSettings& settings,
-                                                         const std::optional<VolumeSource>& volume) {
+                                                                const std::optional<VolumeSource>& volume) {
   const bool binary = s.imaging == "binary";
   if (!volume) {
     auto field = std::make_shared<imaging::PhantomField>(
@@ -173,12 +175,14 @@ std::unique_ptr<hardware::simulated::Imager> makeScenarioImager(const sim::Scena
   hardware::simulated::VolumeImagerOptions options;
   options.bmode = settings.bmode;
   if (volume->kind == imaging::VolumeContent::Intensity) {
-    if (binary) throw ConfigError("imaging: binary needs a label volume (volume.kind: labels), not an intensity volume");
+    if (binary)
+      throw ConfigError("imaging: binary needs a label volume (volume.kind: labels), not an intensity volume");
     options.rendering = hardware::simulated::VolumeRendering::Intensity;
     options.window_low = volume->window_low;
     options.window_high = volume->window_high;
   } else {
-    options.rendering = binary ? hardware::simulated::VolumeRendering::LabelsBinary : hardware::simulated::VolumeRendering::LabelsBMode;
+    options.rendering =
+        binary ? hardware::simulated::VolumeRendering::LabelsBinary : hardware::simulated::VolumeRendering::LabelsBMode;
   }
   return std::make_unique<hardware::simulated::VolumeImager>(volume->volume, settings.geometry, options);
 }

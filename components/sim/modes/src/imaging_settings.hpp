@@ -45,7 +45,8 @@ std::optional<VolumeSource> volumeSourceFromYaml(const sim::Scenario& scenario);
 
 /// The simulated imager of an imaging scenario: B-mode or binary images of the phantom, or the
 /// volume resliced (intensity volume as is, label volume as B-mode or binary).
-std::unique_ptr<hardware::simulated::Imager> makeScenarioImager(const sim::Scenario& scenario, const ImagingSettings& settings,
-                                                         const std::optional<VolumeSource>& volume);
+std::unique_ptr<hardware::simulated::Imager> makeScenarioImager(const sim::Scenario& scenario,
+                                                                const ImagingSettings& settings,
+                                                                const std::optional<VolumeSource>& volume);
 
 }  // namespace sonoservo::imaging_sim

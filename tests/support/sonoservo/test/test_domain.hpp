@@ -26,8 +26,8 @@ inline int testDomain(int offset) {
     char* end = nullptr;
     const long value = std::strtol(text, &end, 10);
     if (end == text || *end != '\0' || value < 0 || value + kMaxTestDomainOffset > 232)
-      throw std::invalid_argument(std::string("SONOSERVO_TEST_DOMAIN_BASE='") + text +
-                                  "': an integer from 0 to " + std::to_string(232 - kMaxTestDomainOffset));
+      throw std::invalid_argument(std::string("SONOSERVO_TEST_DOMAIN_BASE='") + text + "': an integer from 0 to " +
+                                  std::to_string(232 - kMaxTestDomainOffset));
     base = static_cast<int>(value);
   }
   return base + offset;

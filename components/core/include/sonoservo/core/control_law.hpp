@@ -18,10 +18,10 @@
 namespace sonoservo {
 
 struct ControlLawParameters {
-  double gain = 0.7;                   ///< lambda, 1/s
-  double max_condition = 1e6;          ///< above this equilibrated sigma_max / sigma_min, L is ill-conditioned
-  double max_linear_velocity = 0.1;    ///< m/s; the twist is scaled down uniformly beyond it
-  double max_angular_velocity = 1.0;   ///< rad/s
+  double gain = 0.7;                  ///< lambda, 1/s
+  double max_condition = 1e6;         ///< above this equilibrated sigma_max / sigma_min, L is ill-conditioned
+  double max_linear_velocity = 0.1;   ///< m/s; the twist is scaled down uniformly beyond it
+  double max_angular_velocity = 1.0;  ///< rad/s
   /// Throws std::invalid_argument naming the bad parameter.
   void validate() const;
 };
@@ -32,8 +32,8 @@ std::string_view toString(ControlStatus status);
 struct ControlCommand {
   Twist velocity = Twist::Zero();
   ControlStatus status = ControlStatus::Fault;
-  std::string reason;              ///< why a fault (empty otherwise)
-  double condition_number = 0.0;   ///< of the equilibrated L (the number the check uses)
+  std::string reason;             ///< why a fault (empty otherwise)
+  double condition_number = 0.0;  ///< of the equilibrated L (the number the check uses)
 };
 
 /// sigma_max / sigma_min of L with unit rows, then unit non-zero columns (see the rule above);

@@ -15,9 +15,9 @@ namespace sonoservo {
 
 enum class Feature { Xg, Yg, Alpha, SqrtA, L1, L1OverSqrtA, Phi1, Phi2 };
 inline constexpr int kFeatureCount = 8;
-inline constexpr std::array<Feature, kFeatureCount> kAllFeatures = {
-    Feature::Xg, Feature::Yg, Feature::Alpha, Feature::SqrtA, Feature::L1, Feature::L1OverSqrtA, Feature::Phi1,
-    Feature::Phi2};
+inline constexpr std::array<Feature, kFeatureCount> kAllFeatures = {Feature::Xg,    Feature::Yg,  Feature::Alpha,
+                                                                    Feature::SqrtA, Feature::L1,  Feature::L1OverSqrtA,
+                                                                    Feature::Phi1,  Feature::Phi2};
 
 /// The public names: xg, yg, alpha, sqrt_a, l1, l1_over_sqrt_a, phi1, phi2.
 std::string_view featureName(Feature f);
@@ -34,10 +34,10 @@ class FeatureUndefined : public std::runtime_error {
 /// Everything the method computes from one section: moments, every feature and, when the contour
 /// carries normals, every feature's interaction row.
 struct SectionFeatures {
-  RawMoments moments;                                   ///< raw, probe frame, CCW (positive area)
+  RawMoments moments;  ///< raw, probe frame, CCW (positive area)
   CentralMoments central;
   std::array<double, kFeatureCount> value{};
-  std::array<RowVector6d, kFeatureCount> interaction{};  ///< valid when has_interaction
+  std::array<RowVector6d, kFeatureCount> interaction{};                      ///< valid when has_interaction
   std::array<std::optional<std::string>, kFeatureCount> undefined_reason{};  ///< set when unusable
   bool has_interaction = false;
 

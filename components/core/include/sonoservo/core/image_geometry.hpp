@@ -12,9 +12,9 @@ enum class ProbeKind { Linear, Convex };
 struct ImageGeometry {
   int width_px = 640;
   int height_px = 480;
-  double spacing_x = 1e-4;                             ///< m per column (lateral)
-  double spacing_y = 1e-4;                             ///< m per row (axial)
-  Eigen::Vector2d origin{-0.032, 0.0};                 ///< probe-frame (x, y) of pixel (0, 0)'s centre
+  double spacing_x = 1e-4;              ///< m per column (lateral)
+  double spacing_y = 1e-4;              ///< m per row (axial)
+  Eigen::Vector2d origin{-0.032, 0.0};  ///< probe-frame (x, y) of pixel (0, 0)'s centre
   ProbeKind kind = ProbeKind::Linear;
 
   double width() const { return width_px * spacing_x; }   ///< lateral extent, m

@@ -48,10 +48,10 @@ struct ModelFreeConfig {
 };
 
 struct ModelFreeResult {
-  std::vector<Eigen::Vector2d> points;    ///< the L resampled probe-frame points (empty if unusable)
-  std::vector<Eigen::Vector3d> normals;   ///< estimated unit s∇F (probe frame); empty on Fault
-  std::vector<Eigen::Vector2d> tangents;  ///< in-image tangents s_di used
-  std::vector<Eigen::Vector3d> input_normals;  ///< input contour normals resampled (if it had any)
+  std::vector<Eigen::Vector2d> points;                 ///< the L resampled probe-frame points (empty if unusable)
+  std::vector<Eigen::Vector3d> normals;                ///< estimated unit s∇F (probe frame); empty on Fault
+  std::vector<Eigen::Vector2d> tangents;               ///< in-image tangents s_di used
+  std::vector<Eigen::Vector3d> input_normals;          ///< input contour normals resampled (if it had any)
   Eigen::Vector2d centroid = Eigen::Vector2d::Zero();  ///< centre of the polar resampling (METHOD 9.2)
   EstimationStatus status;
 };

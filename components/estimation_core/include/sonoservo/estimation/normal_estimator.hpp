@@ -41,8 +41,8 @@ class NormalEstimator {
   /// regressor (lengths divided by length_scale; see UNITS.md).
   virtual Eigen::VectorXd parameterVector(int index) const = 0;
 
-  virtual long framesUsed() const = 0;  ///< frames since reset
-  virtual bool warmingUp() const = 0;   ///< still inside the first n_ls frames
+  virtual long framesUsed() const = 0;     ///< frames since reset
+  virtual bool warmingUp() const = 0;      ///< still inside the first n_ls frames
   virtual int repairedPoints() const = 0;  ///< indices whose last update was undone (non-finite)
   /// Largest eigenvalue of F (RLS) or P (Kalman) over all indices; 0 during SLS. Bounded by the
   /// stabilisation term (METHOD 9.7).

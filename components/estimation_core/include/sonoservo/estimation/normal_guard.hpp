@@ -15,7 +15,7 @@ KGuardMode parseKGuardMode(const std::string& name);  ///< "clip", "previous", "
 
 struct KGuardOptions {
   KGuardMode mode = KGuardMode::Clip;
-  double k_max = 20.0;  ///< dimensionless, so the thesis-era value holds in SI
+  double k_max = 20.0;    ///< dimensionless, so the thesis-era value holds in SI
   void validate() const;  ///< throws std::invalid_argument naming the option
 };
 

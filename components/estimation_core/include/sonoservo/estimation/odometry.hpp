@@ -25,6 +25,7 @@ class InitialFrame {
 };
 
 /// Image points (x, y, 0) of {Rs} expressed in {Ri}, as the columns of a 3 x L matrix.
-Eigen::Matrix3Xd imagePointsInInitialFrame(const std::vector<Eigen::Vector2d>& image_points, const Pose& initial_T_probe);
+Eigen::Matrix3Xd imagePointsInInitialFrame(const std::vector<Eigen::Vector2d>& image_points,
+                                           const Pose& initial_T_probe);
 
 }  // namespace sonoservo::estimation

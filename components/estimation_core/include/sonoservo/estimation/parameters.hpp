@@ -36,12 +36,12 @@ StartUp parseStartUp(const std::string& name);  ///< "sls_then_rls", "sls_only",
 std::string startUpName(StartUp start_up);
 
 struct EstimatorParameters {
-  double beta = 0.9;                  ///< forgetting factor, (0, 1]                       (4.9)
-  std::optional<double> beta0;        ///< stabilisation; unset -> 1/(20 f0) (METHOD 9.7)   (4.9)
-  double f0 = 5e3;                    ///< initial covariance F = f0 I, 0 < f0 <= 1/beta0   (4.8)
-  double epsilon0 = 1e-10;            ///< SLS threshold on normalised eigenvalues, >= 0     (4.30)
-  int n_ls = 20;                      ///< SLS window (frames), >= dim Theta
-  int segment_points = 21;            ///< quadric segment length N, odd >= 7               (4.21)
+  double beta = 0.9;            ///< forgetting factor, (0, 1]                       (4.9)
+  std::optional<double> beta0;  ///< stabilisation; unset -> 1/(20 f0) (METHOD 9.7)   (4.9)
+  double f0 = 5e3;              ///< initial covariance F = f0 I, 0 < f0 <= 1/beta0   (4.8)
+  double epsilon0 = 1e-10;      ///< SLS threshold on normalised eigenvalues, >= 0     (4.30)
+  int n_ls = 20;                ///< SLS window (frames), >= dim Theta
+  int segment_points = 21;      ///< quadric segment length N, odd >= 7               (4.21)
   StartUp start_up = StartUp::SlsThenRecursive;
   /// Reference length (m) that makes the regressor dimensionless: every point coordinate is
   /// divided by it before Phi is formed. With 0.01 m the thesis's cm tunings apply unchanged.

@@ -16,7 +16,7 @@ enum class TangentSource {
 };
 
 struct ResamplingOptions {
-  int point_count = 400;                                   ///< L (METHOD 9.2)
+  int point_count = 400;  ///< L (METHOD 9.2)
   TangentSource tangent_source = TangentSource::CentralDifference;
   int fourier_harmonics = 16;  ///< harmonics of r(theta) kept by the low-pass (FourierSmoothed)
   /// Also replace the resampled points by the low-passed r(theta) (a snake-like regularisation).
@@ -30,9 +30,9 @@ struct ResamplingOptions {
 };
 
 struct ResampledContour {
-  std::vector<Eigen::Vector2d> points;    ///< L probe-frame points, P_0 on +X, counter-clockwise
-  std::vector<Eigen::Vector2d> tangents;  ///< unit in-image tangents s_di (counter-clockwise sense)
-  std::vector<Eigen::Vector3d> normals;   ///< input normals interpolated at the points (unit), or empty
+  std::vector<Eigen::Vector2d> points;                 ///< L probe-frame points, P_0 on +X, counter-clockwise
+  std::vector<Eigen::Vector2d> tangents;               ///< unit in-image tangents s_di (counter-clockwise sense)
+  std::vector<Eigen::Vector3d> normals;                ///< input normals interpolated at the points (unit), or empty
   Eigen::Vector2d centroid = Eigen::Vector2d::Zero();  ///< area centroid (xg, yg) of the input polygon
   bool star_shaped = true;  ///< false when some ray crossed the contour more than once (beyond the tolerance)
 

@@ -17,11 +17,11 @@ std::string healthName(Health health);  ///< "ok", "warming_up", "degraded", "fa
 
 struct EstimationStatus {
   Health health = Health::WarmingUp;
-  std::string reason;        ///< why the health is not Ok (empty when Ok)
-  long frames_used = 0;      ///< frames that updated the estimators since the last reset
-  int guarded_points = 0;    ///< points whose |K| hit the guard of METHOD 12.1 this frame
-  int outlier_points = 0;    ///< normals replaced by a side median of their neighbours this frame
-  int repaired_points = 0;   ///< points whose update produced non-finite state and was undone
+  std::string reason;       ///< why the health is not Ok (empty when Ok)
+  long frames_used = 0;     ///< frames that updated the estimators since the last reset
+  int guarded_points = 0;   ///< points whose |K| hit the guard of METHOD 12.1 this frame
+  int outlier_points = 0;   ///< normals replaced by a side median of their neighbours this frame
+  int repaired_points = 0;  ///< points whose update produced non-finite state and was undone
 
   /// True when the controller may use the normals (Ok or Degraded).
   bool usable() const { return health == Health::Ok || health == Health::Degraded; }

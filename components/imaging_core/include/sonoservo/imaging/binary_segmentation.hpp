@@ -14,11 +14,11 @@ namespace sonoservo::imaging {
 enum class ObjectPolarity { Auto, Dark, Bright };
 
 struct BinarySegmentationOptions {
-  int threshold = 128;                   ///< object/background grey-level boundary (1..254)
+  int threshold = 128;  ///< object/background grey-level boundary (1..254)
   ObjectPolarity polarity = ObjectPolarity::Auto;
-  double min_area_px = 20.0;             ///< smaller blobs are ignored (noise)
-  bool subpixel = true;                  ///< refine each vertex at the threshold crossing
-  int resample_points = 0;               ///< > 0: resample at uniform polar angles about the centroid
+  double min_area_px = 20.0;  ///< smaller blobs are ignored (noise)
+  bool subpixel = true;       ///< refine each vertex at the threshold crossing
+  int resample_points = 0;    ///< > 0: resample at uniform polar angles about the centroid
 };
 
 struct SegmentedSection {

@@ -19,23 +19,23 @@
 namespace sonoservo::imaging {
 
 struct BModeParameters {
-  double inside_echogenicity = 0.3;   ///< backscatter amplitude inside the object (outside = 1 scale)
+  double inside_echogenicity = 0.3;  ///< backscatter amplitude inside the object (outside = 1 scale)
   double outside_echogenicity = 1.0;
   /// Backscatter in a band along the boundary: > outside for a bright rim, ~0 for a dark rim,
   /// none by default. (An edge-based segmentation puts the contour on the rim's inner flank.)
   std::optional<double> boundary_echogenicity;
-  double boundary_width = 0.1e-3;     ///< m, half-width of that band (about one axial PSF)
-  double attenuation_db_per_m = 60.0; ///< round-trip attenuation left after TGC, dB per m of depth
-  double scatterer_spacing = 0.12e-3; ///< m, lattice of the scatterer field
-  double psf_sigma_lateral = 0.35e-3; ///< m
-  double psf_sigma_axial = 0.15e-3;   ///< m
-  double carrier_period = 0.3e-3;     ///< m, axial period of the RF carrier in the image (lambda/2)
-  double dynamic_range_db = 50.0;     ///< log-compression range mapped to 0..255
+  double boundary_width = 0.1e-3;      ///< m, half-width of that band (about one axial PSF)
+  double attenuation_db_per_m = 60.0;  ///< round-trip attenuation left after TGC, dB per m of depth
+  double scatterer_spacing = 0.12e-3;  ///< m, lattice of the scatterer field
+  double psf_sigma_lateral = 0.35e-3;  ///< m
+  double psf_sigma_axial = 0.15e-3;    ///< m
+  double carrier_period = 0.3e-3;      ///< m, axial period of the RF carrier in the image (lambda/2)
+  double dynamic_range_db = 50.0;      ///< log-compression range mapped to 0..255
   double gain_db = 0.0;
-  double frame_noise = 0.0;           ///< electronic noise std per frame, relative to the tissue envelope
-  std::uint64_t seed = 1;             ///< scatterer field and noise seed
-  int lateral_decimation = 0;         ///< I/Q + compression on every d-th column after the lateral PSF (0: auto)
-  SectionMaskOptions mask;            ///< how the inside mask is evaluated
+  double frame_noise = 0.0;    ///< electronic noise std per frame, relative to the tissue envelope
+  std::uint64_t seed = 1;      ///< scatterer field and noise seed
+  int lateral_decimation = 0;  ///< I/Q + compression on every d-th column after the lateral PSF (0: auto)
+  SectionMaskOptions mask;     ///< how the inside mask is evaluated
 
   /// Throws std::invalid_argument naming the first bad parameter.
   void validate() const;
@@ -68,8 +68,8 @@ class BModeRenderer {
   BModeParameters parameters_;
   ScattererField scatterers_;
   cv::Mat lateral_kernel_, axial_cos_kernel_, axial_sin_kernel_, unit_kernel_;
-  float log_slope_ = 1.0F;          ///< grey levels per unit of log2(I² + Q²)
-  std::vector<float> row_offset_;   ///< per row: attenuation, reference level, gain, range
+  float log_slope_ = 1.0F;         ///< grey levels per unit of log2(I² + Q²)
+  std::vector<float> row_offset_;  ///< per row: attenuation, reference level, gain, range
   cv::Mat boundary_element_;
   double reference_envelope_ = 1.0;  ///< mean envelope of unit-echogenicity tissue
   struct Scratch {

@@ -65,8 +65,8 @@ class Volume {
 
  private:
   std::size_t linearIndex(int i, int j, int k) const {
-    return static_cast<std::size_t>(i) +
-           static_cast<std::size_t>(size_.x()) * (static_cast<std::size_t>(j) + static_cast<std::size_t>(size_.y()) * k);
+    return static_cast<std::size_t>(i) + static_cast<std::size_t>(size_.x()) *
+                                             (static_cast<std::size_t>(j) + static_cast<std::size_t>(size_.y()) * k);
   }
 
   Eigen::Vector3i size_ = Eigen::Vector3i::Zero();

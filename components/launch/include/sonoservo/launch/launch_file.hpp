@@ -38,7 +38,7 @@ struct ComponentEntry {
   std::string name;       ///< defaults to the type
   YAML::Node parameters;  ///< map, substitutions applied
   bool realtime = false;
-  YAML::Node faults{};    ///< `faults:` test aid (runtime/fault_injection.hpp), validated by the container
+  YAML::Node faults{};  ///< `faults:` test aid (runtime/fault_injection.hpp), validated by the container
 };
 
 struct ContainerEntry {
@@ -47,9 +47,9 @@ struct ContainerEntry {
   std::vector<ComponentEntry> components;
   std::optional<std::string> interfaceAddress;  ///< `interface:` IPv4 of the DDS interface (default 127.0.0.1)
   std::vector<std::string> peers;               ///< `peers:` hosts of other containers (multi-host)
-  bool respawn = false;      ///< `respawn:` the launcher restarts the process when it dies (as ROS 2 launch)
+  bool respawn = false;        ///< `respawn:` the launcher restarts the process when it dies (as ROS 2 launch)
   double respawn_delay = 0.5;  ///< s before a restart
-  int respawn_max = 3;       ///< restarts before a death ends the run
+  int respawn_max = 3;         ///< restarts before a death ends the run
   bool has(const std::string& type) const;
 };
 

@@ -1,7 +1,9 @@
 #pragma once
 // The `mission` component the launcher runs in its own container: publishes the targets on
 // servo/target in sequence and records servo/features, servo/status, servo/cmd_twist and
-// robot/probe_pose into a MissionRecorder. Thread-safe accessors for the launcher's main thread.
+// robot/probe_pose into a MissionRecorder. Parameters `scenario` (file) and `capture` (graph |
+// scenario) are declared at construction; the scenario is loaded and the targets' s* captured in
+// onConfigure. Thread-safe accessors for the launcher's main thread.
 #include <sonoservo/runtime/component.hpp>
 
 #include <memory>
@@ -18,9 +20,13 @@ class MissionComponent : public runtime::Component {
 
   MissionAction outcome() const;  ///< None while running
   void abort(const std::string& reason);
-  sim::SimulationResult result() const;
+  sim::SimulationResult result() const;  ///< throws std::logic_error before configure
   bool robotAtRest(double window) const;
   std::string lastStatus() const;
+
+ protected:
+  void onConfigure() override;
+  void onCleanup() override;
 
  private:
   struct Impl;

@@ -21,8 +21,12 @@
 
 #include "sonoservo/core/pose.hpp"
 
-namespace sonoservo::sim { struct Scenario; }
-namespace sonoservo::estimation { class ModelFreeNormals; }
+namespace sonoservo::sim {
+struct Scenario;
+}
+namespace sonoservo::estimation {
+class ModelFreeNormals;
+}
 
 namespace sonoservo::perception {
 
@@ -33,9 +37,9 @@ class EstimationComponent : public runtime::Component {
 
   std::uint64_t normalsPublished() const { return published_.load(); }
   std::uint64_t warmingUpFrames() const { return warming_up_.load(); }
-  std::uint64_t faultFrames() const { return faults_.load(); }         ///< estimator faults
-  std::uint64_t rejectedContours() const { return rejected_.load(); }  ///< invalid contour, quality 0
-  std::uint64_t unmatchedContours() const { return unmatched_.load(); }///< no pose with their stamp
+  std::uint64_t faultFrames() const { return faults_.load(); }           ///< estimator faults
+  std::uint64_t rejectedContours() const { return rejected_.load(); }    ///< invalid contour, quality 0
+  std::uint64_t unmatchedContours() const { return unmatched_.load(); }  ///< no pose with their stamp
   const std::string& method() const { return method_; }
 
  protected:
@@ -57,8 +61,8 @@ class EstimationComponent : public runtime::Component {
   std::string method_;
   int pose_history_;
   std::shared_ptr<const sim::Scenario> scenario_;
-  std::deque<StampedPose> poses_;       ///< newest last
-  std::deque<ContourPtr> pending_;      ///< contours whose pose has not arrived yet
+  std::deque<StampedPose> poses_;   ///< newest last
+  std::deque<ContourPtr> pending_;  ///< contours whose pose has not arrived yet
   std::map<std::uint32_t, std::unique_ptr<estimation::ModelFreeNormals>> pipelines_;  ///< per section
   std::atomic<std::uint64_t> published_{0}, warming_up_{0}, faults_{0}, rejected_{0}, unmatched_{0};
   runtime::Publisher<sonoservo_msgs::msg::dds_::NormalField_> normals_;

@@ -12,7 +12,9 @@
 #include "sonoservo/core/image_geometry.hpp"
 #include "sonoservo/hardware/simulated/imager.hpp"
 
-namespace sonoservo::sim { struct Scenario; }
+namespace sonoservo::sim {
+struct Scenario;
+}
 
 namespace sonoservo::perception {
 

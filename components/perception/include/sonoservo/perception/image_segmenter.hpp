@@ -20,18 +20,22 @@
 #include "sonoservo/imaging/binary_segmentation.hpp"
 #include "sonoservo/imaging/polar_snake.hpp"
 
-namespace sonoservo::phantom { class Phantom; }
-namespace sonoservo::sim { struct Scenario; }
+namespace sonoservo::phantom {
+class Phantom;
+}
+namespace sonoservo::sim {
+struct Scenario;
+}
 
 namespace sonoservo::perception {
 
 struct SegmenterSettings {
-  std::string method = "binary";                ///< "binary" or "snake"
-  int sections = 1;                             ///< at most this many sections (snake: 1)
-  imaging::BinarySegmentationOptions binary;    ///< binary.resample_points = vertices (0: raw polygon), arc length
+  std::string method = "binary";              ///< "binary" or "snake"
+  int sections = 1;                           ///< at most this many sections (snake: 1)
+  imaging::BinarySegmentationOptions binary;  ///< binary.resample_points = vertices (0: raw polygon), arc length
   imaging::PolarSnakeOptions snake;
-  std::optional<Eigen::Vector2d> seed_point;    ///< snake start / binary: this section first (probe frame, m)
-  int start_points = 400;                       ///< vertices of the exact section the snake starts from
+  std::optional<Eigen::Vector2d> seed_point;  ///< snake start / binary: this section first (probe frame, m)
+  int start_points = 400;                     ///< vertices of the exact section the snake starts from
 };
 
 /// The settings the graph uses for a scenario: snake for `imaging: bmode`, binary otherwise;
@@ -40,8 +44,8 @@ struct SegmenterSettings {
 SegmenterSettings segmenterSettingsFor(const sim::Scenario& scenario);
 
 struct SegmentedContour {
-  Contour contour;        ///< probe frame, m, counter-clockwise, validated; no normals
-  double quality = 0.0;   ///< in [0, 1]
+  Contour contour;       ///< probe frame, m, counter-clockwise, validated; no normals
+  double quality = 0.0;  ///< in [0, 1]
 };
 
 class ImageSegmenter {

@@ -17,9 +17,16 @@
 
 #include "sonoservo/core/pose.hpp"
 
-namespace sonoservo::hardware { class ProbeDriver; struct ProbeFrame; }
-namespace sonoservo::hardware::simulated { struct PoseLookup; }
-namespace sonoservo::sim { struct Scenario; }
+namespace sonoservo::hardware {
+class ProbeDriver;
+struct ProbeFrame;
+}  // namespace sonoservo::hardware
+namespace sonoservo::hardware::simulated {
+struct PoseLookup;
+}
+namespace sonoservo::sim {
+struct Scenario;
+}
 
 namespace sonoservo::perception {
 
@@ -29,9 +36,9 @@ class ImagingComponent : public runtime::Component {
   ~ImagingComponent() override;
 
   std::uint64_t framesPublished() const { return frames_published_.load(); }
-  std::uint64_t staleFrames() const { return stale_frames_.load(); }     ///< ticks skipped: no fresh pose
-  std::uint64_t failedFrames() const { return failed_frames_.load(); }   ///< probe errors
-  std::string probeName() const;  ///< "binary", "bmode", "volume" once configured
+  std::uint64_t staleFrames() const { return stale_frames_.load(); }    ///< ticks skipped: no fresh pose
+  std::uint64_t failedFrames() const { return failed_frames_.load(); }  ///< probe errors
+  std::string probeName() const;                                        ///< "binary", "bmode", "volume" once configured
 
  protected:
   void onConfigure() override;

@@ -26,7 +26,9 @@
 #include "sonoservo/core/pose.hpp"
 #include "sonoservo/perception/image_segmenter.hpp"
 
-namespace sonoservo::sim { struct Scenario; }
+namespace sonoservo::sim {
+struct Scenario;
+}
 
 namespace sonoservo::perception {
 
@@ -38,7 +40,7 @@ class SegmentationComponent : public runtime::Component {
   std::uint64_t framesSegmented() const { return frames_segmented_.load(); }
   std::uint64_t rejectedImages() const { return rejected_images_.load(); }  ///< bad encoding/size/empty, no geometry
   std::uint64_t framesWithoutObject() const { return frames_without_object_.load(); }  ///< or snake lost
-  const std::string& method() const { return settings_.method; }  ///< "binary" or "snake"
+  const std::string& method() const { return settings_.method; }                       ///< "binary" or "snake"
 
  private:
   void onGeometry(const sonoservo_msgs::msg::dds_::ImageGeometry_& geometry);
@@ -47,8 +49,8 @@ class SegmentationComponent : public runtime::Component {
   void reject(const std::string& why);
 
   SegmenterSettings settings_;
-  std::shared_ptr<const sim::Scenario> scenario_;     ///< snake: the phantom it starts from
-  std::unique_ptr<ImageSegmenter> segmenter_;         ///< made when the geometry arrives
+  std::shared_ptr<const sim::Scenario> scenario_;                            ///< snake: the phantom it starts from
+  std::unique_ptr<ImageSegmenter> segmenter_;                                ///< made when the geometry arrives
   std::deque<std::pair<builtin_interfaces::msg::dds_::Time_, Pose>> poses_;  ///< until the snake starts
   std::uint32_t unsequenced_frames_ = 0;
   std::atomic<std::uint64_t> contours_published_{0}, frames_segmented_{0}, rejected_images_{0},

@@ -10,11 +10,11 @@
 namespace sonoservo::phantom {
 
 struct ConicSection {
-  Eigen::Matrix3d Q;        ///< R M R^T, the quadric in probe axes (R = sRo)
-  Eigen::Vector3d t;        ///< object origin in the probe frame (sto)
-  Eigen::Matrix2d Q2;       ///< top-left 2x2 block of Q
-  Eigen::Vector2d centre;   ///< c = (tx, ty) + tz Q2^-1 q, also the section's centroid
-  double kappa = 0.0;       ///< 1 - tz^2 (Q33 - q^T Q2^-1 q); the section exists iff kappa > 0
+  Eigen::Matrix3d Q;       ///< R M R^T, the quadric in probe axes (R = sRo)
+  Eigen::Vector3d t;       ///< object origin in the probe frame (sto)
+  Eigen::Matrix2d Q2;      ///< top-left 2x2 block of Q
+  Eigen::Vector2d centre;  ///< c = (tx, ty) + tz Q2^-1 q, also the section's centroid
+  double kappa = 0.0;      ///< 1 - tz^2 (Q33 - q^T Q2^-1 q); the section exists iff kappa > 0
 
   bool exists() const { return kappa > 0.0; }
   /// Area pi kappa / sqrt(det Q2).

@@ -33,9 +33,7 @@ class Ellipsoid final : public Shape {
   double value(const Eigen::Vector3d& world_point) const override;
   Eigen::Vector3d gradient(const Eigen::Vector3d& world_point) const override;
   double localValue(const Eigen::Vector3d& p) const override { return p.cwiseAbs2().dot(inv_axes2_) - 1.0; }
-  Eigen::Vector3d localGradient(const Eigen::Vector3d& p) const override {
-    return 2.0 * p.cwiseProduct(inv_axes2_);
-  }
+  Eigen::Vector3d localGradient(const Eigen::Vector3d& p) const override { return 2.0 * p.cwiseProduct(inv_axes2_); }
   double boundingRadius() const override { return semi_axes_.maxCoeff(); }
   std::string kind() const override { return "ellipsoid"; }
   bool isConvex() const override { return true; }
@@ -55,9 +53,7 @@ class Cylinder final : public Shape {
   Cylinder(double radius, double half_length, const Pose& world_T_shape);
   double value(const Eigen::Vector3d& world_point) const override;
   Eigen::Vector3d gradient(const Eigen::Vector3d& world_point) const override;
-  double localValue(const Eigen::Vector3d& p) const override {
-    return std::max(sideTerm(p), capTerm(p));
-  }
+  double localValue(const Eigen::Vector3d& p) const override { return std::max(sideTerm(p), capTerm(p)); }
   Eigen::Vector3d localGradient(const Eigen::Vector3d& p) const override;
   double boundingRadius() const override;
   std::string kind() const override { return "cylinder"; }

@@ -41,12 +41,12 @@ class RobotDriverComponent : public runtime::Component {
   ~RobotDriverComponent() override;
 
   std::uint64_t commandsAccepted() const { return accepted_.load(); }
-  std::uint64_t staleCommands() const { return stale_.load(); }        ///< stamp older than the timeout
-  std::uint64_t invalidCommands() const { return invalid_.load(); }    ///< NaN / infinite fields
-  std::uint64_t refusedCommands() const { return refused_.load(); }    ///< driver refused (disabled)
+  std::uint64_t staleCommands() const { return stale_.load(); }      ///< stamp older than the timeout
+  std::uint64_t invalidCommands() const { return invalid_.load(); }  ///< NaN / infinite fields
+  std::uint64_t refusedCommands() const { return refused_.load(); }  ///< driver refused (disabled)
   std::uint64_t deadlineMisses() const { return deadline_misses_.load(); }
   std::uint64_t statesPublished() const { return states_.load(); }
-  std::uint64_t faults() const { return faults_.load(); }              ///< driver read/write failures
+  std::uint64_t faults() const { return faults_.load(); }  ///< driver read/write failures
 
  protected:
   void onConfigure() override;
@@ -67,7 +67,8 @@ class RobotDriverComponent : public runtime::Component {
   double last_cycle_ = 0.0;  ///< s, steady clock of the last cycle (0: none yet)
   builtin_interfaces::msg::dds_::Time_ last_command_stamp_;
   std::uint64_t state_timer_ = 0;  ///< executor timer id (0: none); runs in every state
-  std::atomic<std::uint64_t> accepted_{0}, stale_{0}, invalid_{0}, refused_{0}, deadline_misses_{0}, states_{0}, faults_{0};
+  std::atomic<std::uint64_t> accepted_{0}, stale_{0}, invalid_{0}, refused_{0}, deadline_misses_{0}, states_{0},
+      faults_{0};
   runtime::Publisher<sonoservo_msgs::msg::dds_::RobotState_> state_;
   runtime::Publisher<geometry_msgs::msg::dds_::PoseStamped_> probe_pose_;
   runtime::Subscription<geometry_msgs::msg::dds_::TwistStamped_> command_;

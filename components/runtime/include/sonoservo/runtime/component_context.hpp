@@ -37,7 +37,9 @@ struct PublisherCore {
   std::unique_ptr<RawWriter> writer;
   std::uint64_t handle = 0;
   bool latched = false;  ///< transient local: DDS keeps the last sample for readers that join later
-  ~PublisherCore() { if (writer) bus->removeLocalWriter(handle); }
+  ~PublisherCore() {
+    if (writer) bus->removeLocalWriter(handle);
+  }
   bool allowed() const { return when == PublishWhen::Always || active->load(); }
   /// DDS matches the container's own readers too; only write when someone else listens, or, for a
   /// latched topic, may listen later.
@@ -108,18 +110,23 @@ class SubscriptionCore : public std::enable_shared_from_this<SubscriptionCore<T>
     std::lock_guard lock(mutex_);
     if (!mailbox_.empty()) scheduleLocked();
   }
-  std::uint64_t dropped() const { std::lock_guard lock(mutex_); return dropped_; }
+  std::uint64_t dropped() const {
+    std::lock_guard lock(mutex_);
+    return dropped_;
+  }
 
   IntraProcessBus::ReaderId busId = 0;
   IntraProcessBus* bus = nullptr;
   std::unique_ptr<InputFaultGate> gate;  ///< fault injection (test aid), usually none
-  std::unique_ptr<RawReader> reader;  // destroyed first (in ~Subscription), before the mailbox
+  std::unique_ptr<RawReader> reader;     // destroyed first (in ~Subscription), before the mailbox
 
  private:
   void scheduleLocked() {
     if (drainScheduled_) return;
     drainScheduled_ = true;
-    executor_.post([weak = this->weak_from_this()] { if (auto self = weak.lock()) self->drain(); });
+    executor_.post([weak = this->weak_from_this()] {
+      if (auto self = weak.lock()) self->drain();
+    });
   }
   void drain() {
     for (;;) {
@@ -166,7 +173,10 @@ class TimerHandle {
  public:
   TimerHandle() = default;
   TimerHandle(SerialExecutor* executor, SerialExecutor::TimerId id) : executor_(executor), id_(id) {}
-  void cancel() { if (executor_) executor_->cancelTimer(id_); executor_ = nullptr; }
+  void cancel() {
+    if (executor_) executor_->cancelTimer(id_);
+    executor_ = nullptr;
+  }
 
  private:
   SerialExecutor* executor_ = nullptr;
@@ -204,7 +214,8 @@ class ComponentContext {
     std::weak_ptr<detail::SubscriptionCore<T>> weak = core;
     const std::string topic = ddsTopicName(rosTopic);
     core->bus = &bus_;
-    if (const InputFault* fault = faults_.forTopic(topic)) core->gate = std::make_unique<InputFaultGate>(*fault, faults_.seed);
+    if (const InputFault* fault = faults_.forTopic(topic))
+      core->gate = std::make_unique<InputFaultGate>(*fault, faults_.seed);
     core->busId = bus_.addReader(topic, [weak](const std::shared_ptr<const void>& sample) {
       if (auto self = weak.lock()) self->push(std::static_pointer_cast<const T>(sample));
     });
@@ -216,7 +227,8 @@ class ComponentContext {
         },
         eventForwarder(std::move(onEvent)));
     auto subscription = Subscription<T>(core);
-    subscriptions_.push_back({core, [core] { core->schedule(); }, [core, topic] {
+    subscriptions_.push_back({core, [core] { core->schedule(); },
+                              [core, topic] {
                                 core->bus->removeReader(topic, core->busId);
                                 core->reader.reset();
                               }});

@@ -33,11 +33,11 @@ class ComponentRegistry {
 #define SONOSERVO_REGISTRATION_CONCAT_INNER(a, b) a##b
 #define SONOSERVO_REGISTRATION_CONCAT(a, b) SONOSERVO_REGISTRATION_CONCAT_INNER(a, b)
 /// Registers ClassName (constructible from const ComponentOptions&) as component type `typeName`.
-#define SONOSERVO_REGISTER_COMPONENT(ClassName, typeName)                                                  \
-  namespace {                                                                                              \
+#define SONOSERVO_REGISTER_COMPONENT(ClassName, typeName)                                                 \
+  namespace {                                                                                             \
   [[maybe_unused]] const bool SONOSERVO_REGISTRATION_CONCAT(sonoservoComponentRegistered_, __COUNTER__) = \
-      ::sonoservo::runtime::ComponentRegistry::instance().add(                                             \
-          typeName, [](const ::sonoservo::runtime::ComponentOptions& options) {                            \
-            return std::unique_ptr<::sonoservo::runtime::Component>(new ClassName(options));               \
-          });                                                                                              \
+      ::sonoservo::runtime::ComponentRegistry::instance().add(                                            \
+          typeName, [](const ::sonoservo::runtime::ComponentOptions& options) {                           \
+            return std::unique_ptr<::sonoservo::runtime::Component>(new ClassName(options));              \
+          });                                                                                             \
   }

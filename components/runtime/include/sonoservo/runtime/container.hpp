@@ -21,11 +21,11 @@ struct ContainerOptions {
 };
 
 struct ComponentSpec {
-  std::string type;         ///< registered type name, e.g. "servo"
-  std::string name;         ///< instance name (defaults to the type)
-  YAML::Node parameters;    ///< map of parameter name -> value
-  bool realtime = false;    ///< ask for SCHED_FIFO on the component's executor (the command streamer)
-  YAML::Node faults{};      ///< fault injection (test aid, fault_injection.hpp); null: none
+  std::string type;       ///< registered type name, e.g. "servo"
+  std::string name;       ///< instance name (defaults to the type)
+  YAML::Node parameters;  ///< map of parameter name -> value
+  bool realtime = false;  ///< ask for SCHED_FIFO on the component's executor (the command streamer)
+  YAML::Node faults{};    ///< fault injection (test aid, fault_injection.hpp); null: none
 };
 
 class Container {

@@ -61,26 +61,26 @@ struct MessageTraits;
 template <class Message>
 const MessageType& messageType() {
   using Traits = MessageTraits<std::remove_cvref_t<Message>>;
-  static const MessageType type{
-      std::string(Traits::ddsTypeName),
-      [] {
-        return std::unique_ptr<eprosima::fastdds::dds::TopicDataType>(
-            new BoundedPubSubType<typename Traits::PubSubType, Traits::maxPayloadBytes>());
-      },
-      Traits::maxPayloadBytes};
+  static const MessageType type{std::string(Traits::ddsTypeName),
+                                [] {
+                                  return std::unique_ptr<eprosima::fastdds::dds::TopicDataType>(
+                                      new BoundedPubSubType<typename Traits::PubSubType, Traits::maxPayloadBytes>());
+                                },
+                                Traits::maxPayloadBytes};
   return type;
 }
 
 }  // namespace sonoservo::runtime
 
 /// Declares a generated class (namespace `ns`, class `Name`, PubSubType `Name##PubSubType`) as a message.
-#define SONOSERVO_DECLARE_MESSAGE(ns, Name) SONOSERVO_DECLARE_MESSAGE_MAX(ns, Name, sonoservo::runtime::kMaxPayloadBytes)
+#define SONOSERVO_DECLARE_MESSAGE(ns, Name) \
+  SONOSERVO_DECLARE_MESSAGE_MAX(ns, Name, sonoservo::runtime::kMaxPayloadBytes)
 
 /// The same with its own payload limit in bytes (see kMaxPayloadBytes).
-#define SONOSERVO_DECLARE_MESSAGE_MAX(ns, Name, max_payload_bytes)          \
-  template <>                                                               \
-  struct sonoservo::runtime::MessageTraits<ns::Name> {                      \
-    using PubSubType = ns::Name##PubSubType;                                \
-    static constexpr const char* ddsTypeName = #ns "::" #Name;              \
-    static constexpr std::size_t maxPayloadBytes = max_payload_bytes;       \
+#define SONOSERVO_DECLARE_MESSAGE_MAX(ns, Name, max_payload_bytes)    \
+  template <>                                                         \
+  struct sonoservo::runtime::MessageTraits<ns::Name> {                \
+    using PubSubType = ns::Name##PubSubType;                          \
+    static constexpr const char* ddsTypeName = #ns "::" #Name;        \
+    static constexpr std::size_t maxPayloadBytes = max_payload_bytes; \
   }

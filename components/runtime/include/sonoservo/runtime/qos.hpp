@@ -17,10 +17,10 @@ struct QosProfile {
 
   Reliability reliability = Reliability::Reliable;
   Durability durability = Durability::Volatile;
-  int depth = 1;                              ///< KEEP_LAST depth (>= 1)
-  std::optional<Nanoseconds> deadline;        ///< max period between samples (writer offers, reader requests)
-  std::optional<Nanoseconds> lifespan;        ///< set on writer AND reader: Fast 2.9 readers ignore the writer's
-  std::optional<Nanoseconds> livelinessLease; ///< AUTOMATIC liveliness lease
+  int depth = 1;                               ///< KEEP_LAST depth (>= 1)
+  std::optional<Nanoseconds> deadline;         ///< max period between samples (writer offers, reader requests)
+  std::optional<Nanoseconds> lifespan;         ///< set on writer AND reader: Fast 2.9 readers ignore the writer's
+  std::optional<Nanoseconds> livelinessLease;  ///< AUTOMATIC liveliness lease
 
   /// Throws std::invalid_argument naming the bad field (depth < 1, non-positive durations).
   void validate() const;

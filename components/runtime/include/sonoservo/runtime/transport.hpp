@@ -35,9 +35,9 @@ struct NetworkOptions {
 
 struct TransportOptions {
   Vendor vendor = Vendor::FastDds;
-  int domain = 0;                   ///< DDS domain id, [0, 232]; graphs on different domains never meet
+  int domain = 0;  ///< DDS domain id, [0, 232]; graphs on different domains never meet
   std::string participantName = "sonoservo";
-  NetworkOptions network;           ///< default: all traffic on 127.0.0.1, unicast discovery, no multicast
+  NetworkOptions network;  ///< default: all traffic on 127.0.0.1, unicast discovery, no multicast
   /// Throws std::invalid_argument naming the bad option.
   void validate() const;
 };
@@ -49,11 +49,11 @@ struct SampleMeta {
 
 struct TransportEvent {
   enum class Kind {
-    Matched,                 ///< count = current number of matched peers
-    DeadlineMissed,          ///< reader: requested deadline missed; writer: offered deadline missed
-    IncompatibleQos,         ///< policy = name of the last incompatible policy (e.g. "RELIABILITY")
-    LivelinessChanged,       ///< reader: count = alive writers
-    LivelinessLost,          ///< writer failed to assert its liveliness
+    Matched,            ///< count = current number of matched peers
+    DeadlineMissed,     ///< reader: requested deadline missed; writer: offered deadline missed
+    IncompatibleQos,    ///< policy = name of the last incompatible policy (e.g. "RELIABILITY")
+    LivelinessChanged,  ///< reader: count = alive writers
+    LivelinessLost,     ///< writer failed to assert its liveliness
     SampleLost,
   };
   Kind kind;

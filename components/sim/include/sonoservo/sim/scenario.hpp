@@ -15,8 +15,8 @@
 namespace sonoservo::sim {
 
 struct TargetSpec {
-  Pose pose;               ///< the desired features are those seen at this pose
-  int hold_iterations = 0; ///< frames to stay still after reaching it (estimators keep running)
+  Pose pose;                ///< the desired features are those seen at this pose
+  int hold_iterations = 0;  ///< frames to stay still after reaching it (estimators keep running)
   /// Imaging runs: probe-frame point (m) inside the section of the target image, where the
   /// segmentation of the desired image starts (the user's click); default: the exact section.
   std::optional<Eigen::Vector2d> seed_point;
@@ -24,9 +24,9 @@ struct TargetSpec {
 
 struct ControlSettings {
   ControlLawParameters law;
-  double period = 0.04;      ///< s, one frame (25 Hz)
-  int max_iterations = 1000; ///< per target
-  double tolerance = 1e-6;   ///< on |s - s*|
+  double period = 0.04;       ///< s, one frame (25 Hz)
+  int max_iterations = 1000;  ///< per target
+  double tolerance = 1e-6;    ///< on |s - s*|
   /// Keep servoing to max_iterations after reaching the tolerance (noise studies: the target
   /// counts as reached if |s - s*| is below tolerance at the end; `iterations` is the first
   /// frame it was).
@@ -49,15 +49,15 @@ struct Scenario {
   Pose start_pose;
   std::vector<TargetSpec> targets;
   std::vector<std::string> feature_names;
-  int sections = 1;             ///< sections stacked in the feature vector (METHOD 10.3)
+  int sections = 1;  ///< sections stacked in the feature vector (METHOD 10.3)
   std::string normals = "model";
-  YAML::Node estimator;         ///< raw `estimator:` map, validated by the estimator factory
+  YAML::Node estimator;  ///< raw `estimator:` map, validated by the estimator factory
   ExcitationSettings excitation;
   int contour_points = 400;
   ControlSettings control;
   NoiseSettings noise;
   std::string imaging = "contour";
-  YAML::Node probe_image;       ///< raw `probe_image:` map (imaging: bmode | binary)
+  YAML::Node probe_image;  ///< raw `probe_image:` map (imaging: bmode | binary)
   /// Raw `volume:` map: a voxel volume as the image source instead of the phantom (imaging modes
   /// validate it). The phantom is then optional: when given it is the analytic truth.
   YAML::Node volume;

@@ -25,8 +25,8 @@ struct TraceRow {
   Phase phase = Phase::Servo;
   Eigen::VectorXd s, s_star, error;
   Twist velocity = Twist::Zero();
-  Vector6d pose = Vector6d::Zero();  ///< probe pose [x, y, z, tux, tuy, tuz] when the frame was taken
-  std::string status;                ///< control status, or the fault reason
+  Vector6d pose = Vector6d::Zero();             ///< probe pose [x, y, z, tux, tuy, tuz] when the frame was taken
+  std::string status;                           ///< control status, or the fault reason
   double normal_error_mean_deg = std::nan("");  ///< estimated vs true normals (model-free runs)
   double normal_error_max_deg = std::nan("");
 };
@@ -85,7 +85,7 @@ SimulationResult runScenario(const Scenario& scenario, Perception& perception);
 
 /// For imaging sensors: initial.png, target_<k>.png and reached_<k>.png in `dir` (the images at the
 /// start, capture and reached poses with current contours green, desired red). Returns the files.
-std::vector<std::string> writeSnapshots(const Scenario& scenario, const SimulationResult& result,
-                                        SectionSensor& sensor, const std::string& dir);
+std::vector<std::string> writeSnapshots(const Scenario& scenario, const SimulationResult& result, SectionSensor& sensor,
+                                        const std::string& dir);
 
 }  // namespace sonoservo::sim

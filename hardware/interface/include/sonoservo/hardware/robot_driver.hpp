@@ -19,16 +19,16 @@ using Wrench = Vector6d;
 
 /// What read() measured.
 struct RobotReading {
-  double time = 0.0;              ///< s, the loop's clock at the read
-  Pose world_T_probe;             ///< probe frame in the world (world_T_flange * flange_T_probe)
-  Twist twist = Twist::Zero();    ///< probe body-frame twist (m/s, rad/s)
-  std::optional<Wrench> wrench;   ///< force/torque sensor, probe frame; empty: no sensor
-  bool at_rest = true;            ///< twist exactly zero
+  double time = 0.0;             ///< s, the loop's clock at the read
+  Pose world_T_probe;            ///< probe frame in the world (world_T_flange * flange_T_probe)
+  Twist twist = Twist::Zero();   ///< probe body-frame twist (m/s, rad/s)
+  std::optional<Wrench> wrench;  ///< force/torque sensor, probe frame; empty: no sensor
+  bool at_rest = true;           ///< twist exactly zero
 };
 
 /// What the loop may know of the driver's configuration.
 struct RobotDescription {
-  Pose flange_T_probe;            ///< hand-eye transform the driver uses (identity: probe at the flange)
+  Pose flange_T_probe;  ///< hand-eye transform the driver uses (identity: probe at the flange)
   bool has_force_sensor = false;
 };
 

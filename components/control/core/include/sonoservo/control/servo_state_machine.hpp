@@ -34,10 +34,10 @@ inline constexpr std::string_view kAbandonedPrefix = "abandoned: ";
 struct ServoSettings {
   FeatureSet features = FeatureSet::fromNames({"xg", "yg", "alpha"});
   ControlLawParameters law;
-  double tolerance = 1e-6;     ///< default |s - s*| threshold (a target may bring its own)
-  int max_iterations = 1000;   ///< servo frames per target
-  bool run_to_horizon = false; ///< keep servoing to max_iterations (noise studies)
-  int excitation_frames = 0;   ///< open loop before the first target
+  double tolerance = 1e-6;      ///< default |s - s*| threshold (a target may bring its own)
+  int max_iterations = 1000;    ///< servo frames per target
+  bool run_to_horizon = false;  ///< keep servoing to max_iterations (noise studies)
+  int excitation_frames = 0;    ///< open loop before the first target
   Twist excitation_velocity = Twist::Zero();
   std::vector<int> hold_frames;  ///< per target id; missing ids hold 0 frames
   int target_count = 1;          ///< FINISHED after the last one
@@ -61,10 +61,10 @@ struct ServoStep {
   ServoState state = ServoState::Idle;
   ServoPhase phase = ServoPhase::None;
   int target_id = -1;
-  int iteration = 0;            ///< servo frames of this target (at convergence while holding)
+  int iteration = 0;  ///< servo frames of this target (at convergence while holding)
   double error_norm = std::nan("");
-  std::string reason;           ///< fault reason (empty unless state is Fault)
-  bool has_features = false;    ///< s, s_star, error, interaction valid
+  std::string reason;         ///< fault reason (empty unless state is Fault)
+  bool has_features = false;  ///< s, s_star, error, interaction valid
   Eigen::VectorXd s, s_star, error;
   Eigen::MatrixXd interaction;
 };
@@ -113,10 +113,10 @@ class ServoStateMachine {
   ServoState state_ = ServoState::Idle;
   std::string reason_;
   int excitation_left_;
-  int iteration_ = 0;       // servo frames on the current target
+  int iteration_ = 0;  // servo frames on the current target
   int hold_left_ = 0;
-  int faults_ = 0;          // consecutive
-  bool within_ = false;     // run_to_horizon: below tolerance on the last frame
+  int faults_ = 0;       // consecutive
+  bool within_ = false;  // run_to_horizon: below tolerance on the last frame
   int first_within_ = -1;
 };
 

@@ -10,9 +10,9 @@
 namespace sonoservo::hardware::simulated {
 
 struct BinaryImagerOptions {
-  unsigned char object_level = 0;        ///< grey level of the section (0: black on white)
+  unsigned char object_level = 0;  ///< grey level of the section (0: black on white)
   unsigned char background_level = 255;
-  imaging::SectionMaskOptions mask;      ///< block_px = 1 for exact per-pixel evaluation
+  imaging::SectionMaskOptions mask;  ///< block_px = 1 for exact per-pixel evaluation
   /// 0: hard one-pixel edges (the thesis's binary images). > 0: a linear edge ramp this many pixels
   /// wide (anti_aliased_section.hpp), from which sub-pixel segmentation recovers the boundary.
   double edge_px = 0.0;
@@ -22,7 +22,7 @@ class BinaryImager : public Imager {
  public:
   /// Throws std::invalid_argument for a null object, a bad geometry, equal levels.
   BinaryImager(std::shared_ptr<const imaging::ObjectField> object, const ImageGeometry& geometry,
-              const BinaryImagerOptions& options = {});
+               const BinaryImagerOptions& options = {});
   ImageGeometry geometry() const override { return geometry_; }
   cv::Mat image(const Pose& world_T_probe, std::uint64_t frame_index) override;
   std::string name() const override { return "binary"; }

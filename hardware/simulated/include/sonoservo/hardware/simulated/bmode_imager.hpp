@@ -12,7 +12,7 @@ class BModeImager : public Imager {
  public:
   /// Throws std::invalid_argument for a null object or bad geometry / parameters.
   BModeImager(std::shared_ptr<const imaging::ObjectField> object, const ImageGeometry& geometry,
-             const imaging::BModeParameters& parameters = {});
+              const imaging::BModeParameters& parameters = {});
   ImageGeometry geometry() const override { return renderer_.geometry(); }
   cv::Mat image(const Pose& world_T_probe, std::uint64_t frame_index) override;
   std::string name() const override { return "bmode"; }

@@ -10,13 +10,13 @@
 namespace sonoservo::hardware::simulated {
 
 struct SimulatedRobotOptions {
-  Pose start_pose;                         ///< world_T_probe at configure
-  Pose flange_T_probe;                     ///< hand-eye transform (identity: probe at the flange)
-  double step = 1e-3;                      ///< s, internal integration step (1 kHz)
-  double max_linear_velocity = 0.2;        ///< m/s, norm of the probe's (vx, vy, vz)
-  double max_angular_velocity = 2.0;       ///< rad/s, norm of (wx, wy, wz)
-  double max_linear_acceleration = 10.0;   ///< m/s^2
-  double max_angular_acceleration = 100.0; ///< rad/s^2
+  Pose start_pose;                          ///< world_T_probe at configure
+  Pose flange_T_probe;                      ///< hand-eye transform (identity: probe at the flange)
+  double step = 1e-3;                       ///< s, internal integration step (1 kHz)
+  double max_linear_velocity = 0.2;         ///< m/s, norm of the probe's (vx, vy, vz)
+  double max_angular_velocity = 2.0;        ///< rad/s, norm of (wx, wy, wz)
+  double max_linear_acceleration = 10.0;    ///< m/s^2
+  double max_angular_acceleration = 100.0;  ///< rad/s^2
   /// Throws std::invalid_argument naming the bad option (non-positive, non-finite pose, ...).
   void validate() const;
 };

@@ -19,15 +19,15 @@ struct VolumeImagerOptions {
   float window_high = 255.0F;  ///< Intensity: value shown white
   float outside_value = 0.0F;  ///< value outside the volume (before the window)
   float label_threshold = 0.5F;
-  BinaryImagerOptions binary;          ///< LabelsBinary grey levels
-  imaging::BModeParameters bmode;     ///< LabelsBMode model
+  BinaryImagerOptions binary;      ///< LabelsBinary grey levels
+  imaging::BModeParameters bmode;  ///< LabelsBMode model
 };
 
 class VolumeImager : public Imager {
  public:
   /// Throws std::invalid_argument for a null/empty volume, bad geometry or window.
   VolumeImager(std::shared_ptr<const imaging::Volume> volume, const ImageGeometry& geometry,
-              const VolumeImagerOptions& options = {});
+               const VolumeImagerOptions& options = {});
   ImageGeometry geometry() const override { return geometry_; }
   cv::Mat image(const Pose& world_T_probe, std::uint64_t frame_index) override;
   std::string name() const override { return "volume"; }
