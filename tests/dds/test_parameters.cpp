@@ -52,6 +52,16 @@ TEST(Parameters, NonFiniteNumbersAreRejected) {
   EXPECT_THROW(q.declare<double>("gain", std::numeric_limits<double>::infinity()), ParameterError);
 }
 
+// A parameter whose default comes from a file read later: given -> checked value, absent -> nothing.
+TEST(Parameters, OptionalParametersAreCheckedWhenGivenAndEmptyOtherwise) {
+  auto p = fromYaml("{timeout: 0.3, bad: -2}");
+  EXPECT_EQ(p.declareOptional<double>("timeout", check::positive<double>()), std::optional<double>(0.3));
+  EXPECT_EQ(p.declareOptional<double>("absent", check::positive<double>()), std::nullopt);
+  EXPECT_NE(errorOf([&] { p.declareOptional<double>("bad", check::positive<double>()); }).find("'bad' must be > 0"),
+            std::string::npos);
+  EXPECT_NO_THROW(p.rejectUndeclared()) << "optional parameters count as declared";
+}
+
 TEST(Parameters, UndeclaredParametersAreListed) {
   auto p = fromYaml("{gain: 1, gian: 2, lamda: 3}");
   p.declare<double>("gain", 0.5);

@@ -319,8 +319,10 @@ TEST(ControlComponents, BadParametersNameTheParameter) {
   }
   YAML::Node missing;
   missing["scenario"] = "/nonexistent/scenario.yaml";
+  auto& servo = c.load({"servo", "servo", missing, false, {}});  // the scenario is read at configure
+  EXPECT_EQ(servo.state(), runtime::LifecycleState::Unconfigured);
   try {
-    c.load({"servo", "servo", missing, false, {}});
+    c.configureAll();
     FAIL() << "a missing scenario was accepted";
   } catch (const runtime::ParameterError& e) {
     EXPECT_NE(std::string(e.what()).find("scenario"), std::string::npos) << e.what();

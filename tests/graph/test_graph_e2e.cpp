@@ -183,9 +183,11 @@ TEST(GraphEndToEnd, TopicToolsSeeARunningGraph) {
     const std::string log = (dir / "log.txt").string();
     freopen(log.c_str(), "w", stdout);
     freopen(log.c_str(), "a", stderr);
-    // A long scenario (the default one, tolerance 1e-6) keeps the graph running during the checks.
-    execl(kExe.c_str(), kExe.c_str(), "launch", (kBringup + "/sim_mixed.launch.yaml").c_str(), "--domain",
-          domain.c_str(), "--out", dir.c_str(), "--no-plots", nullptr);
+    // A scenario of minutes (gain 0.07) keeps the graph running during the checks, however slow
+    // they are on a loaded machine (the default scenario ends after ~19 s, which they can outlast).
+    const std::string scenario = std::string(SONOSERVO_TEST_SCENARIO_DIR) + "/ellipsoid_long_running.yaml";
+    execl(kExe.c_str(), kExe.c_str(), "launch", (kBringup + "/sim_mixed.launch.yaml").c_str(), "--scenario",
+          scenario.c_str(), "--domain", domain.c_str(), "--out", dir.c_str(), "--no-plots", nullptr);
     _exit(127);
   }
   const std::string list = output({"topic", "list", "--domain", domain, "--time", "4"}, dir, "list.txt");

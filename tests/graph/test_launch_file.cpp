@@ -184,10 +184,15 @@ TEST(MissionRecorder, AnAbandonedTargetOrAnAbortFailsTheRun) {
   EXPECT_FALSE(r.targets[0].converged);
   EXPECT_EQ(r.targets[0].fault, "25 consecutive bad frames");
   MissionRecorder n(twoTargets());
+  n.onStatus({ServoState::Servoing, 0, 0, 1.0, ""});  // the servo says SERVOING once, at iteration 0
+  for (int i = 0; i < 7; ++i)
+    n.onFeatures({1.0 + 0.04 * i, 0, Eigen::VectorXd::Ones(5), n.target(0).s_star, Eigen::VectorXd::Constant(5, 0.1),
+                  Eigen::MatrixXd::Identity(5, 6)});
   n.abort("interrupted");
   EXPECT_TRUE(n.finished());
   EXPECT_FALSE(n.result().ok);
   EXPECT_EQ(n.result().targets.at(0).fault, "interrupted");
+  EXPECT_EQ(n.result().targets.at(0).iterations, 7) << "the frames servoed before the interruption";
 }
 
 TEST(MissionRecorder, ACaptureFunctionReplacesTheScenarioRule) {

@@ -197,7 +197,16 @@ TEST_P(SimRobotComponent, SimRobotParameters) {
   expectError("{max_linear_velocity: -1}", "max_linear_velocity");
   expectError("{start_pose: [0, 0, 0, 0, 0]}", "start_pose");
   expectError("{flange_T_probe: [0, 0, 0.1]}", "flange_T_probe");
-  expectError("{scenario: /no/such/file.yaml}", "scenario");
+  {  // the scenario is read at configure
+    runtime::Container scenario_container(containerOptions(GetParam(), graphTestDomain(3), "robot_scenario"));
+    scenario_container.load({"sim_robot", "no_scenario", YAML::Load("{scenario: /no/such/file.yaml}"), false, {}});
+    try {
+      scenario_container.configureAll();
+      ADD_FAILURE() << "a missing scenario was accepted";
+    } catch (const runtime::ParameterError& e) {
+      EXPECT_NE(std::string(e.what()).find("parameter 'scenario'"), std::string::npos) << e.what();
+    }
+  }
   expectError("{command_timeout: 0}", "command_timeout");
 }
 

@@ -13,6 +13,7 @@
 
 #include <iostream>
 #include <map>
+#include <optional>
 
 #include "message_conversion.hpp"
 #include "sonoservo/control/servo_settings.hpp"
@@ -26,12 +27,11 @@ namespace {
 using runtime::ComponentOptions;
 using NormalField = msgs::NormalField_;
 
-sim::Scenario loadScenarioParameter(runtime::Parameters& parameters) {
-  const std::string path = parameters.declare<std::string>("scenario", "", runtime::check::notEmpty());
+sim::Scenario loadScenario(const std::string& component, const std::string& path) {
   try {
     return sim::loadScenarioFile(path);
   } catch (const std::exception& e) {
-    throw runtime::ParameterError("component '" + parameters.componentName() + "': parameter 'scenario': " + e.what());
+    throw runtime::ParameterError("component '" + component + "': parameter 'scenario': " + e.what());
   }
 }
 
@@ -39,16 +39,14 @@ class Servo : public runtime::Component {
  public:
   explicit Servo(const ComponentOptions& options)
       : Component(options),
-        scenario_(loadScenarioParameter(options.parameters)),
+        scenario_path_(options.parameters.declare<std::string>("scenario", "", runtime::check::notEmpty())),
         max_frame_age_(options.parameters.declare<double>("max_frame_age", 0.5, runtime::check::positive<double>())),
         max_future_stamp_(options.parameters.declare<double>("max_future_stamp", graph::kDefaultMaxFutureStamp,
                                                              runtime::check::positive<double>())),
-        frame_timeout_(options.parameters.declare<double>("frame_timeout", 5.0 * scenario_.control.period,
-                                                          runtime::check::positive<double>())),
+        given_frame_timeout_(
+            options.parameters.declareOptional<double>("frame_timeout", runtime::check::positive<double>())),
         abandon_after_silence_(
             options.parameters.declare<double>("abandon_after_silence", 5.0, runtime::check::positive<double>())),
-        machine_(servoSettingsFromScenario(scenario_)),
-        labels_(machine_.settings().features.labels()),
         command_(context().createPublisher<geometry::TwistStamped_>("servo/cmd_twist", runtime::qos::stream())),
         features_(context().createPublisher<msgs::ServoFeatures_>("servo/features", runtime::qos::stream())),
         status_(context().createPublisher<msgs::ServoStatus_>("servo/status", runtime::qos::latched())),
@@ -66,6 +64,14 @@ class Servo : public runtime::Component {
   }
 
  protected:
+  // The scenario (features, sections, gains, excitation, holds) is read here, not at construction.
+  void onConfigure() override {
+    scenario_ = loadScenario(name(), scenario_path_);
+    frame_timeout_ = given_frame_timeout_.value_or(5.0 * scenario_.control.period);
+    machine_.emplace(servoSettingsFromScenario(scenario_));
+    labels_ = machine_->settings().features.labels();
+  }
+  void onCleanup() override { machine_.reset(); }
   void onActivate() override {
     published_ = false;
     last_frame_ = Clock::now();
@@ -88,13 +94,13 @@ class Servo : public runtime::Component {
             Eigen::Map<const Eigen::VectorXd>(t.s_star().data(), static_cast<Eigen::Index>(t.s_star().size()));
       } else if (t.has_pose()) {
         // s* from a pose: the exact section of the scenario's phantom there (as the simulated loop).
-        spec.s_star = captureTarget(scenario_.phantom, graph::fromPoseMsg(t.pose()), machine_.settings().features,
+        spec.s_star = captureTarget(scenario_.phantom, graph::fromPoseMsg(t.pose()), machine_->settings().features,
                                     scenario_.contour_points)
                           .s_star;
       } else {
         throw std::invalid_argument("target " + std::to_string(spec.id) + " has neither s_star nor a pose");
       }
-      machine_.setTarget(spec);
+      machine_->setTarget(spec);
     } catch (const std::exception& e) {
       logger().warn(std::string("rejected target: ") + e.what());
       ServoStep rejected;
@@ -105,7 +111,7 @@ class Servo : public runtime::Component {
       return;
     }
     ServoStep step;
-    step.state = machine_.state();
+    step.state = machine_->state();
     step.target_id = spec.id;
     publishStatus(step);
   }
@@ -114,11 +120,11 @@ class Servo : public runtime::Component {
   // timeout, so the servo says zero and why as soon as the frames stop (10 ms resolution).
   void checkSilence() {
     const double silent = std::chrono::duration<double>(Clock::now() - last_frame_).count();
-    if (!machine_.targetInProgress() || silent <= frame_timeout_) {
+    if (!machine_->targetInProgress() || silent <= frame_timeout_) {
       silence_reported_ = false;
       return;
     }
-    const ServoStep step = machine_.onSilence(silent, frame_timeout_, abandon_after_silence_);
+    const ServoStep step = machine_->onSilence(silent, frame_timeout_, abandon_after_silence_);
     if (!silence_reported_ || step.reason.starts_with(kAbandonedPrefix)) {
       geometry::TwistStamped_ zero;  // once at the onset: the streamer holds it and ramps to rest
       zero.header().stamp(graph::nowMsg());
@@ -132,16 +138,16 @@ class Servo : public runtime::Component {
   void onNormals(const NormalField& field) {
     last_frame_ = Clock::now();
     if (const auto problem = graph::stampProblem(field.header().stamp(), max_frame_age_, max_future_stamp_)) {
-      publish(machine_.onBadFrame("frame " + std::to_string(field.frame_sequence()) + ": " + *problem),
+      publish(machine_->onBadFrame("frame " + std::to_string(field.frame_sequence()) + ": " + *problem),
               field.frame_sequence(), field.header().stamp());
       return;
     }
-    if (static_cast<int>(field.section_id()) >= machine_.settings().features.sections()) return;  // not servoed on
+    if (static_cast<int>(field.section_id()) >= machine_->settings().features.sections()) return;  // not servoed on
     if (pending_.empty() || field.frame_sequence() != pending_sequence_) {
       if (!pending_.empty())
-        publish(machine_.onBadFrame("frame " + std::to_string(pending_sequence_) +
-                                    " incomplete: " + std::to_string(pending_.size()) + " of " +
-                                    std::to_string(machine_.settings().features.sections()) + " sections"),
+        publish(machine_->onBadFrame("frame " + std::to_string(pending_sequence_) +
+                                     " incomplete: " + std::to_string(pending_.size()) + " of " +
+                                     std::to_string(machine_->settings().features.sections()) + " sections"),
                 pending_sequence_, pending_stamp_);
       pending_.clear();
       pending_sequence_ = field.frame_sequence();
@@ -151,15 +157,15 @@ class Servo : public runtime::Component {
       pending_[static_cast<int>(field.section_id())] = contourOf(field);
     } catch (const std::exception& e) {
       pending_.clear();
-      publish(machine_.onBadFrame(e.what()), field.frame_sequence(), field.header().stamp());
+      publish(machine_->onBadFrame(e.what()), field.frame_sequence(), field.header().stamp());
       return;
     }
-    if (static_cast<int>(pending_.size()) < machine_.settings().features.sections()) return;
+    if (static_cast<int>(pending_.size()) < machine_->settings().features.sections()) return;
     ServoFrame frame;
     frame.sequence = pending_sequence_;
     for (auto& [id, contour] : pending_) frame.sections.push_back(std::move(contour));
     pending_.clear();
-    publish(machine_.onFrame(frame), frame.sequence, pending_stamp_);
+    publish(machine_->onFrame(frame), frame.sequence, pending_stamp_);
   }
 
   void publish(const ServoStep& step, std::uint32_t sequence, const builtin_interfaces::msg::dds_::Time_& stamp) {
@@ -182,14 +188,16 @@ class Servo : public runtime::Component {
 
   using Clock = std::chrono::steady_clock;
 
-  sim::Scenario scenario_;
+  std::string scenario_path_;
+  sim::Scenario scenario_;  ///< from onConfigure
   double max_frame_age_;
   double max_future_stamp_;
-  double frame_timeout_;
+  std::optional<double> given_frame_timeout_;
+  double frame_timeout_ = 0.0;  ///< from onConfigure: given, else 5 control periods of the scenario
   double abandon_after_silence_;
   Clock::time_point last_frame_ = Clock::now();
   bool silence_reported_ = false;
-  ServoStateMachine machine_;
+  std::optional<ServoStateMachine> machine_;  ///< from onConfigure
   std::vector<std::string> labels_;
   std::map<int, Contour> pending_;  // sections of the frame being assembled, by section id
   std::uint32_t pending_sequence_ = 0;

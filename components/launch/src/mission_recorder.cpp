@@ -98,9 +98,12 @@ MissionAction MissionRecorder::onStatus(const StatusSample& status) {
   }
 }
 
+// The servo publishes its status only when it changes, so the last status's iteration is that of
+// its last change (0 while it servoes); the frames it published features for count as well.
 void MissionRecorder::abort(const std::string& reason) {
   if (finished()) return;
-  closeTarget(false, status_ && status_->target_id == current_ ? status_->iteration : 0, reason);
+  const int reported = status_ && status_->target_id == current_ ? status_->iteration : 0;
+  closeTarget(false, std::max(reported, rows_per_target_[current_]), reason);
   current_ = -1;
 }
 

@@ -43,31 +43,45 @@ SegmentationComponent::SegmentationComponent(const runtime::ComponentOptions& op
           "probe/pose", runtime::qos::stream(),
           [this](const std::shared_ptr<const gm::PoseStamped_>& pose) { onPose(*pose); })) {
   auto& p = options.parameters;
-  scenario_ = optionalScenario(name(), p.declare<std::string>("scenario", ""));
+  given_.scenario = p.declare<std::string>("scenario", "");
+  given_.method = p.declare<std::string>("method", "auto", runtime::check::oneOf({"auto", "binary", "snake"}));
+  given_.sections = p.declareOptional<int>("sections", runtime::check::inRange(1, 16));
+  given_.points = p.declareOptional<int>("points", runtime::check::inRange(0, 100000));
+  if (given_.points && *given_.points > 0 && *given_.points < 3)
+    throw runtime::ParameterError("component '" + name() + "': parameter 'points': must be 0 (raw) or >= 3");
+  given_.threshold = p.declare<int>("threshold", 128, runtime::check::inRange(1, 254));
+  given_.polarity = p.declare<std::string>("polarity", "auto", runtime::check::oneOf({"auto", "dark", "bright"}));
+  given_.min_area_px = p.declareOptional<double>("min_area_px", runtime::check::positive<double>());
+}
+
+// The scenario (method, sections, points, the snake's start) is read here; given parameters win.
+void SegmentationComponent::onConfigure() {
+  scenario_ = optionalScenario(name(), given_.scenario);
+  SegmenterSettings settings;
   try {
-    if (scenario_) settings_ = segmenterSettingsFor(*scenario_);
+    if (scenario_) settings = segmenterSettingsFor(*scenario_);
   } catch (const std::exception& e) {
     throw runtime::ParameterError("component '" + name() + "': parameter 'scenario': " + e.what());
   }
-  const std::string method =
-      p.declare<std::string>("method", "auto", runtime::check::oneOf({"auto", "binary", "snake"}));
-  if (method != "auto") settings_.method = method;
-  if (settings_.method == "snake" && !scenario_)
+  if (given_.method != "auto") settings.method = given_.method;
+  if (settings.method == "snake" && !scenario_)
     throw runtime::ParameterError("component '" + name() + "': method 'snake' needs a scenario (where it starts)");
-  if (settings_.method == "snake" && !settings_.seed_point && !scenario_->hasPhantom())
+  if (settings.method == "snake" && !settings.seed_point && !scenario_->hasPhantom())
     throw runtime::ParameterError("component '" + name() + "': the snake needs probe_image.seed_point or a phantom");
-  settings_.sections = p.declare<int>("sections", settings_.sections, runtime::check::inRange(1, 16));
-  const int points = p.declare<int>("points", settings_.binary.resample_points, runtime::check::inRange(0, 100000));
-  if (points > 0 && points < 3)
-    throw runtime::ParameterError("component '" + name() + "': parameter 'points': must be 0 (raw) or >= 3");
-  settings_.binary.resample_points = points;
-  if (points >= 3) settings_.snake.output_points = points;
-  settings_.binary.threshold = p.declare<int>("threshold", 128, runtime::check::inRange(1, 254));
-  settings_.binary.polarity =
-      parsePolarity(p.declare<std::string>("polarity", "auto", runtime::check::oneOf({"auto", "dark", "bright"})));
-  settings_.binary.min_area_px =
-      p.declare<double>("min_area_px", settings_.binary.min_area_px, runtime::check::positive<double>());
-  if (settings_.method == "snake") settings_.sections = 1;  // the snake tracks one section
+  if (given_.sections) settings.sections = *given_.sections;
+  if (given_.points) {
+    settings.binary.resample_points = *given_.points;
+    if (*given_.points >= 3) settings.snake.output_points = *given_.points;
+  }
+  settings.binary.threshold = given_.threshold;
+  settings.binary.polarity = parsePolarity(given_.polarity);
+  if (given_.min_area_px) settings.binary.min_area_px = *given_.min_area_px;
+  if (settings.method == "snake") settings.sections = 1;  // the snake tracks one section
+  settings_ = settings;
+  if (segmenter_) {  // configured again: the same geometry with the new settings
+    const ImageGeometry g = segmenter_->geometry();
+    segmenter_ = std::make_unique<ImageSegmenter>(g, settings_, scenario_ ? &scenario_->phantom : nullptr);
+  }
 }
 
 void SegmentationComponent::onGeometry(const so::ImageGeometry_& m) {

@@ -1,5 +1,5 @@
 // `sim_robot`: the robot component over the simulated robot, configured from parameters (and the
-// scenario's probe.start_pose).
+// scenario's probe.start_pose, read at configure).
 #include <sonoservo/runtime/component_registry.hpp>
 
 #include <cmath>
@@ -11,12 +11,13 @@
 
 namespace sonoservo::robot {
 
-namespace {
-
 struct SimRobotParameters {
   RobotComponentSettings settings;
   hardware::simulated::SimulatedRobotOptions robot;
+  std::string scenario;  ///< where the start pose comes from at configure (empty: start_pose or identity)
 };
+
+namespace {
 
 Pose startPoseFromScenario(const std::string& component, const std::string& path) {
   const std::string where = "component '" + component + "': parameter 'scenario': ";
@@ -47,11 +48,10 @@ SimRobotParameters declareParameters(const runtime::ComponentOptions& options) {
   };
   const std::optional<Pose> start = pose_parameter("start_pose");
   if (const std::optional<Pose> hand_eye = pose_parameter("flange_T_probe")) out.robot.flange_T_probe = *hand_eye;
-  if (start) {
+  if (start)
     out.robot.start_pose = *start;
-  } else if (!scenario.empty()) {
-    out.robot.start_pose = startPoseFromScenario(options.name, scenario);
-  }
+  else
+    out.scenario = scenario;
   out.settings.command_rate = p.declare<double>("command_rate", 500.0, runtime::check::inRange(1.0, 10000.0));
   out.settings.state_rate = p.declare<double>("state_rate", 500.0, runtime::check::inRange(1.0, 10000.0));
   out.settings.command_timeout = p.declare<double>("command_timeout", out.settings.command_timeout, positive);
@@ -69,15 +69,27 @@ SimRobotParameters declareParameters(const runtime::ComponentOptions& options) {
   return out;
 }
 
-RobotDriverSetup simulatedRobotSetup(const runtime::ComponentOptions& options) {
-  const SimRobotParameters p = declareParameters(options);
-  return {p.settings, std::make_unique<hardware::simulated::SimulatedRobot>(p.robot)};
-}
-
 }  // namespace
 
 SimRobotComponent::SimRobotComponent(const runtime::ComponentOptions& options)
-    : RobotDriverComponent(options, simulatedRobotSetup(options)) {}
+    : SimRobotComponent(options, declareParameters(options)) {}
+
+SimRobotComponent::SimRobotComponent(const runtime::ComponentOptions& options, const SimRobotParameters& p)
+    : RobotDriverComponent(options, {p.settings, std::make_unique<hardware::simulated::SimulatedRobot>(p.robot)}),
+      scenario_path_(p.scenario) {}
+
+void SimRobotComponent::onConfigure() {
+  if (!scenario_path_.empty()) {
+    auto& robot = dynamic_cast<hardware::simulated::SimulatedRobot&>(driver());
+    const Pose start = startPoseFromScenario(name(), scenario_path_);  // a ParameterError naming the file
+    try {
+      robot.setStartPose(start);
+    } catch (const std::invalid_argument& e) {
+      throw runtime::ParameterError("component '" + name() + "': parameter 'scenario': " + e.what());
+    }
+  }
+  RobotDriverComponent::onConfigure();
+}
 
 }  // namespace sonoservo::robot
 

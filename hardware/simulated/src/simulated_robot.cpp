@@ -36,6 +36,13 @@ SimulatedRobot::SimulatedRobot(const SimulatedRobotOptions& options)
   onConfigure();
 }
 
+void SimulatedRobot::setStartPose(const Pose& world_T_probe) {
+  SimulatedRobotOptions options = options_;
+  options.start_pose = world_T_probe;
+  options.validate();
+  options_ = options;
+}
+
 Status SimulatedRobot::onConfigure() {
   started_ = false;
   steps_ = 0;

@@ -40,14 +40,25 @@ class SegmentationComponent : public runtime::Component {
   std::uint64_t framesSegmented() const { return frames_segmented_.load(); }
   std::uint64_t rejectedImages() const { return rejected_images_.load(); }  ///< bad encoding/size/empty, no geometry
   std::uint64_t framesWithoutObject() const { return frames_without_object_.load(); }  ///< or snake lost
-  const std::string& method() const { return settings_.method; }                       ///< "binary" or "snake"
+  const std::string& method() const { return settings_.method; }  ///< "binary" or "snake", once configured
+
+ protected:
+  void onConfigure() override;
 
  private:
+  /// The parameters as given; the scenario's settings fill the rest in onConfigure.
+  struct Given {
+    std::string scenario, method, polarity;
+    std::optional<int> sections, points;
+    int threshold = 128;
+    std::optional<double> min_area_px;
+  };
   void onGeometry(const sonoservo_msgs::msg::dds_::ImageGeometry_& geometry);
   void onImage(const sensor_msgs::msg::dds_::Image_& image);
   void onPose(const geometry_msgs::msg::dds_::PoseStamped_& pose);
   void reject(const std::string& why);
 
+  Given given_;
   SegmenterSettings settings_;
   std::shared_ptr<const sim::Scenario> scenario_;                            ///< snake: the phantom it starts from
   std::unique_ptr<ImageSegmenter> segmenter_;                                ///< made when the geometry arrives

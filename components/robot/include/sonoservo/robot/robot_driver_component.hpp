@@ -54,6 +54,7 @@ class RobotDriverComponent : public runtime::Component {
   void onDeactivate() override;
   void onCleanup() override;
   void onShutdown() override;
+  hardware::RobotDriver& driver() { return loop_.driver(); }
 
  private:
   void onCommand(const geometry_msgs::msg::dds_::TwistStamped_& command);
@@ -77,9 +78,19 @@ class RobotDriverComponent : public runtime::Component {
 /// `sim_robot`: RobotDriverComponent over hardware::SimulatedRobot, parameters: scenario (its
 /// probe.start_pose) or start_pose, flange_T_probe, command_rate, state_rate, command_timeout,
 /// max_linear_velocity, max_angular_velocity, max_linear_acceleration, max_angular_acceleration.
+struct SimRobotParameters;
+
 class SimRobotComponent : public RobotDriverComponent {
  public:
   explicit SimRobotComponent(const runtime::ComponentOptions& options);
+
+ protected:
+  /// Reads the scenario's probe.start_pose (unless start_pose is given), then configures the robot.
+  void onConfigure() override;
+
+ private:
+  SimRobotComponent(const runtime::ComponentOptions& options, const SimRobotParameters& parameters);
+  std::string scenario_path_;  ///< empty: no scenario, or start_pose given
 };
 
 }  // namespace sonoservo::robot

@@ -42,6 +42,16 @@ class Parameters {
     return value;
   }
 
+  /// Like declare(), for a parameter whose default is only known later (from a file read in
+  /// onConfigure): the checked value when given, nothing otherwise.
+  template <class T>
+  std::optional<T> declareOptional(const std::string& name, const ParameterCheck<T>& check = {}) {
+    declared_.insert(name);
+    const YAML::Node node = values_[name];
+    if (!node) return std::nullopt;
+    return declare<T>(name, T{}, check);
+  }
+
   /// Throws ParameterError listing given parameters that no declare() asked for.
   void rejectUndeclared() const;
   const std::string& componentName() const { return componentName_; }

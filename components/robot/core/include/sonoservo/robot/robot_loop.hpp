@@ -55,6 +55,8 @@ class RobotLoop {
 
   const RobotLoopState& state() const { return state_; }
   const hardware::RobotDriver& driver() const { return *driver_; }
+  /// For the concrete component's configuration before configure() (e.g. a start pose).
+  hardware::RobotDriver& driver() { return *driver_; }
 
  private:
   Twist shape(double time);

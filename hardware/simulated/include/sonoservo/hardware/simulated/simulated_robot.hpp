@@ -37,6 +37,9 @@ class SimulatedRobot : public RobotDriver {
   std::string name() const override { return "simulated"; }
 
   const SimulatedRobotOptions& options() const { return options_; }
+  /// The start pose of the next configure (a scenario read at configure time). Throws
+  /// std::invalid_argument for a pose that is not a finite rigid transform.
+  void setStartPose(const Pose& world_T_probe);
   /// Time at which the probe last came to rest after moving; NaN if never.
   double lastStopTime() const { return last_stop_time_; }
 
