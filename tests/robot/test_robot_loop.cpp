@@ -144,6 +144,9 @@ TEST(RobotLoop, DriverFailureFaultsTheLoopUntilConfiguredAgain) {
   EXPECT_FALSE(loop.submit(twistOf(0.01, 0), 1.003)) << "a faulted robot accepts no command";
   robot.fail_write = false;
   EXPECT_EQ(loop.cycle(1.004, 0.002).mode, RobotMode::Fault) << "a fault holds until configured";
+  // The component goes down (deactivate, cleanup) and up again (configure, activate).
+  EXPECT_TRUE(loop.deactivate().ok());
+  EXPECT_TRUE(loop.cleanup().ok());
   ASSERT_TRUE(loop.configure().ok());
   ASSERT_TRUE(loop.activate().ok());
   EXPECT_EQ(loop.cycle(1.006, 0.002).mode, RobotMode::Active);

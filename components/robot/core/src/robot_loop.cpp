@@ -42,12 +42,18 @@ hardware::Status RobotLoop::activate() {
   return driver_->activate();
 }
 
+// After a fault the driver is already unconfigured (and at rest): deactivating and cleaning up
+// the loop then have nothing to do, so the component can go down and be configured again.
 hardware::Status RobotLoop::deactivate() {
   has_command_ = false;
+  if (!driver_->active() && state_.mode == RobotMode::Fault) return {};
   return driver_->deactivate();
 }
 
-hardware::Status RobotLoop::cleanup() { return driver_->cleanup(); }
+hardware::Status RobotLoop::cleanup() {
+  if (!driver_->configured()) return {};
+  return driver_->cleanup();
+}
 
 bool RobotLoop::submit(const Twist& body_twist, double now) {
   if (!driver_->active() || !body_twist.allFinite()) return false;

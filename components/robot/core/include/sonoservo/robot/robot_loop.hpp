@@ -41,7 +41,8 @@ class RobotLoop {
   RobotLoop(std::unique_ptr<hardware::RobotDriver> driver, RobotLoopSettings settings);
 
   /// Lifecycle of the driver (its hooks bring it to rest on deactivate). Activation forgets any
-  /// command from before, so an old command never resumes motion.
+  /// command from before, so an old command never resumes motion. After a fault, deactivate and
+  /// cleanup succeed with nothing to do (the driver is already unconfigured and at rest).
   hardware::Status configure();
   hardware::Status activate();
   hardware::Status deactivate();
