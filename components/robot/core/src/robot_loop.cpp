@@ -42,11 +42,11 @@ hardware::Status RobotLoop::activate() {
   return driver_->activate();
 }
 
-// After a fault the driver is already unconfigured (and at rest): deactivating and cleaning up
-// the loop then have nothing to do, so the component can go down and be configured again.
+// A driver that is not active (after a fault it is already unconfigured and at rest) has nothing
+// to deactivate or clean up, so the component can go down and be configured again.
 hardware::Status RobotLoop::deactivate() {
   has_command_ = false;
-  if (!driver_->active() && state_.mode == RobotMode::Fault) return {};
+  if (!driver_->active()) return {};
   return driver_->deactivate();
 }
 

@@ -18,7 +18,6 @@
 #include <atomic>
 #include <memory>
 
-#include "sonoservo/hardware/robot_driver.hpp"
 #include "sonoservo/robot/robot_loop.hpp"
 
 namespace sonoservo::robot {
