@@ -41,7 +41,7 @@ if(TARGET sonoservo_message_conversions)
     # The servo's own message conversion (control/src, compiled in: its library is a component).
     sonoservo_add_fuzzer(cdr_${message}
                          SOURCES fuzz_cdr_${message}.cpp ${PROJECT_SOURCE_DIR}/components/control/src/message_conversion.cpp
-                         LIBS sonoservo_message_conversions sonoservo_control_core sonoservo_runtime sonoservo_core)
+                         LIBS sonoservo_message_conversions sonoservo_pipeline sonoservo_runtime sonoservo_core)
     target_include_directories(fuzz_cdr_${message} PRIVATE ${PROJECT_SOURCE_DIR}/components/control/src)
   endforeach()
   # Writes the CDR seed corpus (fuzz/corpus/cdr_*): valid samples of each message, serialised.

@@ -5,11 +5,11 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   return sonoservo::fuzz::runCdrTarget<sonoservo_msgs::msg::dds_::NormalField_>(data, size, [](const auto& field) {
-    sonoservo::control::ServoFrame frame;
+    sonoservo::pipeline::ServoFrame frame;
     frame.sequence = field.frame_sequence();
     frame.sections.push_back(sonoservo::control::contourOf(field));
-    sonoservo::control::ServoStateMachine machine{sonoservo::control::ServoSettings{}};
-    sonoservo::control::ServoTargetSpec target;
+    sonoservo::pipeline::ServoStateMachine machine{sonoservo::pipeline::ServoSettings{}};
+    sonoservo::pipeline::ServoTargetSpec target;
     target.s_star = Eigen::VectorXd::Zero(3);
     machine.setTarget(target);
     const auto step = machine.onFrame(frame);

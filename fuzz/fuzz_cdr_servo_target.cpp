@@ -1,12 +1,12 @@
 // sonoservo_msgs/ServoTarget (mission -> servo): s* from the message into the servo state machine
 // (which checks its length against the feature set), or the target pose through fromPoseMsg.
 #include "cdr_harness.hpp"
-#include "sonoservo/control/servo_state_machine.hpp"
+#include "sonoservo/pipeline/servo_state_machine.hpp"
 #include "sonoservo/graph/message_conversions.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   return sonoservo::fuzz::runCdrTarget<sonoservo_msgs::msg::dds_::ServoTarget_>(data, size, [](const auto& t) {
-    sonoservo::control::ServoTargetSpec spec;  // as ServoComponent::onTarget
+    sonoservo::pipeline::ServoTargetSpec spec;  // as ServoComponent::onTarget
     spec.id = static_cast<int>(t.target_id());
     if (t.tolerance() > 0) spec.tolerance = t.tolerance();
     if (!t.s_star().empty()) {
@@ -18,7 +18,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     } else {
       return;
     }
-    sonoservo::control::ServoStateMachine machine{sonoservo::control::ServoSettings{}};
+    sonoservo::pipeline::ServoStateMachine machine{sonoservo::pipeline::ServoSettings{}};
     machine.setTarget(spec);
   });
 }

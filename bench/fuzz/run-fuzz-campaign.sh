@@ -26,6 +26,11 @@ commit=$(cat "$build/source_commit" 2>/dev/null || echo "unknown (build-fuzz pre
 status_all=0
 for target in $targets; do
   bin="$build/bin/fuzz_$target"
+  if [ ! -x "$bin" ]; then  # a misspelt name must not leave a record behind
+    echo "fuzz campaign: no target $bin (names as in $build/bin without fuzz_)" >&2
+    status_all=1
+    continue
+  fi
   mkdir -p "$work/$target"
   log="$work/$target.log"
   corpus_before=$(ls "$top/fuzz/corpus/$target" 2>/dev/null | wc -l)

@@ -6,7 +6,7 @@ add_library(sonoservo_launch STATIC
   src/child_process.cpp
   src/mission_recorder.cpp)
 target_include_directories(sonoservo_launch PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(sonoservo_launch PUBLIC yaml-cpp sonoservo_sim sonoservo_control_core)
+target_link_libraries(sonoservo_launch PUBLIC yaml-cpp sonoservo_sim sonoservo_pipeline)
 
 if(TARGET sonoservo_runtime)
   add_library(sonoservo_launch_components SHARED src/mission_component.cpp)

@@ -5,11 +5,13 @@ add_library(sonoservo_sim
   src/yaml_fields.cpp
   src/scenario.cpp
   src/perception.cpp
+  src/servo_settings.cpp
+  src/scenario_target.cpp
   src/servo_simulation.cpp
   src/result_files.cpp
   src/plots.cpp)
 target_include_directories(sonoservo_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(sonoservo_sim PUBLIC sonoservo_core sonoservo_phantom yaml-cpp
+target_link_libraries(sonoservo_sim PUBLIC sonoservo_core sonoservo_phantom sonoservo_pipeline yaml-cpp
                                     PRIVATE nlohmann_json::nlohmann_json PkgConfig::PLPLOT)
 
 # Model-free normals for the simulator, when the estimation library is in the build.

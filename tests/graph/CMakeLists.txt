@@ -1,4 +1,4 @@
-# The component graph (issue #4): the DDS-free control core and launch files, the servo and
+# The component graph (issue #4): launch files, the servo and
 # streamer components in containers (both vendors), and end-to-end runs of the launch files.
 # DDS tests use domains 200-224: offsets 50-74 of tests/support/sonoservo/test/test_domain.hpp.
 find_package(nlohmann_json REQUIRED)
@@ -6,10 +6,6 @@ set(graph_defs SONOSERVO_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/bringup/scenarios"
                SONOSERVO_BRINGUP_DIR="${PROJECT_SOURCE_DIR}/bringup"
                SONOSERVO_TEST_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
 
-if(TARGET sonoservo_control_core)
-  sonoservo_add_gtest(test_control_core SOURCES test_control_core.cpp LIBS sonoservo_control_core LABELS graph)
-  target_compile_definitions(test_control_core PRIVATE ${graph_defs})
-endif()
 if(TARGET sonoservo_launch)
   sonoservo_add_gtest(test_launch_file SOURCES test_launch_file.cpp LIBS sonoservo_launch LABELS graph)
   target_compile_definitions(test_launch_file PRIVATE ${graph_defs})

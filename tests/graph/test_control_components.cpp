@@ -10,8 +10,9 @@
 #include <gtest/gtest.h>
 
 #include "message_conversion.hpp"
-#include "sonoservo/control/servo_settings.hpp"
-#include "sonoservo/control/target_capture.hpp"
+#include "sonoservo/sim/servo_settings.hpp"
+#include "sonoservo/pipeline/target_capture.hpp"
+#include "sonoservo/sim/scenario_target.hpp"
 #include "sonoservo/phantom/slicer.hpp"
 
 namespace sonoservo::graph_test {
@@ -88,7 +89,7 @@ TEST_P(ServoComponent, CommandsAsTheCoreAndFaultsOnBadInput) {
   EXPECT_EQ(status.first().state(), sonoservo_msgs::msg::ServoStatus_Constants::STATE_IDLE);
 
   const sim::Scenario scenario = sim::loadScenarioFile(kScenario);
-  const auto captured = control::captureScenarioTarget(scenario, 0, nullptr);
+  const auto captured = sim::captureScenarioTarget(scenario, 0, nullptr).desired;
   msgs::ServoTarget_ target;
   target.target_id(0);
   target.s_star(std::vector<double>(captured.s_star.data(), captured.s_star.data() + captured.s_star.size()));
@@ -105,7 +106,7 @@ TEST_P(ServoComponent, CommandsAsTheCoreAndFaultsOnBadInput) {
   auto good = fieldOf(section, 1, std::chrono::system_clock::now());
   normals->write(&good);
   ASSERT_TRUE(waitFor([&] { return commands.count() >= 1 && features.count() >= 1; }));
-  control::ServoStateMachine core(control::servoSettingsFromScenario(scenario));
+  pipeline::ServoStateMachine core(sim::servoSettings(scenario));
   core.setTarget({0, captured.s_star, scenario.control.tolerance});
   const Twist expected = core.onFrame({1, {section}}).command;
   EXPECT_GT(expected.norm(), 0.0);
@@ -200,7 +201,7 @@ TEST_P(ServoComponent, SilenceGivesAZeroCommandAndAFaultThenResumesOrAbandons) {
            status.reader->matchedWriters() >= 1;
   }));
   const sim::Scenario scenario = sim::loadScenarioFile(kScenario);
-  const auto captured = control::captureScenarioTarget(scenario, 0, nullptr);
+  const auto captured = sim::captureScenarioTarget(scenario, 0, nullptr).desired;
   msgs::ServoTarget_ target;
   target.target_id(0);
   target.s_star(std::vector<double>(captured.s_star.data(), captured.s_star.data() + captured.s_star.size()));

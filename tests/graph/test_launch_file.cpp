@@ -138,7 +138,7 @@ TEST(ChildProcess, StopsWithSigintAndAlwaysReaps) {
   EXPECT_NE(::kill(pid, 0), 0);
 }
 
-using control::ServoState;
+using pipeline::ServoState;
 
 sim::Scenario twoTargets() {
   return sim::loadScenarioFile(std::string(SONOSERVO_TEST_SCENARIO_DIR) + "/ellipsoid_fast_two_targets.yaml");
@@ -175,9 +175,9 @@ TEST(MissionRecorder, SendsTheNextTargetAfterConvergenceAndReportsLikeTheSim) {
 
 TEST(MissionRecorder, AnAbandonedTargetOrAnAbortFailsTheRun) {
   MissionRecorder m(twoTargets());
-  EXPECT_EQ(
-      m.onStatus({ServoState::Fault, 0, 25, 1.0, std::string(control::kAbandonedPrefix) + "25 consecutive bad frames"}),
-      MissionAction::Failed);
+  EXPECT_EQ(m.onStatus(
+                {ServoState::Fault, 0, 25, 1.0, std::string(pipeline::kAbandonedPrefix) + "25 consecutive bad frames"}),
+            MissionAction::Failed);
   auto r = m.result();
   EXPECT_FALSE(r.ok);
   ASSERT_EQ(r.targets.size(), 1u);
@@ -199,7 +199,7 @@ TEST(MissionRecorder, ACaptureFunctionReplacesTheScenarioRule) {
   int calls = 0;
   MissionRecorder m(twoTargets(), [&](const sim::Scenario& s, const Pose& pose, int) {
     ++calls;
-    return control::captureTarget(s.phantom, pose, s.featureSet(), 100).sections;
+    return pipeline::captureTarget(s.phantom, pose, s.featureSet(), 100).sections;
   });
   EXPECT_EQ(calls, 2);
   MissionRecorder exact(twoTargets());

@@ -309,15 +309,20 @@ TEST_P(PerceptionComponents, EstimationModelFreeNormalsConvergeOnAMovingProbe) {
     ASSERT_TRUE(rig.frame(pose, truth.exactSection(pose, 400).points, static_cast<std::uint32_t>(k))) << k;
     pose = applyBodyTwist(pose, excitation, 0.04);
   }
-  ASSERT_TRUE(waitUntil([&] { return rig.normals.size() >= 1; }));
-  EXPECT_GE(rig.estimation.warmingUpFrames(), 15u) << "normals published during the start-up";
+  ASSERT_TRUE(waitUntil([&] { return rig.normals.size() >= static_cast<std::size_t>(frames); }));
+  EXPECT_GE(rig.estimation.warmingUpFrames(), 15u) << "the start-up";
   EXPECT_EQ(rig.estimation.faultFrames(), 0u);
-  // Compare each published field with the true normals at its own (resampled) points and pose.
+  // Every frame gets a field; those of the start-up say so (provisional normals).
+  std::size_t flagged = 0;
+  for (const auto& entry : rig.normals.entries()) flagged += entry.sample.warming_up() ? 1 : 0;
+  EXPECT_EQ(flagged, rig.estimation.warmingUpFrames());
+  // Compare each trusted field with the true normals at its own points (the contour's) and pose.
   Pose replay = truth.scenario->start_pose;
   std::vector<Pose> frame_poses;
   for (int k = 0; k < frames; ++k, replay = applyBodyTwist(replay, excitation, 0.04)) frame_poses.push_back(replay);
   for (const auto& entry : rig.normals.entries()) {
     const so::NormalField_& n = entry.sample;
+    if (n.warming_up()) continue;
     ASSERT_EQ(n.points().size(), 400u);
     ASSERT_EQ(n.normals().size(), 400u);
     const auto points = graph::fromPointMsgs(n.points());
@@ -331,7 +336,7 @@ TEST_P(PerceptionComponents, EstimationModelFreeNormalsConvergeOnAMovingProbe) {
   const double worst = *std::max_element(mean_errors.begin(), mean_errors.end());
   std::printf("model-free normals (%s): mean error first %.3f deg, last %.3f deg, worst %.3f deg over %zu fields\n",
               vendorLabel(GetParam()).c_str(), mean_errors.front(), mean_errors.back(), worst, mean_errors.size());
-  // Published only after the start-up, and accurate from then on (noise-free contours).
+  // Accurate from the end of the start-up on (noise-free contours).
   EXPECT_LT(worst, 1.0) << "degrees, mean over the points of one field";
   EXPECT_LT(mean_errors.back(), 0.5) << "degrees, after " << frames << " frames";
 }

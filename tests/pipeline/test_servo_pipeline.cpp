@@ -4,18 +4,19 @@
 
 #include <cmath>
 
-#include "sonoservo/control/command_shaper.hpp"
-#include "sonoservo/control/servo_settings.hpp"
-#include "sonoservo/control/servo_state_machine.hpp"
-#include "sonoservo/control/target_capture.hpp"
+#include "sonoservo/pipeline/command_shaper.hpp"
+#include "sonoservo/sim/servo_settings.hpp"
+#include "sonoservo/pipeline/servo_state_machine.hpp"
+#include "sonoservo/pipeline/target_capture.hpp"
 #include "sonoservo/phantom/slicer.hpp"
+#include "sonoservo/sim/scenario_target.hpp"
 #include "sonoservo/sim/servo_simulation.hpp"
 
 #ifndef SONOSERVO_SCENARIO_DIR
 #error "SONOSERVO_SCENARIO_DIR must point to bringup/scenarios"
 #endif
 
-namespace sonoservo::control {
+namespace sonoservo::pipeline {
 namespace {
 
 sim::Scenario defaultScenario() {
@@ -34,8 +35,8 @@ TEST(ServoStateMachine, ReproducesTheSimulatedLoopFrameForFrame) {
   const sim::SimulationResult reference = sim::runScenario(s);
   ASSERT_TRUE(reference.ok);
 
-  ServoStateMachine machine(servoSettingsFromScenario(s));
-  const auto target = captureScenarioTarget(s, 0, nullptr);
+  ServoStateMachine machine(sim::servoSettings(s));
+  const auto target = sim::captureScenarioTarget(s, 0, nullptr).desired;
   machine.setTarget({0, target.s_star, std::nullopt});
   Pose pose = s.start_pose;
   ServoStep step;
@@ -51,7 +52,7 @@ TEST(ServoStateMachine, ReproducesTheSimulatedLoopFrameForFrame) {
   EXPECT_LT(rotationDistance(pose, reference.targets[0].reached_pose), 1e-10);
   // The first frame's command equals the simulated loop's first command.
   ASSERT_FALSE(reference.trace.empty());
-  ServoStateMachine again(servoSettingsFromScenario(s));
+  ServoStateMachine again(sim::servoSettings(s));
   again.setTarget({0, target.s_star, std::nullopt});
   const ServoStep first = again.onFrame(frameAt(s, s.start_pose));
   EXPECT_LT((first.command - reference.trace.front().velocity).norm(), 1e-15);
@@ -60,7 +61,7 @@ TEST(ServoStateMachine, ReproducesTheSimulatedLoopFrameForFrame) {
 
 TEST(ServoStateMachine, IdleWithoutTargetCommandsNothing) {
   const sim::Scenario s = defaultScenario();
-  ServoStateMachine machine(servoSettingsFromScenario(s));
+  ServoStateMachine machine(sim::servoSettings(s));
   const ServoStep step = machine.onFrame(frameAt(s, s.start_pose));
   EXPECT_EQ(step.state, ServoState::Idle);
   EXPECT_TRUE(step.command.isZero(0));
@@ -69,8 +70,8 @@ TEST(ServoStateMachine, IdleWithoutTargetCommandsNothing) {
 
 TEST(ServoStateMachine, BadFramesGiveZeroCommandAndAFaultThenResume) {
   const sim::Scenario s = defaultScenario();
-  ServoStateMachine machine(servoSettingsFromScenario(s));
-  machine.setTarget({0, captureScenarioTarget(s, 0, nullptr).s_star, std::nullopt});
+  ServoStateMachine machine(sim::servoSettings(s));
+  machine.setTarget({0, sim::captureScenarioTarget(s, 0, nullptr).desired.s_star, std::nullopt});
   ServoFrame nan = frameAt(s, s.start_pose);
   nan.sections[0].points[10].x() = std::nan("");
   ServoStep step = machine.onFrame(nan);
@@ -96,9 +97,9 @@ TEST(ServoStateMachine, BadFramesGiveZeroCommandAndAFaultThenResume) {
 
 TEST(ServoStateMachine, ConsecutiveFaultsAbandonTheTarget) {
   const sim::Scenario s = defaultScenario();
-  ServoSettings settings = servoSettingsFromScenario(s);
+  ServoSettings settings = sim::servoSettings(s);
   ServoStateMachine machine(settings);
-  machine.setTarget({0, captureScenarioTarget(s, 0, nullptr).s_star, std::nullopt});
+  machine.setTarget({0, sim::captureScenarioTarget(s, 0, nullptr).desired.s_star, std::nullopt});
   ServoStep step;
   for (int k = 0; k < settings.max_consecutive_faults; ++k) {
     EXPECT_FALSE(step.reason.starts_with(kAbandonedPrefix)) << k;
@@ -110,17 +111,17 @@ TEST(ServoStateMachine, ConsecutiveFaultsAbandonTheTarget) {
   step = machine.onFrame(frameAt(s, s.start_pose));
   EXPECT_EQ(step.state, ServoState::Fault);
   EXPECT_TRUE(step.command.isZero(0));
-  machine.setTarget({0, captureScenarioTarget(s, 0, nullptr).s_star, std::nullopt});
+  machine.setTarget({0, sim::captureScenarioTarget(s, 0, nullptr).desired.s_star, std::nullopt});
   EXPECT_EQ(machine.onFrame(frameAt(s, s.start_pose)).state, ServoState::Servoing);
 }
 
 TEST(ServoStateMachine, SilenceFaultsWithoutCountingThenResumesOrAbandons) {
   const sim::Scenario s = defaultScenario();
-  ServoSettings settings = servoSettingsFromScenario(s);
+  ServoSettings settings = sim::servoSettings(s);
   ServoStateMachine machine(settings);
   // Without a target, silence is nothing to report.
   EXPECT_EQ(machine.onSilence(10.0, 0.08, 5.0).state, ServoState::Idle);
-  machine.setTarget({0, captureScenarioTarget(s, 0, nullptr).s_star, std::nullopt});
+  machine.setTarget({0, sim::captureScenarioTarget(s, 0, nullptr).desired.s_star, std::nullopt});
   ASSERT_EQ(machine.onFrame(frameAt(s, s.start_pose)).state, ServoState::Servoing);
   // Below the timeout: nothing changes.
   EXPECT_EQ(machine.onSilence(0.05, 0.08, 5.0).state, ServoState::Servoing);
@@ -147,11 +148,11 @@ TEST(ServoStateMachine, SilenceFaultsWithoutCountingThenResumesOrAbandons) {
 
 TEST(ServoStateMachine, SilenceDuringTheExcitationKeepsItsFrameBudget) {
   sim::Scenario s = defaultScenario();
-  ServoSettings settings = servoSettingsFromScenario(s);
+  ServoSettings settings = sim::servoSettings(s);
   settings.excitation_frames = 3;
   settings.excitation_velocity << 0.001, 0, 0, 0, 0, 0;
   ServoStateMachine machine(settings);
-  machine.setTarget({0, captureScenarioTarget(s, 0, nullptr).s_star, std::nullopt});
+  machine.setTarget({0, sim::captureScenarioTarget(s, 0, nullptr).desired.s_star, std::nullopt});
   EXPECT_EQ(machine.onFrame(frameAt(s, s.start_pose)).phase, ServoPhase::Excitation);
   EXPECT_EQ(machine.onSilence(1.0, 0.08, 5.0).state, ServoState::Fault);
   // Two more open-loop frames remain: no frame was lost to the silence.
@@ -164,14 +165,14 @@ TEST(ServoStateMachine, SilenceDuringTheExcitationKeepsItsFrameBudget) {
 
 TEST(ServoStateMachine, ExcitationThenServoThenHoldThenNextTarget) {
   const sim::Scenario s = defaultScenario();
-  ServoSettings settings = servoSettingsFromScenario(s);
+  ServoSettings settings = sim::servoSettings(s);
   settings.excitation_frames = 3;
   settings.excitation_velocity << 0.001, 0, 0, 0, 0, 0.01;
   settings.hold_frames = {2};
   settings.target_count = 2;
   settings.tolerance = 1e-3;
   ServoStateMachine machine(settings);
-  machine.setTarget({0, captureScenarioTarget(s, 0, nullptr).s_star, std::nullopt});
+  machine.setTarget({0, sim::captureScenarioTarget(s, 0, nullptr).desired.s_star, std::nullopt});
   Pose pose = s.start_pose;
   for (int k = 0; k < 3; ++k) {
     const ServoStep step = machine.onFrame(frameAt(s, pose));
@@ -202,10 +203,10 @@ TEST(ServoStateMachine, ExcitationThenServoThenHoldThenNextTarget) {
 
 TEST(ServoStateMachine, MaxIterationsAbandonsWithoutApplyingTheLastCommand) {
   const sim::Scenario s = defaultScenario();
-  ServoSettings settings = servoSettingsFromScenario(s);
+  ServoSettings settings = sim::servoSettings(s);
   settings.max_iterations = 5;
   ServoStateMachine machine(settings);
-  machine.setTarget({0, captureScenarioTarget(s, 0, nullptr).s_star, std::nullopt});
+  machine.setTarget({0, sim::captureScenarioTarget(s, 0, nullptr).desired.s_star, std::nullopt});
   ServoStep step;
   for (int k = 0; k < 5; ++k) step = machine.onFrame(frameAt(s, s.start_pose));
   EXPECT_EQ(step.state, ServoState::Fault);
@@ -215,7 +216,7 @@ TEST(ServoStateMachine, MaxIterationsAbandonsWithoutApplyingTheLastCommand) {
 
 TEST(ServoStateMachine, RejectsMalformedTargets) {
   const sim::Scenario s = defaultScenario();
-  ServoStateMachine machine(servoSettingsFromScenario(s));
+  ServoStateMachine machine(sim::servoSettings(s));
   EXPECT_THROW(machine.setTarget({0, Eigen::VectorXd::Zero(3), std::nullopt}), std::invalid_argument);
   Eigen::VectorXd bad = Eigen::VectorXd::Zero(5);
   bad[2] = std::nan("");
@@ -278,4 +279,4 @@ TEST(CommandShaper, NonFiniteCommandsBecomeZero) {
 }
 
 }  // namespace
-}  // namespace sonoservo::control
+}  // namespace sonoservo::pipeline

@@ -253,7 +253,7 @@ void diagnose(const std::string& file) {
     L.rightCols(3) /= 0.01;
     for (int i = 0; i < L.rows(); ++i) L.row(i).normalize();
     std::printf("%5zu %-10s phi2 %8.3f  cond raw %.2e  unit rows %.2e  rows+cols %.2e  %s\n", k,
-                std::string(sim::toString(row.phase)).c_str(), f[Feature::Phi2], raw, rows, condition(L),
+                std::string(pipeline::toString(row.phase)).c_str(), f[Feature::Phi2], raw, rows, condition(L),
                 row.status.substr(0, 40).c_str());
   }
 }

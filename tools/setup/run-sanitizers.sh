@@ -17,9 +17,9 @@ common=(-G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
         -DSONOSERVO_BUILD_BENCHMARKS=OFF -DSONOSERVO_WERROR=OFF)
 
 # The CTest labels of those targets' tests: other areas' tests are registered in every tree too.
-asan_labels='^(core|estimation|phantom|imaging|servo|cli|robot|hardware|graph|oracle)$'
+asan_labels='^(core|estimation|phantom|imaging|servo|cli|robot|hardware|graph|pipeline|oracle)$'
 asan_targets=(test_core test_estimation test_phantom test_imaging test_servo test_sim_modes
-              test_sim_imaging test_model_free_unions test_cli test_robot_sim test_hardware test_control_core
+              test_sim_imaging test_model_free_unions test_cli test_robot_sim test_hardware test_pipeline
               test_visp_oracle)
 # Closed-loop runs of 20 s to 250 s each under ASan (docs/sanitizers.md has the figures): they
 # repeat, thousands of times, the code their suite's shorter tests already run under ASan, and

@@ -10,9 +10,12 @@
 #include <chrono>
 
 #include "message_conversion.hpp"
-#include "sonoservo/control/command_shaper.hpp"
+#include "sonoservo/pipeline/command_shaper.hpp"
 
 namespace sonoservo::control {
+
+using pipeline::CommandShaper;
+using pipeline::ShaperSettings;
 namespace {
 
 using runtime::ComponentOptions;

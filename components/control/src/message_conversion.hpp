@@ -6,12 +6,14 @@
 #include <string>
 #include <vector>
 
-#include "sonoservo/control/servo_state_machine.hpp"
+#include "sonoservo/pipeline/servo_state_machine.hpp"
 #include "sonoservo/core/contour.hpp"
 #include "sonoservo/core/pose.hpp"
 #include "sonoservo/graph/message_conversions.hpp"
 
 namespace sonoservo::control {
+
+using pipeline::ServoStep;
 
 namespace msgs = sonoservo_msgs::msg::dds_;
 namespace geometry = geometry_msgs::msg::dds_;

@@ -6,7 +6,8 @@
 // default 0.05): a frame stamped further ahead of this clock is refused the same way; frame_timeout
 // (s, default 5 control periods): no frame at all for longer gives a zero command and a fault, and
 // abandon_after_silence (s, default 5) abandons the target (a stage that restarts within it resumes).
-// Topics: in estimation/normals (NormalField, points + normals), servo/target (latched);
+// Topics: in estimation/normals (NormalField, points + normals; `warming_up` frames extend the open
+// loop and never reach a target), servo/target (latched);
 // out servo/cmd_twist (TwistStamped, stamp = the frame's acquisition stamp), servo/features,
 // servo/status (latched, on change).
 #include <sonoservo/runtime/component_registry.hpp>
@@ -16,13 +17,21 @@
 #include <optional>
 
 #include "message_conversion.hpp"
-#include "sonoservo/control/servo_settings.hpp"
-#include "sonoservo/control/servo_state_machine.hpp"
-#include "sonoservo/control/target_capture.hpp"
+#include "sonoservo/sim/servo_settings.hpp"
+#include "sonoservo/pipeline/frame_assembler.hpp"
+#include "sonoservo/pipeline/servo_state_machine.hpp"
+#include "sonoservo/pipeline/target_capture.hpp"
 #include "sonoservo/sim/scenario.hpp"
 
 namespace sonoservo::control {
 namespace {
+
+using pipeline::kAbandonedPrefix;
+using pipeline::ServoFrame;
+using pipeline::ServoState;
+using pipeline::ServoStateMachine;
+using pipeline::ServoStep;
+using pipeline::ServoTargetSpec;
 
 using runtime::ComponentOptions;
 using NormalField = msgs::NormalField_;
@@ -68,10 +77,14 @@ class Servo : public runtime::Component {
   void onConfigure() override {
     scenario_ = loadScenario(name(), scenario_path_);
     frame_timeout_ = given_frame_timeout_.value_or(5.0 * scenario_.control.period);
-    machine_.emplace(servoSettingsFromScenario(scenario_));
+    machine_.emplace(sim::servoSettings(scenario_));
+    assembler_.emplace(machine_->settings().features.sections());
     labels_ = machine_->settings().features.labels();
   }
-  void onCleanup() override { machine_.reset(); }
+  void onCleanup() override {
+    machine_.reset();
+    assembler_.reset();
+  }
   void onActivate() override {
     published_ = false;
     last_frame_ = Clock::now();
@@ -94,8 +107,8 @@ class Servo : public runtime::Component {
             Eigen::Map<const Eigen::VectorXd>(t.s_star().data(), static_cast<Eigen::Index>(t.s_star().size()));
       } else if (t.has_pose()) {
         // s* from a pose: the exact section of the scenario's phantom there (as the simulated loop).
-        spec.s_star = captureTarget(scenario_.phantom, graph::fromPoseMsg(t.pose()), machine_->settings().features,
-                                    scenario_.contour_points)
+        spec.s_star = pipeline::captureTarget(scenario_.phantom, graph::fromPoseMsg(t.pose()),
+                                              machine_->settings().features, scenario_.contour_points)
                           .s_star;
       } else {
         throw std::invalid_argument("target " + std::to_string(spec.id) + " has neither s_star nor a pose");
@@ -143,29 +156,22 @@ class Servo : public runtime::Component {
       return;
     }
     if (static_cast<int>(field.section_id()) >= machine_->settings().features.sections()) return;  // not servoed on
-    if (pending_.empty() || field.frame_sequence() != pending_sequence_) {
-      if (!pending_.empty())
-        publish(machine_->onBadFrame("frame " + std::to_string(pending_sequence_) +
-                                     " incomplete: " + std::to_string(pending_.size()) + " of " +
-                                     std::to_string(machine_->settings().features.sections()) + " sections"),
-                pending_sequence_, pending_stamp_);
-      pending_.clear();
-      pending_sequence_ = field.frame_sequence();
-      pending_stamp_ = field.header().stamp();
-    }
+    Contour section;
     try {
-      pending_[static_cast<int>(field.section_id())] = contourOf(field);
+      section = contourOf(field);
     } catch (const std::exception& e) {
-      pending_.clear();
+      assembler_->reset();  // the frame it belongs to cannot complete
       publish(machine_->onBadFrame(e.what()), field.frame_sequence(), field.header().stamp());
       return;
     }
-    if (static_cast<int>(pending_.size()) < machine_->settings().features.sections()) return;
-    ServoFrame frame;
-    frame.sequence = pending_sequence_;
-    for (auto& [id, contour] : pending_) frame.sections.push_back(std::move(contour));
-    pending_.clear();
-    publish(machine_->onFrame(frame), frame.sequence, pending_stamp_);
+    auto out = assembler_->add(field.frame_sequence(), field.section_id(),
+                               graph::stampNanoseconds(field.header().stamp()), std::move(section), field.warming_up());
+    const auto stamp = graph::stampFromNanoseconds(out.stamp_ns);
+    if (out.incomplete)
+      publish(machine_->onBadFrame(out.incomplete->reason), static_cast<std::uint32_t>(out.incomplete->sequence),
+              stamp);
+    if (out.complete)
+      publish(machine_->onFrame(*out.complete), static_cast<std::uint32_t>(out.complete->sequence), stamp);
   }
 
   void publish(const ServoStep& step, std::uint32_t sequence, const builtin_interfaces::msg::dds_::Time_& stamp) {
@@ -199,9 +205,7 @@ class Servo : public runtime::Component {
   bool silence_reported_ = false;
   std::optional<ServoStateMachine> machine_;  ///< from onConfigure
   std::vector<std::string> labels_;
-  std::map<int, Contour> pending_;  // sections of the frame being assembled, by section id
-  std::uint32_t pending_sequence_ = 0;
-  builtin_interfaces::msg::dds_::Time_ pending_stamp_;
+  std::optional<pipeline::FrameAssembler> assembler_;  ///< from onConfigure: sections by id into frames
   runtime::TimerHandle announce_, watchdog_;
   ServoStep last_;
   bool published_ = false;

@@ -122,12 +122,12 @@ MissionComponent::MissionComponent(const runtime::ComponentOptions& options)
       "servo/status", runtime::qos::latched(), [impl](const std::shared_ptr<const msgs::ServoStatus_>& m) {
         std::lock_guard lock(impl->mutex);
         StatusSample s;
-        s.state = static_cast<control::ServoState>(m->state());
+        s.state = static_cast<pipeline::ServoState>(m->state());
         s.target_id = static_cast<int>(m->target_id());
         s.iteration = static_cast<int>(m->iteration());
         s.error_norm = m->error_norm();
         s.reason = m->fault_reason();
-        impl->last_status = std::string(control::toString(s.state)) + " target " + std::to_string(s.target_id) +
+        impl->last_status = std::string(pipeline::toString(s.state)) + " target " + std::to_string(s.target_id) +
                             (s.reason.empty() ? "" : " (" + s.reason + ")");
         if (!impl->recorder) return;
         const MissionAction action = impl->recorder->onStatus(s);

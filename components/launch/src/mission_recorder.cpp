@@ -5,15 +5,16 @@
 
 #include "sonoservo/core/pose_observability.hpp"
 #include "sonoservo/phantom/slicer.hpp"
+#include "sonoservo/sim/scenario_target.hpp"
 
 namespace sonoservo::launch {
 namespace {
 
-using control::ServoState;
+using pipeline::ServoState;
 
 std::string statusText(const StatusSample& s) {
   if (s.state == ServoState::Fault) return "fault: " + s.reason;
-  return std::string(control::toString(s.state));
+  return std::string(pipeline::toString(s.state));
 }
 
 std::vector<Contour> exactSections(const sim::Scenario& scenario, const Pose& pose) {
@@ -39,7 +40,7 @@ MissionRecorder::MissionRecorder(sim::Scenario scenario, SectionCapture capture)
     Eigen::VectorXd exact;
     if (scenario_.hasPhantom()) {
       try {
-        exact = control::captureTarget(scenario_.phantom, pose, set_, scenario_.contour_points).s_star;
+        exact = pipeline::captureTarget(scenario_.phantom, pose, set_, scenario_.contour_points).s_star;
       } catch (const std::exception&) {
       }
     }
@@ -47,10 +48,10 @@ MissionRecorder::MissionRecorder(sim::Scenario scenario, SectionCapture capture)
     try {
       if (capture) {
         targets_.push_back(
-            control::targetFromSections(capture(scenario_, pose, static_cast<int>(i)), set_, "the target image"));
+            pipeline::targetFromSections(capture(scenario_, pose, static_cast<int>(i)), set_, "the target image"));
         continue;
       }
-      targets_.push_back(control::captureScenarioTarget(scenario_, static_cast<int>(i), sensor.get()));
+      targets_.push_back(sim::captureScenarioTarget(scenario_, static_cast<int>(i), sensor.get()).desired);
     } catch (const std::exception& e) {
       throw std::runtime_error("target " + std::to_string(i) + " cannot be captured: " + e.what());
     }
@@ -90,8 +91,8 @@ MissionAction MissionRecorder::onStatus(const StatusSample& status) {
       current_ = -1;
       return MissionAction::Done;
     case ServoState::Fault:
-      if (!status.reason.starts_with(control::kAbandonedPrefix)) return MissionAction::None;
-      closeTarget(false, status.iteration, status.reason.substr(control::kAbandonedPrefix.size()));
+      if (!status.reason.starts_with(pipeline::kAbandonedPrefix)) return MissionAction::None;
+      closeTarget(false, status.iteration, status.reason.substr(pipeline::kAbandonedPrefix.size()));
       current_ = -1;
       return MissionAction::Failed;
     default: return MissionAction::None;

@@ -3,7 +3,6 @@
 #include <sonoservo/runtime/component_registry.hpp>
 
 #include "scenario_source.hpp"
-#include "sonoservo/estimation/model_free_normals.hpp"
 #include "sonoservo/estimation_sim/register.hpp"
 #include "sonoservo/graph/message_conversions.hpp"
 #include "sonoservo/phantom/slicer.hpp"
@@ -53,30 +52,28 @@ void EstimationComponent::onConfigure() {
       throw runtime::ParameterError("component '" + name() + "': parameter 'scenario': " + e.what());
     }
   }
-  pipelines_.clear();
+  stage_.reset();
+  if (method_ != "model")
+    stage_.emplace(estimation_sim::configFromYaml(method_, scenario_->estimator, scenario_->contour_points),
+                   static_cast<int>(kMaxSectionId) + 1);
+  poses_.emplace(static_cast<std::size_t>(pose_history_));
+  pending_.clear();
   logger().info("normals: " + method_);
 }
 
-estimation::ModelFreeNormals& EstimationComponent::pipelineFor(std::uint32_t section_id) {
-  auto& slot = pipelines_[section_id];
-  if (!slot)
-    slot = std::make_unique<estimation::ModelFreeNormals>(
-        estimation_sim::configFromYaml(method_, scenario_->estimator, scenario_->contour_points));
-  return *slot;
-}
-
 void EstimationComponent::onPose(const gm::PoseStamped_& msg) {
+  if (!poses_) return;  // not configured
   try {
-    poses_.push_back({msg.header().stamp(), graph::fromPoseMsg(msg.pose())});
+    poses_->add(graph::stampNanoseconds(msg.header().stamp()), graph::fromPoseMsg(msg.pose()));
   } catch (const std::invalid_argument& e) {
     logger().warn(std::string("ignoring a bad probe/pose: ") + e.what());
     return;
   }
-  while (static_cast<int>(poses_.size()) > pose_history_) poses_.pop_front();
   for (auto it = pending_.begin(); it != pending_.end();) it = tryProcess(*it) ? pending_.erase(it) : std::next(it);
 }
 
 void EstimationComponent::onContour(const ContourPtr& contour) {
+  if (!poses_) return;  // not configured
   if (tryProcess(contour)) return;
   pending_.push_back(contour);
   if (pending_.size() > kMaxPendingContours) {
@@ -89,12 +86,10 @@ void EstimationComponent::onContour(const ContourPtr& contour) {
 
 // The pose with exactly the contour's stamp (the imaging component stamps both alike).
 bool EstimationComponent::tryProcess(const ContourPtr& contour) {
-  for (auto it = poses_.rbegin(); it != poses_.rend(); ++it)
-    if (graph::sameStamp(it->stamp, contour->header().stamp())) {
-      process(*contour, it->world_T_probe);
-      return true;
-    }
-  return false;
+  const auto pose = poses_->exact(graph::stampNanoseconds(contour->header().stamp()));
+  if (!pose) return false;
+  process(*contour, *pose);
+  return true;
 }
 
 void EstimationComponent::process(const so::Contour_& msg, const Pose& world_T_probe) {
@@ -125,19 +120,17 @@ void EstimationComponent::process(const so::Contour_& msg, const Pose& world_T_p
     field.points(graph::toPointMsgs(contour.points));
     field.normals(graph::toVectorMsgs(phantom::normalsAt(scenario_->phantom, world_T_probe, contour.points)));
   } else {
-    const estimation::ModelFreeResult r = pipelineFor(msg.section_id()).update(contour, world_T_probe);
-    if (r.status.health == estimation::Health::WarmingUp) {
-      ++warming_up_;
-      return;
-    }
-    if (!r.status.usable()) {
+    const pipeline::SectionEstimate e = stage_->update(msg.section_id(), contour, world_T_probe);
+    if (!e.hasNormals()) {
       logger().throttled(
           runtime::LogLevel::Warn, "normal estimation fault",
-          "normal estimation fault, no normals: " + r.status.reason + " (" + std::to_string(++faults_) + " so far)");
+          "normal estimation fault, no normals: " + e.reason + " (" + std::to_string(++faults_) + " so far)");
       return;
     }
-    field.points(graph::toPointMsgs(r.points));
-    field.normals(graph::toVectorMsgs(r.normals));
+    if (e.warmingUp()) ++warming_up_;
+    field.warming_up(e.warmingUp());
+    field.points(graph::toPointMsgs(e.contour.points));
+    field.normals(graph::toVectorMsgs(e.contour.normals));
   }
   normals_.publish(field);
   ++published_;

@@ -1,9 +1,9 @@
-#include "sonoservo/control/command_shaper.hpp"
+#include "sonoservo/pipeline/command_shaper.hpp"
 
 #include <algorithm>
 #include <stdexcept>
 
-namespace sonoservo::control {
+namespace sonoservo::pipeline {
 
 void ShaperSettings::validate() const {
   auto positive = [](double v, const char* name) {
@@ -43,4 +43,4 @@ Twist CommandShaper::step(double now) {
   return output_;
 }
 
-}  // namespace sonoservo::control
+}  // namespace sonoservo::pipeline

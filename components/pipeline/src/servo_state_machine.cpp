@@ -1,8 +1,8 @@
-#include "sonoservo/control/servo_state_machine.hpp"
+#include "sonoservo/pipeline/servo_state_machine.hpp"
 
 #include <stdexcept>
 
-namespace sonoservo::control {
+namespace sonoservo::pipeline {
 
 std::string_view toString(ServoState state) {
   switch (state) {
@@ -27,11 +27,16 @@ std::string_view toString(ServoPhase phase) {
 }
 
 ServoStateMachine::ServoStateMachine(ServoSettings settings)
-    : settings_(std::move(settings)), law_(settings_.law), excitation_left_(settings_.excitation_frames) {
+    : settings_(std::move(settings)),
+      law_(settings_.law),
+      excitation_left_(settings_.excitation_frames),
+      extra_excitation_left_(settings_.max_extra_excitation_frames) {
   if (settings_.tolerance <= 0 || !std::isfinite(settings_.tolerance))
     throw std::invalid_argument("servo: tolerance must be a finite number > 0");
   if (settings_.max_iterations < 1) throw std::invalid_argument("servo: max_iterations must be >= 1");
   if (settings_.target_count < 1) throw std::invalid_argument("servo: target_count must be >= 1");
+  if (settings_.excitation_frames < 0 || settings_.max_extra_excitation_frames < 0)
+    throw std::invalid_argument("servo: excitation frames must be >= 0");
   if (settings_.max_consecutive_faults < 1) throw std::invalid_argument("servo: max_consecutive_faults must be >= 1");
   if (!settings_.excitation_velocity.allFinite())
     throw std::invalid_argument("servo: excitation velocity is not finite");
@@ -101,7 +106,7 @@ ServoStep ServoStateMachine::onFrame(const ServoFrame& frame) {
     }
     return step;
   }
-  if (excitation_left_ > 0) return excitationStep(frame);
+  if (inExcitation(frame.normals_warming_up)) return excitationStep(frame);
   switch (state_) {
     case ServoState::Servoing: return servoStep(frame);
     case ServoState::Fault: return reason_.starts_with(kAbandonedPrefix) ? base() : servoStep(frame);
@@ -117,8 +122,7 @@ ServoStep ServoStateMachine::onFrame(const ServoFrame& frame) {
 ServoStep ServoStateMachine::onBadFrame(const std::string& reason) {
   ServoStep step = base();
   if (!target_) return step;
-  if (excitation_left_ > 0) {
-    --excitation_left_;  // a bad frame stops the open loop for this frame
+  if (inExcitation(last_warming_up_)) {  // a bad frame stops the open loop for this frame
     step.phase = ServoPhase::Excitation;
     return step;
   }
@@ -153,16 +157,35 @@ ServoStep ServoStateMachine::onSilence(double silent, double timeout, double aba
   if (abandon) {
     state_ = ServoState::Fault;
     excitation_left_ = 0;
+    excitation_over_ = true;
     reason_ = std::string(kAbandonedPrefix) + what;
     step.reason = reason_;
+    step.end = TargetEnd::Abandoned;
   }
   return step;
+}
+
+// Whether this frame belongs to the open loop, consuming one of its frames: the configured ones
+// first, then extra ones while this frame's or the previous frame's normals are provisional (the
+// loop ends after the first trusted frame, so the servo starts on an estimator that has already
+// accepted one). Once a frame has been servoed the open loop never returns.
+bool ServoStateMachine::inExcitation(bool warming_up) {
+  if (excitation_over_) return false;
+  if (excitation_left_ > 0) {
+    --excitation_left_;
+  } else if (extra_excitation_left_ > 0 && (warming_up || last_warming_up_)) {
+    --extra_excitation_left_;
+  } else {
+    excitation_over_ = true;
+    return false;
+  }
+  return true;
 }
 
 ServoStep ServoStateMachine::excitationStep(const ServoFrame& frame) {
   ServoStep step = base();
   step.phase = ServoPhase::Excitation;
-  --excitation_left_;
+  last_warming_up_ = frame.normals_warming_up;
   try {
     const Measurement m = measure(frame);
     step.has_features = true;
@@ -193,7 +216,8 @@ ServoStep ServoStateMachine::servoStep(const ServoFrame& frame) {
   step.error = m.error;
   step.interaction = m.L;
   step.error_norm = m.error.norm();
-  const bool within = step.error_norm < tolerance();
+  last_warming_up_ = frame.normals_warming_up;
+  const bool within = step.error_norm < tolerance() && !frame.normals_warming_up;
   within_ = within;
   if (within && first_within_ < 0) first_within_ = iteration_;
   if (within && !settings_.run_to_horizon) {
@@ -201,6 +225,7 @@ ServoStep ServoStateMachine::servoStep(const ServoFrame& frame) {
     return step;
   }
   const ControlCommand command = law_.compute(m.L, m.error);
+  step.control_status = command.status;
   if (command.status == ControlStatus::Fault) return faultStep(step, command.reason);
   faults_ = 0;
   state_ = ServoState::Servoing;
@@ -219,6 +244,8 @@ ServoStep ServoStateMachine::servoStep(const ServoFrame& frame) {
               std::to_string(settings_.max_iterations) + "), |s - s*| = " + std::to_string(step.error_norm);
     ServoStep out = base();
     out.phase = ServoPhase::Servo;
+    out.end = TargetEnd::Unreached;
+    out.control_status = command.status;
     out.has_features = true;
     out.s = step.s;
     out.s_star = step.s_star;
@@ -260,14 +287,17 @@ ServoStep ServoStateMachine::faultStep(ServoStep step, const std::string& reason
   ++faults_;
   state_ = ServoState::Fault;
   reason_ = reason;
-  if (faults_ >= settings_.max_consecutive_faults)
+  if (faults_ >= settings_.max_consecutive_faults) {
     reason_ = std::string(kAbandonedPrefix) + std::to_string(faults_) + " consecutive bad frames, last: " + reason;
+    step.end = TargetEnd::Abandoned;
+  }
   step.state = state_;
   step.reason = reason_;
   ++iteration_;  // a held-still frame still counts toward max_iterations
   if (iteration_ >= settings_.max_iterations && !reason_.starts_with(kAbandonedPrefix)) {
     reason_ = std::string(kAbandonedPrefix) + "max_iterations reached with a bad frame: " + reason;
     step.reason = reason_;
+    step.end = TargetEnd::Unreached;
   }
   return step;
 }
@@ -275,6 +305,7 @@ ServoStep ServoStateMachine::faultStep(ServoStep step, const std::string& reason
 // Converged: hold still for the target's hold frames, then report it done (FINISHED after the last).
 void ServoStateMachine::finishTarget(ServoStep& step) {
   if (state_ != ServoState::Holding) {
+    step.end = TargetEnd::Reached;
     const int id = target_->id;
     hold_left_ = id < static_cast<int>(settings_.hold_frames.size()) ? settings_.hold_frames[id] : 0;
     faults_ = 0;
@@ -295,4 +326,4 @@ void ServoStateMachine::finishTarget(ServoStep& step) {
   step.reason.clear();
 }
 
-}  // namespace sonoservo::control
+}  // namespace sonoservo::pipeline

@@ -1,10 +1,10 @@
-#include "sonoservo/control/target_capture.hpp"
+#include "sonoservo/pipeline/target_capture.hpp"
 
 #include <stdexcept>
 
 #include "sonoservo/phantom/slicer.hpp"
 
-namespace sonoservo::control {
+namespace sonoservo::pipeline {
 
 CapturedTarget targetFromSections(std::vector<Contour> sections, const FeatureSet& features,
                                   const std::string& source) {
@@ -25,19 +25,4 @@ CapturedTarget captureTarget(const phantom::Phantom& phantom, const Pose& world_
   return targetFromSections(phantom::slice(phantom, world_T_probe, options), features, "the target pose");
 }
 
-}  // namespace sonoservo::control
-
-#include "sonoservo/sim/perception.hpp"
-#include "sonoservo/sim/scenario.hpp"
-
-namespace sonoservo::control {
-
-CapturedTarget captureScenarioTarget(const sim::Scenario& scenario, int index, sim::SectionSensor* sensor) {
-  const auto& target = scenario.targets.at(index);
-  const FeatureSet set = scenario.featureSet();
-  if (scenario.capture != "image") return captureTarget(scenario.phantom, target.pose, set, scenario.contour_points);
-  if (!sensor) throw std::runtime_error("capture: image needs the scenario's imaging sensor");
-  return targetFromSections(sensor->capture(target.pose, target.seed_point), set, "the target image");
-}
-
-}  // namespace sonoservo::control
+}  // namespace sonoservo::pipeline

@@ -144,6 +144,7 @@ void body(E& e, const so::NormalField_& m) {
   field(e, "section_id", m.section_id());
   flowMaps(e, "normals", m.normals());
   flowMaps(e, "points", m.points());
+  field(e, "warming_up", m.warming_up());
 }
 void body(E& e, const so::ServoTarget_& m) {
   sub(e, "header", m.header());

@@ -1,9 +1,9 @@
-#include "sonoservo/control/servo_settings.hpp"
+#include "sonoservo/sim/servo_settings.hpp"
 
-namespace sonoservo::control {
+namespace sonoservo::sim {
 
-ServoSettings servoSettingsFromScenario(const sim::Scenario& scenario) {
-  ServoSettings s;
+pipeline::ServoSettings servoSettings(const Scenario& scenario) {
+  pipeline::ServoSettings s;
   s.features = scenario.featureSet();
   s.law = scenario.control.law;
   s.tolerance = scenario.control.tolerance;
@@ -16,4 +16,4 @@ ServoSettings servoSettingsFromScenario(const sim::Scenario& scenario) {
   return s;
 }
 
-}  // namespace sonoservo::control
+}  // namespace sonoservo::sim

@@ -7,6 +7,8 @@
 
 #include "sonoservo/core/pose_observability.hpp"
 #include "sonoservo/phantom/slicer.hpp"
+#include "sonoservo/sim/scenario_target.hpp"
+#include "sonoservo/sim/servo_settings.hpp"
 
 namespace sonoservo::sim {
 namespace {
@@ -23,16 +25,11 @@ std::map<std::string, ImagingFactory>& imagingFactories() {
   return factories;
 }
 
-// Frames of consecutive faults after which a target is abandoned (1 s at 25 Hz): the robot holds
-// still meanwhile, and a transient fault (one bad frame) does not end the run.
-constexpr int kMaxConsecutiveFaults = 25;
 constexpr std::string_view kFaultPrefix = "fault: ";  // trace status of a frame that held the probe still
-// Open-loop frames allowed beyond the configured excitation while the estimators warm up.
-constexpr int kMaxExtraExcitation = 250;
 
 struct Observation {
-  std::vector<SectionFeatures> features;
   std::vector<Contour> sections;  ///< with normals
+  bool warming_up = false;        ///< the normals are provisional (estimator start-up)
   double normal_error_mean_deg = std::nan("");
   double normal_error_max_deg = std::nan("");
 };
@@ -57,13 +54,23 @@ void measureNormalError(Observation& obs, const phantom::Phantom& truth, const P
   }
 }
 
+bool servoOver(const pipeline::ServoStep& step) {
+  return step.end == pipeline::TargetEnd::Unreached || step.end == pipeline::TargetEnd::Abandoned;
+}
+bool targetDone(const pipeline::ServoStep& step) {
+  return step.state == pipeline::ServoState::Converged || step.state == pipeline::ServoState::Finished;
+}
+
+// The simulated driver of the servo pipeline on a virtual clock: each frame the sensor images the
+// virtual probe, the normal provider attaches normals, the state machine (the graph's, the same
+// object) turns them into a command, and the probe moves by that twist for one period.
 class Loop {
  public:
   Loop(const Scenario& scenario, Perception& perception)
       : scenario_(scenario),
         perception_(perception),
         set_(scenario.featureSet()),
-        law_(scenario.control.law),
+        machine_(servoSettings(scenario)),
         pose_(scenario.start_pose) {}
 
   SimulationResult run() {
@@ -74,90 +81,87 @@ class Loop {
       result_.error = std::string("the start pose sees no section: ") + e.what();
       return result_;
     }
-    std::vector<Eigen::VectorXd> desired;
-    for (const auto& target : scenario_.targets) {
+    for (std::size_t i = 0; i < scenario_.targets.size(); ++i) {
       try {
-        desired.push_back(captureTarget(target));
+        targets_.push_back(captureScenarioTarget(scenario_, static_cast<int>(i), perception_.sensor.get()));
       } catch (const ConfigError&) {
         throw;  // a bad seed point is the scenario's fault, not the run's
       } catch (const std::exception& e) {
-        result_.error = "target " + std::to_string(desired.size()) + " cannot be captured: " + e.what();
+        result_.error = "target " + std::to_string(i) + " cannot be captured: " + e.what();
         return result_;
       }
     }
-    openLoop(Phase::Excitation, 0, desired.front(), scenario_.excitation.iterations, scenario_.excitation.velocity);
     bool all = true;
-    for (std::size_t i = 0; i < scenario_.targets.size(); ++i) {
-      TargetResult r = servoTo(static_cast<int>(i), desired[i]);
+    for (std::size_t i = 0; i < targets_.size(); ++i) {
+      TargetResult r = runTarget(static_cast<int>(i));
       all = all && r.converged;
-      const bool failed = !r.fault.empty();
       result_.targets.push_back(std::move(r));
-      if (failed) break;  // the probe holds still on a fault: later targets are not attempted
-      openLoop(Phase::Hold, static_cast<int>(i), desired[i], scenario_.targets[i].hold_iterations, Twist::Zero());
+      if (!all) break;  // unreached or abandoned: the probe holds still, later targets are not attempted
     }
     result_.ok = all && result_.targets.size() == scenario_.targets.size();
     return result_;
   }
 
  private:
-  // The desired features: by default the noise-free exact section at the target pose; with
-  // `capture: image` those segmented from the image acquired there (the thesis's desired image).
-  // Both are kept when both exist.
-  Eigen::VectorXd captureTarget(const TargetSpec& target) {
-    std::vector<Contour> exact;
-    if (scenario_.hasPhantom()) {
-      phantom::SliceOptions options;
-      options.points = scenario_.contour_points;
-      try {
-        exact = phantom::slice(scenario_.phantom, target.pose, options);
-      } catch (const phantom::NoSection&) {
-        if (scenario_.capture == "exact") throw;
-      }
-    }
-    const auto featuresOf = [this](std::vector<Contour> sections) {
-      if (static_cast<int>(sections.size()) < set_.sections())
-        throw SectionLost("the target pose shows " + std::to_string(sections.size()) + " section(s), " +
+  // Sections with normals at the current pose, or the reason there are none.
+  std::optional<Observation> observe(std::string& problem) {
+    try {
+      Observation obs;
+      auto raw = perception_.sensor->observe(pose_);
+      if (static_cast<int>(raw.size()) < set_.sections())
+        throw SectionLost("only " + std::to_string(raw.size()) + " section(s) visible, " +
                           std::to_string(set_.sections()) + " needed");
-      sections.resize(set_.sections());
-      std::vector<SectionFeatures> features;
-      for (const auto& c : sections) features.push_back(computeSectionFeatures(Contour{c.points, {}}));
-      return std::make_pair(set_.value(features), sections);
-    };
-    Eigen::VectorXd exact_value;
-    std::vector<Contour> exact_sections;
-    if (static_cast<int>(exact.size()) >= set_.sections()) std::tie(exact_value, exact_sections) = featuresOf(exact);
-    exact_desired_.push_back(exact_value);
-    if (scenario_.capture == "image") {
-      auto [value, sections] = featuresOf(perception_.sensor->capture(target.pose, target.seed_point));
-      desired_sections_.push_back(sections);
-      return value;
+      raw.resize(set_.sections());
+      obs.sections = perception_.normals->attach(raw, pose_);
+      obs.warming_up = perception_.normals->warmingUp();
+      if (perception_.truth) measureNormalError(obs, *perception_.truth, pose_);
+      return obs;
+    } catch (const std::exception& e) {
+      problem = e.what();
+      return std::nullopt;
     }
-    if (exact_value.size() == 0) (void)featuresOf(exact);  // throws: too few sections
-    desired_sections_.push_back(exact_sections);
-    return exact_value;
   }
 
-  Observation observe() {
-    Observation obs;
-    auto raw = perception_.sensor->observe(pose_);
-    if (static_cast<int>(raw.size()) < set_.sections())
-      throw SectionLost("only " + std::to_string(raw.size()) + " section(s) visible, " +
-                        std::to_string(set_.sections()) + " needed");
-    raw.resize(set_.sections());
-    obs.sections = perception_.normals->attach(raw, pose_);
-    for (const auto& c : obs.sections) obs.features.push_back(computeSectionFeatures(c));
-    if (perception_.truth) measureNormalError(obs, *perception_.truth, pose_);
-    return obs;
-  }
-
-  TraceRow row(int target, int iteration, Phase phase) const {
-    TraceRow r;
+  // One frame through the state machine, traced.
+  pipeline::ServoStep frame(int target, TraceRow& r, std::optional<Observation>& obs) {
+    std::string problem;
+    obs = observe(problem);
+    const pipeline::ServoStep step =
+        obs ? machine_.onFrame({static_cast<std::uint64_t>(frame_), obs->sections, obs->warming_up})
+            : machine_.onBadFrame(problem);
+    r = TraceRow{};
     r.time = frame_ * scenario_.control.period;
     r.target = target;
-    r.iteration = iteration;
-    r.phase = phase;
+    r.phase = step.phase == Phase::None ? Phase::Servo : step.phase;
+    r.iteration = r.phase == phase_ ? ++phase_frame_ : (phase_frame_ = 0);
+    phase_ = r.phase;
     r.pose = pose_.toVector();
-    return r;
+    r.s_star = targets_[target].desired.s_star;
+    if (step.has_features) {
+      r.s = step.s;
+      r.error = step.error;
+      r.interaction = step.interaction;
+    }
+    if (obs) {
+      r.normal_error_mean_deg = obs->normal_error_mean_deg;
+      r.normal_error_max_deg = obs->normal_error_max_deg;
+    }
+    r.velocity = step.command;
+    r.status = statusOf(step, obs ? std::string() : problem);
+    result_.trace.push_back(r);
+    if (obs && perception_.on_frame) perception_.on_frame(frame_, pose_, obs->sections, current_desired_);
+    return step;
+  }
+
+  static std::string statusOf(const pipeline::ServoStep& step, const std::string& problem) {
+    if (!problem.empty()) return std::string(kFaultPrefix) + problem;
+    if (step.phase == Phase::Excitation || step.phase == Phase::Hold)
+      return step.reason.empty() ? std::string(toString(step.phase)) : std::string(kFaultPrefix) + step.reason;
+    if (step.end == pipeline::TargetEnd::Reached) return "converged";
+    // The horizon, on a good frame: its command is not applied; not a fault of the frame.
+    if (step.end == pipeline::TargetEnd::Unreached && step.control_status != ControlStatus::Fault) return "unreached";
+    if (step.state == pipeline::ServoState::Fault) return std::string(kFaultPrefix) + step.reason;
+    return std::string(toString(step.control_status));
   }
 
   void move(const Twist& v) {
@@ -165,130 +169,74 @@ class Loop {
     ++frame_;
   }
 
-  // Observes the current frame into a trace row (features, error, normal error); false on a
-  // bad frame, whose reason becomes the row's fault status.
-  bool observeInto(TraceRow& r, Observation& obs) {
-    try {
-      obs = observe();
-      r.s = set_.value(obs.features);
-      r.error = set_.error(r.s, r.s_star);
-      r.normal_error_mean_deg = obs.normal_error_mean_deg;
-      r.normal_error_max_deg = obs.normal_error_max_deg;
-    } catch (const std::exception& e) {
-      r.status = std::string(kFaultPrefix) + e.what();
-      return false;
-    }
-    if (perception_.on_frame)
-      perception_.on_frame(frame_, pose_, obs.sections, current_desired_);  // outside: not a bad frame
-    return true;
-  }
-
-  // Frames without servoing: the open loop at constant velocity before servoing, which lasts at
-  // least until the normal estimators have finished their start-up (METHOD 9.9), or still frames
-  // after a target, during which the estimators keep receiving contours with no excitation (9.7).
-  // A bad frame stops the probe in either case.
-  void openLoop(Phase phase, int target, const Eigen::VectorXd& s_star, int frames, const Twist& velocity) {
-    current_desired_ = desired_sections_[target];
-    const int limit = frames + kMaxExtraExcitation;
-    for (int k = 0; k < frames || (phase == Phase::Excitation && perception_.normals->warmingUp() && k < limit); ++k) {
-      TraceRow r = row(target, k, phase);
-      r.s_star = s_star;
-      Observation obs;
-      if (observeInto(r, obs)) {
-        r.status = std::string(toString(phase));
-        r.velocity = velocity;
-      }
-      result_.trace.push_back(r);
-      move(r.velocity);
-    }
-  }
-
-  TargetResult servoTo(int index, const Eigen::VectorXd& s_star) {
+  // Frames until the target is reached and held, unreached or abandoned: the open loop first
+  // (first target only; it lasts at least until the normal estimators have finished their
+  // start-up, METHOD 9.9), then servoing, then still frames during which the estimators keep
+  // receiving contours with no excitation (9.7). A bad frame holds the probe still.
+  TargetResult runTarget(int index) {
+    const ScenarioTarget& target = targets_[index];
     TargetResult out;
     out.target_pose = scenario_.targets[index].pose;
-    out.desired_sections = desired_sections_[index];
-    out.desired_features = s_star;
-    out.exact_desired_features = exact_desired_[index];
+    out.desired_sections = target.desired.sections;
+    out.desired_features = target.desired.s_star;
+    out.exact_desired_features = target.exact_s_star;
     current_desired_ = out.desired_sections;
-    int faults = 0;
-    int first_within = -1;
-    Eigen::MatrixXd last_interaction;  // L of the last servoed frame: its rank is taken once, at the end
-    Observation last;
-    for (int k = 0;; ++k) {
-      TraceRow r = row(index, k, Phase::Servo);
-      r.s_star = s_star;
-      ControlCommand command = holdStill("");
-      if (!observeInto(r, last)) {
-        command = holdStill(r.status.substr(kFaultPrefix.size()));  // bad frame: the probe holds still
-      } else {
-        out.feature_error = r.error;
-        out.feature_error_norm = r.error.norm();
-        out.final_normal_error_mean_deg = last.normal_error_mean_deg;
-        out.final_normal_error_max_deg = last.normal_error_max_deg;
-        out.reached_sections = last.sections;
-        const bool within = out.feature_error_norm < scenario_.control.tolerance && !perception_.normals->warmingUp();
-        if (within && first_within < 0) first_within = k;
-        out.converged = within;
-        if (within && !scenario_.control.run_to_horizon) {
-          out.iterations = k;
-          r.status = "converged";
-          result_.trace.push_back(r);
-          break;
+    phase_ = Phase::None;
+    machine_.setTarget({index, target.desired.s_star, std::nullopt});
+    const auto& settings = machine_.settings();
+    const long limit = settings.excitation_frames + settings.max_extra_excitation_frames + settings.max_iterations +
+                       (index < static_cast<int>(settings.hold_frames.size()) ? settings.hold_frames[index] : 0) + 2;
+    bool servoing = true;
+    int servo_frames = 0;
+    Eigen::MatrixXd last_interaction;
+    for (long n = 0;; ++n) {
+      if (n > limit) throw std::logic_error("simulated loop: target " + std::to_string(index) + " never ended");
+      TraceRow r;
+      std::optional<Observation> obs;
+      const pipeline::ServoStep step = frame(index, r, obs);
+      if (servoing && step.phase == Phase::Servo) {
+        ++servo_frames;
+        if (step.has_features) {
+          out.feature_error = step.error;
+          out.feature_error_norm = step.error.norm();
+          out.reached_sections = obs ? obs->sections : out.reached_sections;
+          out.final_normal_error_mean_deg = r.normal_error_mean_deg;
+          out.final_normal_error_max_deg = r.normal_error_max_deg;
+          last_interaction = step.interaction;
         }
-        try {
-          last_interaction = set_.interaction(last.features);
-          command = law_.compute(last_interaction, r.error);
-        } catch (const std::exception& e) {
-          command = holdStill(e.what());
+        if (step.end != pipeline::TargetEnd::None) {
+          servoing = false;
+          out.converged = step.end == pipeline::TargetEnd::Reached;
+          out.iterations = out.converged ? step.iteration : servo_frames;
+          if (step.end == pipeline::TargetEnd::Abandoned) out.fault = step.reason;
+          out.reached_pose = pose_;
         }
       }
-      r.velocity = command.velocity;
-      r.status = command.status == ControlStatus::Fault ? std::string(kFaultPrefix) + command.reason
-                                                        : std::string(toString(command.status));
-      result_.trace.push_back(r);
-      faults = command.status == ControlStatus::Fault ? faults + 1 : 0;
-      if (faults >= kMaxConsecutiveFaults) {
-        out.fault = command.reason;
-        out.converged = false;
-        out.iterations = k + 1;
-        break;
-      }
-      if (k + 1 >= scenario_.control.max_iterations) {
-        out.iterations = out.converged && first_within >= 0 ? first_within : k + 1;
-        break;
-      }
-      move(command.velocity);
+      if (servoOver(step) || targetDone(step)) break;
+      move(step.command);
     }
+    move(Twist::Zero());  // the frame that ended the target took its period too
     out.time = out.iterations * scenario_.control.period;
-    out.reached_pose = pose_;
     if (last_interaction.size() > 0) out.constrained_dofs = constrainedDofs(last_interaction);
-    out.position_error = positionDistance(pose_, out.target_pose);
-    out.rotation_error = rotationDistance(pose_, out.target_pose);
+    out.position_error = positionDistance(out.reached_pose, out.target_pose);
+    out.rotation_error = rotationDistance(out.reached_pose, out.target_pose);
     return out;
   }
 
   const Scenario& scenario_;
   Perception& perception_;
   FeatureSet set_;
-  ControlLaw law_;
+  pipeline::ServoStateMachine machine_;
   Pose pose_;
   long frame_ = 0;
-  std::vector<std::vector<Contour>> desired_sections_;
-  std::vector<Eigen::VectorXd> exact_desired_;  ///< per target; empty when there is no exact section
-  std::vector<Contour> current_desired_;        ///< the active target's sections (frame pictures)
+  Phase phase_ = Phase::None;  ///< of the previous frame, for the per-phase frame index
+  int phase_frame_ = 0;
+  std::vector<ScenarioTarget> targets_;
+  std::vector<Contour> current_desired_;  ///< the active target's sections (frame pictures)
   SimulationResult result_;
 };
 
 }  // namespace
-
-std::string_view toString(Phase phase) {
-  switch (phase) {
-    case Phase::Excitation: return "excitation";
-    case Phase::Servo: return "servo";
-    case Phase::Hold: return "hold";
-  }
-  return "servo";
-}
 
 void registerNormalSource(const std::string& name, NormalFactory factory) {
   normalFactories()[name] = std::move(factory);

@@ -47,6 +47,22 @@ double ageOf(const bi::Time_& stamp) { return secondsBetween(stamp, nowMsg()); }
 
 bool sameStamp(const bi::Time_& a, const bi::Time_& b) { return a.sec() == b.sec() && a.nanosec() == b.nanosec(); }
 
+std::int64_t stampNanoseconds(const bi::Time_& stamp) {
+  return static_cast<std::int64_t>(stamp.sec()) * 1'000'000'000 + static_cast<std::int64_t>(stamp.nanosec());
+}
+
+bi::Time_ stampFromNanoseconds(std::int64_t ns) {
+  std::int64_t sec = ns / 1'000'000'000, nanosec = ns % 1'000'000'000;
+  if (nanosec < 0) {  // floor division: nanosec stays in [0, 1e9)
+    nanosec += 1'000'000'000;
+    --sec;
+  }
+  bi::Time_ msg;
+  msg.sec(static_cast<std::int32_t>(sec));
+  msg.nanosec(static_cast<std::uint32_t>(nanosec));
+  return msg;
+}
+
 gm::Pose_ toPoseMsg(const Pose& pose) {
   const Eigen::Quaterniond q(pose.rotation);
   gm::Pose_ msg;

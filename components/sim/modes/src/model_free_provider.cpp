@@ -1,6 +1,7 @@
 #include <string>
 
 #include "sonoservo/estimation_sim/register.hpp"
+#include "sonoservo/pipeline/section_normals.hpp"
 #include "sonoservo/sim/servo_simulation.hpp"
 #include "sonoservo/sim/yaml_fields.hpp"
 
@@ -9,28 +10,22 @@ namespace {
 
 using estimation::Health;
 
-// One estimator pipeline per stacked section (METHOD 10.3: each section has its own normals).
+// The pipeline's model-free stage, one estimator per stacked section (METHOD 10.3), as the graph's
+// estimation component runs it; sections are matched by their rank (largest first).
 class ModelFreeProvider : public sim::NormalProvider {
  public:
-  ModelFreeProvider(const estimation::ModelFreeConfig& config, int sections) {
-    for (int i = 0; i < sections; ++i) pipelines_.emplace_back(config);
-  }
+  ModelFreeProvider(const estimation::ModelFreeConfig& config, int sections) : normals_(config, sections) {}
 
   std::vector<Contour> attach(const std::vector<Contour>& sections, const Pose& world_T_probe) override {
     std::vector<Contour> out;
     warming_up_ = false;
     status_ = "ok";
-    for (std::size_t i = 0; i < sections.size() && i < pipelines_.size(); ++i) {
-      const estimation::ModelFreeResult r = pipelines_[i].update(sections[i], world_T_probe);
-      if (r.status.health == Health::Fault) throw std::runtime_error("normal estimation: " + r.status.reason);
-      if (r.status.health == Health::WarmingUp) warming_up_ = true;
-      if (r.status.health != Health::Ok) status_ = estimation::healthName(r.status.health) + ": " + r.status.reason;
-      // Features on the contour as delivered (the polygon s* comes from), normals carried back to
-      // it; with smooth_points the user asked for the low-passed resampling itself.
-      if (pipelines_[i].config().resampling.smooth_points)
-        out.push_back(Contour{r.points, r.normals});
-      else
-        out.push_back(Contour{sections[i].points, estimation::normalsAtContourVertices(r, sections[i].points)});
+    for (std::size_t i = 0; i < sections.size(); ++i) {
+      pipeline::SectionEstimate e = normals_.update(static_cast<std::uint32_t>(i), sections[i], world_T_probe);
+      if (!e.hasNormals()) throw std::runtime_error("normal estimation: " + e.reason);
+      if (e.warmingUp()) warming_up_ = true;
+      if (e.health != Health::Ok) status_ = estimation::healthName(e.health) + ": " + e.reason;
+      out.push_back(std::move(e.contour));
     }
     return out;  // while warming up the normals are provisional: the loop keeps to the open loop
   }
@@ -38,7 +33,7 @@ class ModelFreeProvider : public sim::NormalProvider {
   std::string status() const override { return status_; }
 
  private:
-  std::vector<estimation::ModelFreeNormals> pipelines_;
+  pipeline::SectionNormals normals_;
   bool warming_up_ = true;
   std::string status_ = "warming_up";
 };

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "sonoservo/control/servo_state_machine.hpp"
-#include "sonoservo/control/target_capture.hpp"
+#include "sonoservo/pipeline/servo_state_machine.hpp"
+#include "sonoservo/pipeline/target_capture.hpp"
 #include "sonoservo/sim/scenario.hpp"
 #include "sonoservo/sim/servo_simulation.hpp"
 
@@ -24,7 +24,7 @@ struct FeatureSample {
   Eigen::MatrixXd interaction;  ///< L of the frame (rows x 6); empty when the message's sizes disagree
 };
 struct StatusSample {
-  control::ServoState state = control::ServoState::Idle;
+  pipeline::ServoState state = pipeline::ServoState::Idle;
   int target_id = 0;
   int iteration = 0;
   double error_norm = 0;
@@ -50,12 +50,12 @@ class MissionRecorder {
  public:
   /// Throws std::runtime_error when a target cannot be captured (its pose sees too few sections).
   /// Without `capture`, s* follows the scenario's `capture` rule exactly as `sonoservo sim` does
-  /// (control::captureScenarioTarget); with it, s* comes from the sections it returns. Either way
+  /// (sim::captureScenarioTarget); with it, s* comes from the sections it returns. Either way
   /// the exact section's s* is kept as exact_desired_features when the phantom shows one.
   explicit MissionRecorder(sim::Scenario scenario, SectionCapture capture = {});
 
   int targetCount() const { return static_cast<int>(targets_.size()); }
-  const control::CapturedTarget& target(int index) const { return targets_.at(index); }
+  const pipeline::CapturedTarget& target(int index) const { return targets_.at(index); }
   const sim::Scenario& scenario() const { return scenario_; }
   /// The target to publish now (0 at the start), or -1 when the mission is over.
   int currentTarget() const { return current_; }
@@ -87,7 +87,7 @@ class MissionRecorder {
 
   sim::Scenario scenario_;
   FeatureSet set_;
-  std::vector<control::CapturedTarget> targets_;
+  std::vector<pipeline::CapturedTarget> targets_;
   std::vector<Eigen::VectorXd> exact_;  ///< s* of the exact section per target (empty without one)
   int current_ = 0;
   std::vector<Row> rows_;

@@ -1,31 +1,32 @@
 #pragma once
 // Component `estimation`: contour + probe pose (matched by the acquisition stamp) -> normals.
 // normals: model       the phantom's exact surface normals at the contour points (METHOD 7);
-//          straight_line | curved_line | quadric | kalman: the model-free estimators of
-//          estimation_core (METHOD 9) with the scenario's `estimator:` settings; they resample the
-//          contour to `contour_points` points with correspondence, so the normals belong to the
-//          resampled points.
+//          straight_line | curved_line | quadric | kalman: the model-free estimators (METHOD 9)
+//          with the scenario's `estimator:` settings, one per section id: the pipeline's stage
+//          (pipeline::SectionNormals) the simulated loop runs too, so the normals belong to the
+//          contour's own vertices (the estimator's smoothed resampling with `smooth_points`).
+// The probe pose at the contour's acquisition comes from a stamp-keyed cache (pipeline::PoseCache,
+// `pose_history` poses): the imaging component stamps the image and its pose alike.
 //
 // Subscribes segmentation/contour (Contour, qos::stream()), probe/pose (PoseStamped, qos::stream()).
 // Publishes  estimation/normals (NormalField, qos::stream()): points + normals (probe frame), the
-//            contour's stamp, frame_sequence and section_id. Published only when the normals are
-//            usable (model; estimator Ok or Degraded): nothing while a model-free estimator warms up
-//            (its start-up, METHOD 9.9) or on a fault, both counted.
+//            contour's stamp, frame_sequence and section_id; `warming_up` while a model-free
+//            estimator is in its start-up (METHOD 9.9: provisional normals, the servo keeps to its
+//            open loop). Nothing on an estimator fault (counted).
 #include <sonoservo/runtime/component.hpp>
 #include <sonoservo/runtime/messages.hpp>
 
 #include <atomic>
 #include <deque>
-#include <map>
 #include <memory>
+#include <optional>
 
 #include "sonoservo/core/pose.hpp"
+#include "sonoservo/pipeline/pose_cache.hpp"
+#include "sonoservo/pipeline/section_normals.hpp"
 
 namespace sonoservo::sim {
 struct Scenario;
-}
-namespace sonoservo::estimation {
-class ModelFreeNormals;
 }
 
 namespace sonoservo::perception {
@@ -36,7 +37,7 @@ class EstimationComponent : public runtime::Component {
   ~EstimationComponent() override;
 
   std::uint64_t normalsPublished() const { return published_.load(); }
-  std::uint64_t warmingUpFrames() const { return warming_up_.load(); }
+  std::uint64_t warmingUpFrames() const { return warming_up_.load(); }   ///< published as warming_up
   std::uint64_t faultFrames() const { return faults_.load(); }           ///< estimator faults
   std::uint64_t rejectedContours() const { return rejected_.load(); }    ///< invalid contour, quality 0
   std::uint64_t unmatchedContours() const { return unmatched_.load(); }  ///< no pose with their stamp
@@ -47,23 +48,18 @@ class EstimationComponent : public runtime::Component {
 
  private:
   using ContourPtr = std::shared_ptr<const sonoservo_msgs::msg::dds_::Contour_>;
-  struct StampedPose {
-    builtin_interfaces::msg::dds_::Time_ stamp;
-    Pose world_T_probe;
-  };
   void onContour(const ContourPtr& contour);
   void onPose(const geometry_msgs::msg::dds_::PoseStamped_& pose);
   bool tryProcess(const ContourPtr& contour);
   void process(const sonoservo_msgs::msg::dds_::Contour_& contour, const Pose& world_T_probe);
-  estimation::ModelFreeNormals& pipelineFor(std::uint32_t section_id);
 
   std::string scenario_path_;
   std::string method_;
   int pose_history_;
   std::shared_ptr<const sim::Scenario> scenario_;
-  std::deque<StampedPose> poses_;   ///< newest last
-  std::deque<ContourPtr> pending_;  ///< contours whose pose has not arrived yet
-  std::map<std::uint32_t, std::unique_ptr<estimation::ModelFreeNormals>> pipelines_;  ///< per section
+  std::optional<pipeline::PoseCache> poses_;       ///< from onConfigure
+  std::deque<ContourPtr> pending_;                 ///< contours whose pose has not arrived yet
+  std::optional<pipeline::SectionNormals> stage_;  ///< model-free methods; from onConfigure
   std::atomic<std::uint64_t> published_{0}, warming_up_{0}, faults_{0}, rejected_{0}, unmatched_{0};
   runtime::Publisher<sonoservo_msgs::msg::dds_::NormalField_> normals_;
   runtime::Subscription<geometry_msgs::msg::dds_::PoseStamped_> pose_sub_;

@@ -8,7 +8,7 @@
 
 #include "sonoservo/core/pose.hpp"
 
-namespace sonoservo::control {
+namespace sonoservo::pipeline {
 
 struct ShaperSettings {
   double max_linear_acceleration = 1.0;    ///< m/s^2
@@ -42,4 +42,4 @@ class CommandShaper {
   int rejected_ = 0;
 };
 
-}  // namespace sonoservo::control
+}  // namespace sonoservo::pipeline

@@ -1,9 +1,10 @@
 #pragma once
-// The servo's DDS-free state machine: one call per frame turns the current sections (with normals)
+// The servo's DDS-free state machine, the one both drivers run (the simulated loop, components/sim,
+// and the graph's servo component): one call per frame turns the current sections (with normals)
 // into the frame-rate command, following the target sequence with an open-loop excitation before
-// the first target (model-free start-up, METHOD 9.9), hold periods after each target (9.7) and
-// fault counting. The same rules as the simulated loop (components/sim): a bad frame holds the
-// probe still; 25 consecutive bad frames abandon the target.
+// the first target (model-free start-up, METHOD 9.9) that lasts while the normal estimators warm up,
+// hold periods after each target (9.7) and fault counting: a bad frame holds the probe still;
+// 25 consecutive bad frames abandon the target.
 #include <Eigen/Core>
 #include <cmath>
 #include <cstdint>
@@ -17,7 +18,7 @@
 #include "sonoservo/core/feature_set.hpp"
 #include "sonoservo/core/pose.hpp"
 
-namespace sonoservo::control {
+namespace sonoservo::pipeline {
 
 /// The values match sonoservo_msgs ServoStatus_Constants::STATE_*.
 enum class ServoState : std::uint8_t { Idle = 0, Servoing = 1, Converged = 2, Holding = 3, Fault = 4, Finished = 5 };
@@ -38,6 +39,9 @@ struct ServoSettings {
   int max_iterations = 1000;    ///< servo frames per target
   bool run_to_horizon = false;  ///< keep servoing to max_iterations (noise studies)
   int excitation_frames = 0;    ///< open loop before the first target
+  /// Open-loop frames allowed beyond excitation_frames while the normals are still provisional
+  /// (ServoFrame::normals_warming_up): the servo never starts on a warming estimator's normals.
+  int max_extra_excitation_frames = 250;
   Twist excitation_velocity = Twist::Zero();
   std::vector<int> hold_frames;  ///< per target id; missing ids hold 0 frames
   int target_count = 1;          ///< FINISHED after the last one
@@ -54,6 +58,18 @@ struct ServoTargetSpec {
 struct ServoFrame {
   std::uint64_t sequence = 0;
   std::vector<Contour> sections;
+  /// The normals are provisional: the model-free estimators are still in their start-up (9.9).
+  /// The open loop goes on through the first frame that is no longer provisional, and a target is
+  /// not reached on a provisional frame.
+  bool normals_warming_up = false;
+};
+
+/// How a target's servoing ended, on the frame it ended (None on every other frame).
+enum class TargetEnd {
+  None,
+  Reached,    ///< |s - s*| below tolerance (hold frames follow, if any)
+  Unreached,  ///< max_iterations frames without reaching it
+  Abandoned,  ///< consecutive bad frames, or no frames for abandon_after s
 };
 
 struct ServoStep {
@@ -63,8 +79,10 @@ struct ServoStep {
   int target_id = -1;
   int iteration = 0;  ///< servo frames of this target (at convergence while holding)
   double error_norm = std::nan("");
-  std::string reason;         ///< fault reason (empty unless state is Fault)
-  bool has_features = false;  ///< s, s_star, error, interaction valid
+  std::string reason;  ///< fault reason (empty unless state is Fault)
+  TargetEnd end = TargetEnd::None;
+  ControlStatus control_status = ControlStatus::Fault;  ///< of the law, when it was computed this frame
+  bool has_features = false;                            ///< s, s_star, error, interaction valid
   Eigen::VectorXd s, s_star, error;
   Eigen::MatrixXd interaction;
 };
@@ -98,6 +116,7 @@ class ServoStateMachine {
   };
   Measurement measure(const ServoFrame& frame) const;  // throws on a bad frame
   ServoStep base() const;
+  bool inExcitation(bool warming_up);
   ServoStep excitationStep(const ServoFrame& frame);
   ServoStep servoStep(const ServoFrame& frame);
   ServoStep holdStep(const ServoFrame& frame);
@@ -113,11 +132,14 @@ class ServoStateMachine {
   ServoState state_ = ServoState::Idle;
   std::string reason_;
   int excitation_left_;
-  int iteration_ = 0;  // servo frames on the current target
+  int extra_excitation_left_;
+  bool excitation_over_ = false;  // the first servo frame has been seen: no more open loop
+  bool last_warming_up_ = false;  // the previous good frame's normals were provisional
+  int iteration_ = 0;             // servo frames on the current target
   int hold_left_ = 0;
   int faults_ = 0;       // consecutive
   bool within_ = false;  // run_to_horizon: below tolerance on the last frame
   int first_within_ = -1;
 };
 
-}  // namespace sonoservo::control
+}  // namespace sonoservo::pipeline

@@ -1,7 +1,9 @@
 #pragma once
 // s* of a target given as a probe pose: the features of the exact, noise-free section at that pose
-// (no normals needed), exactly as the simulated loop captures its targets (components/sim).
+// (no normals needed), or of sections segmented from the image acquired there. The simulated loop,
+// the servo and the mission capture their targets with these.
 #include <Eigen/Core>
+#include <string>
 #include <vector>
 
 #include "sonoservo/core/contour.hpp"
@@ -9,10 +11,7 @@
 #include "sonoservo/core/pose.hpp"
 #include "sonoservo/phantom/phantom.hpp"
 
-#include <string>
-#include <vector>
-
-namespace sonoservo::control {
+namespace sonoservo::pipeline {
 
 struct CapturedTarget {
   Eigen::VectorXd s_star;
@@ -30,19 +29,4 @@ CapturedTarget targetFromSections(std::vector<Contour> sections, const FeatureSe
 CapturedTarget captureTarget(const phantom::Phantom& phantom, const Pose& world_T_probe, const FeatureSet& features,
                              int contour_points);
 
-}  // namespace sonoservo::control
-
-namespace sonoservo::sim {
-struct Scenario;
-class SectionSensor;
-}  // namespace sonoservo::sim
-
-namespace sonoservo::control {
-
-/// s* of scenario target `index` exactly as the simulated loop captures it: with `capture: exact`
-/// the exact section (above); with `capture: image` the sections `sensor` segments from the image
-/// acquired at the target pose (the thesis's desired image; sensor = the scenario's SectionSensor,
-/// sim::makeDefaultPerception). Throws std::runtime_error naming the target.
-CapturedTarget captureScenarioTarget(const sim::Scenario& scenario, int index, sim::SectionSensor* sensor);
-
-}  // namespace sonoservo::control
+}  // namespace sonoservo::pipeline

@@ -1,11 +1,11 @@
 #pragma once
-// ServoSettings from a scenario file (components/sim format): the servo and the simulated loop read
-// the same file, so they run the same features, gain, tolerance, excitation and holds.
-#include "sonoservo/control/servo_state_machine.hpp"
+// The servo's settings from a scenario file: the simulated loop and the graph's servo read the same
+// file, so they run the same features, gain, tolerance, excitation and holds.
+#include "sonoservo/pipeline/servo_state_machine.hpp"
 #include "sonoservo/sim/scenario.hpp"
 
-namespace sonoservo::control {
+namespace sonoservo::sim {
 
-ServoSettings servoSettingsFromScenario(const sim::Scenario& scenario);
+pipeline::ServoSettings servoSettings(const Scenario& scenario);
 
-}  // namespace sonoservo::control
+}  // namespace sonoservo::sim

@@ -1,6 +1,7 @@
 #pragma once
-// The DDS-free simulated servo loop (issue: model-based servoing; METHOD 6, 1.4): observe the
-// section, attach normals, compute features and L, apply the control law, move the virtual probe.
+// The DDS-free simulated servo loop (METHOD 6, 1.4): a driver of the servo pipeline
+// (components/pipeline) on a virtual clock. Observe the section, attach normals, run the graph's
+// own state machine (features, L, control law, phases), move the virtual probe by the command.
 #include <functional>
 #include <memory>
 #include <optional>
@@ -9,13 +10,14 @@
 
 #include "sonoservo/core/contour.hpp"
 #include "sonoservo/core/control_law.hpp"
+#include "sonoservo/pipeline/servo_state_machine.hpp"
 #include "sonoservo/sim/perception.hpp"
 #include "sonoservo/sim/scenario.hpp"
 
 namespace sonoservo::sim {
 
-enum class Phase { Excitation, Servo, Hold };
-std::string_view toString(Phase phase);
+/// What a frame was used for (the `phase` column of trace.csv): the state machine's phases.
+using Phase = pipeline::ServoPhase;
 
 /// One row of trace.csv: one frame of the loop.
 struct TraceRow {
@@ -24,6 +26,7 @@ struct TraceRow {
   int iteration = 0;  ///< frame index within the phase
   Phase phase = Phase::Servo;
   Eigen::VectorXd s, s_star, error;
+  Eigen::MatrixXd interaction;  ///< L of the frame (not in trace.csv); empty when not computed
   Twist velocity = Twist::Zero();
   Vector6d pose = Vector6d::Zero();             ///< probe pose [x, y, z, tux, tuy, tuz] when the frame was taken
   std::string status;                           ///< control status, or the fault reason

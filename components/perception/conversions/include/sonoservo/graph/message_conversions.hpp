@@ -29,6 +29,10 @@ double secondsBetween(const bi::Time_& a, const bi::Time_& b);
 /// Age of a stamp against the wall clock now, in seconds (negative for a stamp in the future).
 double ageOf(const bi::Time_& stamp);
 bool sameStamp(const bi::Time_& a, const bi::Time_& b);
+/// sec * 1e9 + nanosec: the key of a stamp (e.g. pipeline::PoseCache); exact for every int32 sec.
+std::int64_t stampNanoseconds(const bi::Time_& stamp);
+/// The inverse of stampNanoseconds for a stamp whose nanosec is in [0, 1e9).
+bi::Time_ stampFromNanoseconds(std::int64_t ns);
 /// Why a received stamp cannot be used, or nothing: older than `max_age` s, more than `max_future`
 /// s ahead of this host's clock (a future stamp would otherwise always look fresh), or nanosec out
 /// of range. Every component that judges freshness uses this one rule.
