@@ -34,9 +34,9 @@ include(cmake/SonoservoInstall.cmake)
 
 # The DDS-free core first, then what builds on it. Each folder owns its CMakeLists.
 sonoservo_add_subdirectory_if_present(components/core)
-sonoservo_add_subdirectory_if_present(components/estimation_core)
+sonoservo_add_subdirectory_if_present(components/estimation)
 sonoservo_add_subdirectory_if_present(components/phantom)
-sonoservo_add_subdirectory_if_present(components/imaging_core)
+sonoservo_add_subdirectory_if_present(components/imaging)
 sonoservo_add_subdirectory_if_present(hardware)
 sonoservo_add_subdirectory_if_present(components/pipeline)
 sonoservo_add_subdirectory_if_present(components/sim)

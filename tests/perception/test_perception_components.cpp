@@ -341,6 +341,83 @@ TEST_P(PerceptionComponents, EstimationModelFreeNormalsConvergeOnAMovingProbe) {
   EXPECT_LT(mean_errors.back(), 0.5) << "degrees, after " << frames << " frames";
 }
 
+// A probe whose frames carry no pose: the estimation takes the robot's own state stream and
+// interpolates it at each contour's acquisition stamp (pose_source robot).
+TEST_P(PerceptionComponents, EstimationInterpolatesTheRobotsPosesForFramesThatCarryNone) {
+  PhantomTruth truth(kModelScenario);
+  const int domain = graphTestDomain(3);
+  runtime::Container container(containerOptions(GetParam(), domain, "estimation_robot_rig"));
+  auto& estimation = dynamic_cast<EstimationComponent&>(
+      container.load({"estimation",
+                      "estimation",
+                      YAML::Load("{scenario: " + kModelScenario + ", pose_source: robot, max_pose_gap: 0.005}"),
+                      false,
+                      {}}));
+  container.configureAll();
+  container.activateAll();
+  auto peer = testTransport(GetParam(), domain, "estimation_robot_peer");
+  PeriodicWriter<gm::PoseStamped_> robot(*peer, "rt/robot/probe_pose", runtime::qos::robotState());
+  PeriodicWriter<so::Contour_> contours(*peer, "rt/segmentation/contour", runtime::qos::stream());
+  Collector<so::NormalField_> normals(*peer, "rt/estimation/normals", runtime::qos::stream());
+  ASSERT_TRUE(waitUntil(
+      [&] { return robot.matchedReaders() >= 1 && contours.matchedReaders() >= 1 && normals.matchedWriters() >= 1; }));
+  // A fast screw motion (0.7 rad/s): between two 2 ms robot samples the probe turns by 0.08 deg, so
+  // the nearest sample would be off by up to 0.04 deg where interpolation is within 1e-5 deg.
+  const Pose start = Pose::fromVector(std::array<double, 6>{0.004, -0.002, 0.006, 0.2, -0.3, 0.25});
+  Twist xi;
+  xi << 0.01, -0.004, 0.006, 0.6, -0.3, 0.2;
+  const auto t0 = graph::WallClock::now();
+  auto poseAt = [&](double t) { return applyBodyTwist(start, xi, t); };
+  auto stampOf = [&](double t) {
+    return graph::toTimeMsg(t0 + std::chrono::nanoseconds(static_cast<std::int64_t>(std::llround(t * 1e9))));
+  };
+  auto sendRobot = [&](double t) {
+    gm::PoseStamped_ m;
+    m.header().stamp(stampOf(t));
+    m.header().frame_id("world");
+    m.pose(graph::toPoseMsg(poseAt(t)));
+    // robotState is best effort, depth 1, as a robot streams it: one sample at a time, resent if lost.
+    const std::uint64_t before = estimation.posesReceived();
+    for (int attempt = 0; attempt < 5 && estimation.posesReceived() == before; ++attempt) {
+      robot.writeOnce(m);
+      waitUntil([&] { return estimation.posesReceived() > before; }, 200ms);
+    }
+  };
+  auto sendContour = [&](double t, std::uint32_t sequence) {
+    contours.writeOnce(contourMessage(truth.exactSection(poseAt(t), 400).points, stampOf(t), sequence));
+  };
+  auto worstErrorDeg = [&](const so::NormalField_& n, double t) {
+    const auto points = graph::fromPointMsgs(n.points());
+    const auto exact = phantom::normalsAt(truth.scenario->phantom, poseAt(t), points);
+    double worst = 0;
+    for (std::size_t i = 0; i < points.size(); ++i)
+      worst = std::max(worst, angleDeg(graph::fromVectorMsgs(n.normals())[i], exact[i]));
+    return worst;
+  };
+  for (int k = 0; k <= 10; ++k) sendRobot(k * 0.002);
+  // Between samples 6 and 7, off-centre.
+  sendContour(0.0133, 1);
+  ASSERT_TRUE(waitUntil([&] { return normals.size() >= 1; }));
+  const double interpolated = worstErrorDeg(normals.entries()[0].sample, 0.0133);
+  EXPECT_LT(interpolated, 1e-5) << "deg (measured 4.5e-6: the quaternion's rounding)";
+  EXPECT_GT(worstErrorDeg(normals.entries()[0].sample, 0.014), 0.01) << "the nearest robot sample's pose was used";
+  // A contour newer than every robot pose waits for the next one, then is processed.
+  sendContour(0.0215, 2);
+  std::this_thread::sleep_for(100ms);
+  EXPECT_EQ(normals.size(), 1u) << "extrapolated past the newest robot pose";
+  sendRobot(0.022);
+  ASSERT_TRUE(waitUntil([&] { return normals.size() >= 2; }));
+  EXPECT_LT(worstErrorDeg(normals.entries()[1].sample, 0.0215), 1e-5) << "deg";
+  // Robot poses further apart than max_pose_gap are not bridged.
+  sendRobot(0.030);
+  sendContour(0.026, 3);
+  std::this_thread::sleep_for(100ms);
+  EXPECT_EQ(normals.size(), 2u) << "interpolated across an 8 ms gap (max_pose_gap 5 ms)";
+  EXPECT_EQ(estimation.normalsPublished(), 2u);
+  std::printf("robot-pose interpolation (%s): worst normal error %.2e deg\n", vendorLabel(GetParam()).c_str(),
+              interpolated);
+}
+
 TEST_P(PerceptionComponents, ChainInOneContainerPublishesNormalsAtFrameRate) {
   // sim_robot -> imaging -> segmentation -> estimation, in-process, robot at the scenario start.
   const int domain = graphTestDomain(8);

@@ -30,10 +30,15 @@ EstimationComponent::EstimationComponent(const runtime::ComponentOptions& option
               return std::nullopt;
             return "must be one of model, straight_line, curved_line, quadric, kalman (empty: the scenario's)";
           })),
-      pose_history_(options.parameters.declare<int>("pose_history", 50, runtime::check::inRange(1, 10000))),
+      pose_history_(options.parameters.declare<int>("pose_history", 500, runtime::check::inRange(1, 100000))),
+      from_robot_(options.parameters.declare<std::string>("pose_source", "image",
+                                                          runtime::check::oneOf({"image", "robot"})) == "robot"),
+      max_pose_gap_ns_(static_cast<std::int64_t>(
+          1e9 * options.parameters.declare<double>("max_pose_gap", 0.02, runtime::check::inRange(1e-6, 1.0)))),
       normals_(context().createPublisher<so::NormalField_>("estimation/normals", runtime::qos::stream())),
       pose_sub_(context().createSubscription<gm::PoseStamped_>(
-          "probe/pose", runtime::qos::stream(),
+          from_robot_ ? "robot/probe_pose" : "probe/pose",
+          from_robot_ ? runtime::qos::robotState() : runtime::qos::stream(),
           [this](const std::shared_ptr<const gm::PoseStamped_>& pose) { onPose(*pose); })),
       contour_sub_(context().createSubscription<so::Contour_>("segmentation/contour", runtime::qos::stream(),
                                                               [this](const ContourPtr& c) { onContour(c); })) {}
@@ -69,6 +74,7 @@ void EstimationComponent::onPose(const gm::PoseStamped_& msg) {
     logger().warn(std::string("ignoring a bad probe/pose: ") + e.what());
     return;
   }
+  ++poses_received_;
   for (auto it = pending_.begin(); it != pending_.end();) it = tryProcess(*it) ? pending_.erase(it) : std::next(it);
 }
 
@@ -84,9 +90,12 @@ void EstimationComponent::onContour(const ContourPtr& contour) {
   }
 }
 
-// The pose with exactly the contour's stamp (the imaging component stamps both alike).
+// pose_source image: the pose with exactly the contour's stamp (the imaging component stamps both
+// alike). robot: the robot's poses around the contour's acquisition stamp, interpolated (a device
+// whose frames carry no pose); the contour waits for the first robot pose after its stamp.
 bool EstimationComponent::tryProcess(const ContourPtr& contour) {
-  const auto pose = poses_->exact(graph::stampNanoseconds(contour->header().stamp()));
+  const std::int64_t stamp = graph::stampNanoseconds(contour->header().stamp());
+  const auto pose = from_robot_ ? poses_->interpolated(stamp, max_pose_gap_ns_) : poses_->exact(stamp);
   if (!pose) return false;
   process(*contour, *pose);
   return true;

@@ -1,12 +1,12 @@
 #pragma once
 // Image -> section contours, DDS-free: what the `segmentation` component runs on each image, so that
 // other code (the mission capturing s* at a target pose) segments images exactly as the graph does.
-//   binary: OpenCV contours refined at the threshold crossing (imaging_core binary_segmentation),
+//   binary: OpenCV contours refined at the threshold crossing (imaging binary_segmentation),
 //           resampled to `points` vertices at uniform arc length from the +X ray of the centroid
 //           (the simulator's binary sensor, so the graph and `sonoservo sim` see the same contours),
 //           every section by decreasing area (the seed point's first); a section touching the
 //           image border gives no contour;
-//   snake:  the polar snake (imaging_core), started on the first image from the seed point or the
+//   snake:  the polar snake (imaging), started on the first image from the seed point or the
 //           exact section of the phantom at that image's pose, then tracking frame to frame.
 #include <opencv2/core.hpp>
 #include <memory>

@@ -1,8 +1,8 @@
 #pragma once
 // Component `segmentation`: image + geometry -> section contours (probe frame, metres,
 // counter-clockwise). method binary: OpenCV contour extraction with sub-pixel refinement at the
-// threshold crossing (imaging_core binary_segmentation), resampled to `points` vertices. method
-// snake (B-mode images): the polar snake of imaging_core, started once from the scenario's
+// threshold crossing (imaging binary_segmentation), resampled to `points` vertices. method
+// snake (B-mode images): the polar snake of imaging, started once from the scenario's
 // probe_image.seed_point or from the exact section at the first image's pose (the user's click in
 // the thesis's interface, as `sonoservo sim` does), then tracking frame to frame.
 //
