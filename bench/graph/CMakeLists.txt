@@ -4,7 +4,8 @@ if(TARGET sonoservo_perception_components AND TARGET sonoservo_control_component
    AND TARGET sonoservo_launch)
   add_executable(bench_graph_latency bench_graph_latency.cpp)
   target_link_libraries(bench_graph_latency PRIVATE sonoservo_runtime sonoservo_perception_components
-                        sonoservo_control_components sonoservo_robot_component sonoservo_launch yaml-cpp)
+                        sonoservo_control_components sonoservo_robot_component sonoservo_launch yaml-cpp
+                        CLI11::CLI11)
   # Registrations live in the SHARED component libraries: keep them even though nothing is referenced.
   target_link_options(bench_graph_latency PRIVATE "LINKER:--no-as-needed")
   target_compile_definitions(bench_graph_latency PRIVATE

@@ -12,7 +12,7 @@
 // previous one are skipped (cannot be told apart). Both topics are read by an observer in this
 // process, a DDS reader like the robot driver's, on the same host clock (system_clock).
 //
-//   bench_graph_latency [--frames N] [--jitter-frames N] [--configs LIST] [--json FILE] ... (--help)
+//   bench_graph_latency [--frames N] [--jitter-frames N] [--configs LIST] [--json FILE] ... (--help; CLI11)
 #include <sonoservo/launch/child_process.hpp>
 #include <sonoservo/runtime/component_registry.hpp>
 #include <sonoservo/runtime/container.hpp>
@@ -21,6 +21,8 @@
 #include <sonoservo/runtime/transport.hpp>
 
 #include <yaml-cpp/yaml.h>
+
+#include <CLI/CLI.hpp>
 
 #include <signal.h>
 #include <sys/wait.h>
@@ -513,52 +515,49 @@ struct Options {
   int rawIterations = 0;  ///< 0: 300 for images, 1000 for the small payloads
 };
 
+// The command line (CLI11, as the `sonoservo` command). Exits 0 after --help, 2 on a bad option.
 Options parseOptions(int argc, char** argv) {
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
-      return argv[++i];
-    };
-    if (a == "--frames")
-      o.frames = std::stoi(next());
-    else if (a == "--jitter-frames")
-      o.jitterFrames = std::stoi(next());
-    else if (a == "--scenario")
-      o.scenario = next();
-    else if (a == "--domain")
-      o.domain = std::stoi(next());
-    else if (a == "--json")
-      o.json = next();
-    else if (a == "--configs") {
-      o.configs.clear();
-      std::stringstream list(next());
-      for (std::string item; std::getline(list, item, ',');) o.configs.push_back(std::stoi(item));
-    } else if (a == "--no-raw")
-      o.raw = false;
-    else if (a == "--raw-gap-ms")
-      rawGapMs = std::stoi(next());
-    else if (a == "--raw-only")
-      o.rawOnly = true;
-    else if (a == "--raw-iterations")
-      o.rawIterations = std::stoi(next());
-    else if (a == "--help" || a == "-h") {
-      std::cout << "usage: bench_graph_latency [--frames N (1150)] [--jitter-frames N (250)] [--scenario FILE]\n"
-                   "                           [--configs 0,1,2,3,4] [--no-raw | --raw-only] [--raw-gap-ms MS (2)]\n"
-                   "                           [--raw-iterations N] [--domain D (120.. used)] [--json FILE]\n"
-                   "configs: 0 one process, 1 Fast DDS, 2 Cyclone DDS, 3 mixed (control on Cyclone),\n"
-                   "         4 mixed (perception on Cyclone); 1 kHz jitter runs for the multi-process ones.\n"
-                   "Frames whose command equals the previous one cannot be timed and are skipped\n"
-                   "(about 8 %): the default 1150 images give at least 1000 latency samples per graph.\n"
-                   "--json FILE writes every figure (runs with stage times and command-stream jitter,\n"
-                   "raw hops, p99 verdicts) for bench/results and tools/bench_tables.py.\n"
-                   "Environment: BENCH_NO_CONTOUR_STAGE=1 leaves the observer's contour reader out.\n"
-                   "Real-time: about (frames * configs + jitter-frames * 4) / 25 s plus start-up.\n";
-      std::exit(0);
-    } else
-      throw std::invalid_argument("unknown option " + a);
+  CLI::App app{
+      "End-to-end latency of the component graph (image acquisition -> command at the robot), per graph\n"
+      "layout, plus raw one-way DDS latency of each hop's payload.\n"
+      "configs: 0 one process, 1 Fast DDS, 2 Cyclone DDS, 3 mixed (control on Cyclone),\n"
+      "         4 mixed (perception on Cyclone); 1 kHz jitter runs for the multi-process ones.\n"
+      "Frames whose command equals the previous one cannot be timed and are skipped (about 8 %):\n"
+      "the default 1150 images give at least 1000 latency samples per graph.\n"
+      "Environment: BENCH_NO_CONTOUR_STAGE=1 leaves the observer's contour reader out.\n"
+      "Real-time: about (frames * configs + jitter-frames * 4) / 25 s plus start-up.",
+      "bench_graph_latency"};
+  app.add_option("--frames", o.frames, "images per graph")->capture_default_str()->check(CLI::Range(1, 1000000));
+  app.add_option("--jitter-frames", o.jitterFrames, "images per 1 kHz jitter run (0: none)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1000000));
+  app.add_option("--scenario", o.scenario, "scenario file (default: bringup/scenarios/ellipsoid_model_l1.yaml)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--configs", o.configs, "graph layouts to run, e.g. 0,1,2,3,4")
+      ->delimiter(',')
+      ->check(CLI::Range(0, 4));
+  bool no_raw = false, raw_only = false;
+  auto* no_raw_flag = app.add_flag("--no-raw", no_raw, "skip the raw per-hop latencies");
+  app.add_flag("--raw-only", raw_only, "only the raw per-hop latencies")->excludes(no_raw_flag);
+  app.add_option("--raw-gap-ms", rawGapMs, "pause between ping-pong rounds (ms)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1000));
+  app.add_option("--raw-iterations", o.rawIterations, "ping-pong rounds per hop (0: 300 for images, 1000 otherwise)")
+      ->check(CLI::Range(0, 1000000));
+  app.add_option("--domain", o.domain, "first DDS domain (one more per run)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 230));
+  app.add_option("--json", o.json,
+                 "writes every figure (runs with stage times and command-stream jitter, raw hops, "
+                 "p99 verdicts) for bench/results and tools/bench_tables.py");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    std::exit(app.exit(e));
   }
+  o.raw = !no_raw;
+  o.rawOnly = raw_only;
   if (o.scenario.empty()) o.scenario = SONOSERVO_DEFAULT_SCENARIO;
   return o;
 }

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <map>
 #include <numbers>
-#include <tuple>
+#include <stdexcept>
 
 #include "sonoservo/core/pose_observability.hpp"
 #include "sonoservo/phantom/slicer.hpp"
