@@ -93,6 +93,16 @@ ServoStateMachine::Measurement ServoStateMachine::measure(const ServoFrame& fram
   return m;
 }
 
+// A frame's s, s*, e and L into the step (trace, status, features message).
+void ServoStateMachine::report(const Measurement& m, ServoStep& step) const {
+  step.has_features = true;
+  step.s = m.s;
+  step.s_star = target_->s_star;
+  step.error = m.error;
+  step.interaction = m.L;
+  step.error_norm = m.error.norm();
+}
+
 ServoStep ServoStateMachine::onFrame(const ServoFrame& frame) {
   if (!target_) {
     ServoStep step = base();
@@ -188,12 +198,7 @@ ServoStep ServoStateMachine::excitationStep(const ServoFrame& frame) {
   last_warming_up_ = frame.normals_warming_up;
   try {
     const Measurement m = measure(frame);
-    step.has_features = true;
-    step.s = m.s;
-    step.s_star = target_->s_star;
-    step.error = m.error;
-    step.interaction = m.L;
-    step.error_norm = m.error.norm();
+    report(m, step);
     step.command = settings_.excitation_velocity;
   } catch (const std::exception& e) {
     step.reason = e.what();  // the probe stops for this frame; open-loop faults are not counted
@@ -210,12 +215,7 @@ ServoStep ServoStateMachine::servoStep(const ServoFrame& frame) {
   } catch (const std::exception& e) {
     return faultStep(step, e.what());
   }
-  step.has_features = true;
-  step.s = m.s;
-  step.s_star = target_->s_star;
-  step.error = m.error;
-  step.interaction = m.L;
-  step.error_norm = m.error.norm();
+  report(m, step);
   last_warming_up_ = frame.normals_warming_up;
   const bool within = step.error_norm < tolerance() && !frame.normals_warming_up;
   within_ = within;
@@ -246,12 +246,7 @@ ServoStep ServoStateMachine::servoStep(const ServoFrame& frame) {
     out.phase = ServoPhase::Servo;
     out.end = TargetEnd::Unreached;
     out.control_status = command.status;
-    out.has_features = true;
-    out.s = step.s;
-    out.s_star = step.s_star;
-    out.error = step.error;
-    out.interaction = step.interaction;
-    out.error_norm = step.error_norm;
+    report(m, out);
     return out;  // zero command: the last frame's command is not applied, as in the simulated loop
   }
   step.command = command.velocity;
@@ -264,12 +259,7 @@ ServoStep ServoStateMachine::servoStep(const ServoFrame& frame) {
 void ServoStateMachine::reportFeatures(const ServoFrame& frame, ServoStep& step) const {
   try {
     const Measurement m = measure(frame);
-    step.has_features = true;
-    step.s = m.s;
-    step.s_star = target_->s_star;
-    step.error = m.error;
-    step.interaction = m.L;
-    step.error_norm = m.error.norm();
+    report(m, step);
   } catch (const std::exception&) {
   }
 }

@@ -115,6 +115,7 @@ class ServoStateMachine {
     Eigen::MatrixXd L;
   };
   Measurement measure(const ServoFrame& frame) const;  // throws on a bad frame
+  void report(const Measurement& m, ServoStep& step) const;
   ServoStep base() const;
   bool inExcitation(bool warming_up);
   ServoStep excitationStep(const ServoFrame& frame);
