@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <string>
 
 #include <sonoservo/runtime/messages.hpp>
 
@@ -40,9 +41,9 @@ std::vector<so::Point2_> square(int n, double half) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::cerr << "usage: make_cdr_seeds <corpus dir>\n";
-    return 2;
+  if (argc != 2 || argv[1][0] == '-') {  // `--help` is not a corpus folder to create
+    std::cerr << "usage: make_cdr_seeds <corpus dir>   (writes <dir>/cdr_<message>/seed_<n>)\n";
+    return argc == 2 && std::string(argv[1]) == "--help" ? 0 : 2;
   }
   const fs::path root = argv[1];
   const auto stamp = g::toTimeMsg(g::WallClock::time_point(std::chrono::seconds(1'700'000'000)));
