@@ -208,7 +208,10 @@ class Loop {
           servoing = false;
           out.converged = step.end == pipeline::TargetEnd::Reached;
           out.iterations = out.converged ? step.iteration : servo_frames;
-          if (step.end == pipeline::TargetEnd::Abandoned) out.fault = step.reason;
+          if (step.end == pipeline::TargetEnd::Abandoned)  // as the graph's mission reports it
+            out.fault = step.reason.starts_with(pipeline::kAbandonedPrefix)
+                            ? step.reason.substr(pipeline::kAbandonedPrefix.size())
+                            : step.reason;
           out.reached_pose = pose_;
         }
       }
