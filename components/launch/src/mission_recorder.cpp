@@ -28,6 +28,15 @@ std::vector<Contour> exactSections(const sim::Scenario& scenario, const Pose& po
   }
 }
 
+// s* of the exact section at a pose, or empty when the phantom shows none usable there.
+Eigen::VectorXd exactFeatures(const sim::Scenario& scenario, const FeatureSet& set, const Pose& pose) {
+  try {
+    return pipeline::captureTarget(scenario.phantom, pose, set, scenario.contour_points).s_star;
+  } catch (const std::exception&) {
+    return {};
+  }
+}
+
 }  // namespace
 
 MissionRecorder::MissionRecorder(sim::Scenario scenario, SectionCapture capture)
@@ -37,24 +46,20 @@ MissionRecorder::MissionRecorder(sim::Scenario scenario, SectionCapture capture)
   if (!capture && scenario_.capture == "image") sensor = sim::makeDefaultPerception(scenario_).sensor;
   for (std::size_t i = 0; i < scenario_.targets.size(); ++i) {
     const Pose& pose = scenario_.targets[i].pose;
-    Eigen::VectorXd exact;
-    if (scenario_.hasPhantom()) {
-      try {
-        exact = pipeline::captureTarget(scenario_.phantom, pose, set_, scenario_.contour_points).s_star;
-      } catch (const std::exception&) {
-      }
-    }
-    exact_.push_back(exact);
+    sim::ScenarioTarget target;
     try {
       if (capture) {
-        targets_.push_back(
-            pipeline::targetFromSections(capture(scenario_, pose, static_cast<int>(i)), set_, "the target image"));
-        continue;
+        target.desired =
+            pipeline::targetFromSections(capture(scenario_, pose, static_cast<int>(i)), set_, "the target image");
+        if (scenario_.hasPhantom()) target.exact_s_star = exactFeatures(scenario_, set_, pose);
+      } else {
+        target = sim::captureScenarioTarget(scenario_, static_cast<int>(i), sensor.get());
       }
-      targets_.push_back(sim::captureScenarioTarget(scenario_, static_cast<int>(i), sensor.get()).desired);
     } catch (const std::exception& e) {
       throw std::runtime_error("target " + std::to_string(i) + " cannot be captured: " + e.what());
     }
+    targets_.push_back(std::move(target.desired));
+    exact_.push_back(std::move(target.exact_s_star));
   }
   rows_per_target_.assign(targets_.size(), 0);
 }

@@ -23,9 +23,14 @@ ScenarioTarget captureScenarioTarget(const Scenario& scenario, int index, Sectio
     } catch (const phantom::NoSection&) {
       if (!from_image) throw;
     }
-    // With `capture: image` an exact section that shows too few sections is only not reported.
-    if (!from_image || static_cast<int>(sections.size()) >= set.sections())
+    if (!from_image) {
       exact = pipeline::targetFromSections(std::move(sections), set, "the target pose");
+    } else if (static_cast<int>(sections.size()) >= set.sections()) {
+      try {  // with `capture: image` an exact s* that cannot be had is only not reported
+        exact = pipeline::targetFromSections(std::move(sections), set, "the target pose");
+      } catch (const std::exception&) {
+      }
+    }
   }
   if (exact) out.exact_s_star = exact->s_star;
   if (!from_image) {

@@ -186,7 +186,6 @@ class Loop {
     const auto& settings = machine_.settings();
     const long limit = settings.excitation_frames + settings.max_extra_excitation_frames + settings.max_iterations +
                        (index < static_cast<int>(settings.hold_frames.size()) ? settings.hold_frames[index] : 0) + 2;
-    bool servoing = true;
     int servo_frames = 0;
     Eigen::MatrixXd last_interaction;
     for (long n = 0;; ++n) {
@@ -194,7 +193,7 @@ class Loop {
       TraceRow r;
       std::optional<Observation> obs;
       const pipeline::ServoStep step = frame(index, r, obs);
-      if (servoing && step.phase == Phase::Servo) {
+      if (step.phase == Phase::Servo) {  // the hold after a reached target is Phase::Hold
         ++servo_frames;
         if (step.has_features) {
           out.feature_error = step.error;
@@ -205,7 +204,6 @@ class Loop {
           last_interaction = step.interaction;
         }
         if (step.end != pipeline::TargetEnd::None) {
-          servoing = false;
           out.converged = step.end == pipeline::TargetEnd::Reached;
           out.iterations = out.converged ? step.iteration : servo_frames;
           if (step.end == pipeline::TargetEnd::Abandoned)  // as the graph's mission reports it
