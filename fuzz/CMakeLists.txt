@@ -28,24 +28,24 @@ sonoservo_add_fuzzer(contour_features SOURCES fuzz_contour_features.cpp LIBS son
 
 # YAML: the project's parsers on top of yaml-cpp.
 sonoservo_add_fuzzer(phantom_yaml SOURCES fuzz_phantom_yaml.cpp LIBS sonoservo_phantom yaml-cpp)
-sonoservo_add_fuzzer(scenario_yaml SOURCES fuzz_scenario_yaml.cpp LIBS sonoservo_sim yaml-cpp)
+sonoservo_add_fuzzer(scenario_yaml SOURCES fuzz_scenario_yaml.cpp LIBS sonoservo_config yaml-cpp)
 if(TARGET sonoservo_launch)
   sonoservo_add_fuzzer(launch_yaml SOURCES fuzz_launch_yaml.cpp LIBS sonoservo_launch yaml-cpp)
 endif()
 
 # CDR of every message a component receives, decoded as the runtime does, then the graph's
 # conversions of it.
-if(TARGET sonoservo_message_conversions)
+if(TARGET sonoservo_graph)
   foreach(message image image_geometry contour normal_field pose_stamped twist_stamped servo_target robot_state
                   servo_status servo_features)
     # The servo's own message conversion (control/src, compiled in: its library is a component).
     sonoservo_add_fuzzer(cdr_${message}
                          SOURCES fuzz_cdr_${message}.cpp ${PROJECT_SOURCE_DIR}/components/control/src/message_conversion.cpp
-                         LIBS sonoservo_message_conversions sonoservo_pipeline sonoservo_runtime sonoservo_core)
+                         LIBS sonoservo_graph sonoservo_pipeline sonoservo_runtime sonoservo_core)
     target_include_directories(fuzz_cdr_${message} PRIVATE ${PROJECT_SOURCE_DIR}/components/control/src)
   endforeach()
   # Writes the CDR seed corpus (fuzz/corpus/cdr_*): valid samples of each message, serialised.
   add_executable(make_cdr_seeds make_cdr_seeds.cpp)
-  target_link_libraries(make_cdr_seeds PRIVATE sonoservo_message_conversions sonoservo_runtime)
+  target_link_libraries(make_cdr_seeds PRIVATE sonoservo_graph sonoservo_runtime)
   add_dependencies(fuzzers make_cdr_seeds)
 endif()

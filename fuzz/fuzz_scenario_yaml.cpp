@@ -5,7 +5,7 @@
 #include <string>
 
 #include "sonoservo/phantom/phantom.hpp"
-#include "sonoservo/sim/scenario.hpp"
+#include "sonoservo/config/scenario.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   YAML::Node root;
@@ -15,10 +15,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   try {
-    const sonoservo::sim::Scenario scenario = sonoservo::sim::scenarioFromYaml(root, "fuzz");
-    volatile int rows = scenario.featureSet().rows();
+    const sonoservo::config::Scenario scenario = sonoservo::config::scenarioFromYaml(root, "fuzz");
+    volatile int rows = scenario.servo.featureSet().rows();
     (void)rows;
-  } catch (const sonoservo::sim::ConfigError&) {
+  } catch (const sonoservo::config::ConfigError&) {
   } catch (const sonoservo::phantom::InvalidPhantom&) {
   } catch (const YAML::Exception&) {
   } catch (const std::invalid_argument&) {  // FeatureSet::fromNames

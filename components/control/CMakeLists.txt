@@ -8,6 +8,6 @@ if(TARGET sonoservo_runtime)
     src/servo_component.cpp
     src/command_streamer_component.cpp)
   target_include_directories(sonoservo_control_components PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-  target_link_libraries(sonoservo_control_components PUBLIC sonoservo_runtime sonoservo_pipeline sonoservo_sim
-                                                     sonoservo_message_conversions)  # its headers use them
+  target_link_libraries(sonoservo_control_components PUBLIC sonoservo_runtime sonoservo_pipeline sonoservo_config
+                                                     sonoservo_graph)  # its headers use them
 endif()

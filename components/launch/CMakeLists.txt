@@ -6,11 +6,12 @@ add_library(sonoservo_launch STATIC
   src/child_process.cpp
   src/mission_recorder.cpp)
 target_include_directories(sonoservo_launch PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(sonoservo_launch PUBLIC yaml-cpp sonoservo_sim sonoservo_pipeline)
+target_link_libraries(sonoservo_launch PUBLIC yaml-cpp sonoservo_config sonoservo_pipeline sonoservo_results
+                                       PRIVATE sonoservo_hardware_simulated)
 
 if(TARGET sonoservo_runtime)
   add_library(sonoservo_launch_components SHARED src/mission_component.cpp)
-  target_link_libraries(sonoservo_launch_components PUBLIC sonoservo_launch sonoservo_runtime PRIVATE sonoservo_message_conversions)
+  target_link_libraries(sonoservo_launch_components PUBLIC sonoservo_launch sonoservo_runtime PRIVATE sonoservo_graph)
   # s* through the graph's own probe and segmentation (mission parameter capture: graph).
   if(TARGET sonoservo_perception_components)
     target_link_libraries(sonoservo_launch_components PRIVATE sonoservo_perception_components)

@@ -11,7 +11,7 @@ if(TARGET sonoservo_runtime)
   target_include_directories(sonoservo_robot_component PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
   target_link_libraries(sonoservo_robot_component
     PUBLIC sonoservo_runtime sonoservo_robot_core
-    PRIVATE sonoservo_hardware_simulated sonoservo_message_conversions sonoservo_sim)
+    PRIVATE sonoservo_hardware_simulated sonoservo_graph sonoservo_config)
   # Nothing references a component library's symbols directly (components are created by name), so
   # a linker with --as-needed would drop it: keep it on the link line of whoever links it.
   target_link_options(sonoservo_robot_component INTERFACE "LINKER:--no-as-needed")

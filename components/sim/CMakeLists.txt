@@ -1,18 +1,12 @@
-# sonoservo_sim: the DDS-free simulated servo loop behind `sonoservo sim` (scenario files,
-# perception stages, results and plots).
-find_package(nlohmann_json REQUIRED)
+# sonoservo_sim: the DDS-free simulated servo loop behind `sonoservo sim`: a virtual-clock driver of
+# the pipeline (perception stages of the simulated world); the results it reports are
+# sonoservo_results'..
 add_library(sonoservo_sim
-  src/yaml_fields.cpp
-  src/scenario.cpp
   src/perception.cpp
-  src/servo_settings.cpp
-  src/scenario_target.cpp
-  src/servo_simulation.cpp
-  src/result_files.cpp
-  src/plots.cpp)
+  src/servo_simulation.cpp)
 target_include_directories(sonoservo_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(sonoservo_sim PUBLIC sonoservo_core sonoservo_phantom sonoservo_pipeline yaml-cpp
-                                    PRIVATE nlohmann_json::nlohmann_json PkgConfig::PLPLOT)
+target_link_libraries(sonoservo_sim PUBLIC sonoservo_core sonoservo_phantom sonoservo_config sonoservo_pipeline
+                                           sonoservo_results)
 
 # Model-free normals for the simulator, when the estimation library is in the build.
 if(TARGET sonoservo_estimation)
@@ -23,8 +17,7 @@ endif()
 
 # `imaging: bmode` for the simulator, when the imaging and probe libraries are in the build.
 if(TARGET sonoservo_imaging AND TARGET sonoservo_hardware_simulated)
-  add_library(sonoservo_imaging_sim modes/src/imaging_modes.cpp modes/src/imaging_settings.cpp
-                                    modes/src/bmode_sensor.cpp modes/src/binary_sensor.cpp)
+  add_library(sonoservo_imaging_sim modes/src/imaging_modes.cpp modes/src/image_sensor.cpp)
   target_include_directories(sonoservo_imaging_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/modes/include)
   target_link_libraries(sonoservo_imaging_sim PUBLIC sonoservo_sim sonoservo_imaging sonoservo_hardware_simulated)
 endif()

@@ -6,7 +6,8 @@ add_library(sonoservo_hardware_simulated
   src/bmode_imager.cpp
   src/volume_imager.cpp
   src/simulated_probe.cpp
+  src/world_imager.cpp
   src/simulated_robot.cpp)
 target_include_directories(sonoservo_hardware_simulated PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(sonoservo_hardware_simulated PUBLIC sonoservo_hardware sonoservo_imaging sonoservo_core opencv_core
+target_link_libraries(sonoservo_hardware_simulated PUBLIC sonoservo_hardware sonoservo_imaging sonoservo_core sonoservo_config opencv_core
                                                    PRIVATE opencv_imgproc)

@@ -9,10 +9,13 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
 #include "message_conversion.hpp"
-#include "sonoservo/sim/servo_settings.hpp"
+#include "sonoservo/pipeline/settings_from_config.hpp"
 #include "sonoservo/pipeline/target_capture.hpp"
-#include "sonoservo/sim/scenario_target.hpp"
+#include "sonoservo/pipeline/scenario_target.hpp"
 #include "sonoservo/phantom/slicer.hpp"
 
 namespace sonoservo::graph_test {
@@ -88,12 +91,12 @@ TEST_P(ServoComponent, CommandsAsTheCoreAndFaultsOnBadInput) {
   ASSERT_TRUE(waitFor([&] { return status.count() >= 1; }));
   EXPECT_EQ(status.first().state(), sonoservo_msgs::msg::ServoStatus_Constants::STATE_IDLE);
 
-  const sim::Scenario scenario = sim::loadScenarioFile(kScenario);
-  const auto captured = sim::captureScenarioTarget(scenario, 0, nullptr).desired;
+  const config::Scenario scenario = config::loadScenarioFile(kScenario);
+  const auto captured = pipeline::captureScenarioTarget(scenario, 0, {}).desired;
   msgs::ServoTarget_ target;
   target.target_id(0);
   target.s_star(std::vector<double>(captured.s_star.data(), captured.s_star.data() + captured.s_star.size()));
-  target.tolerance(scenario.control.tolerance);
+  target.tolerance(scenario.servo.control.tolerance);
   targets->write(&target);
   ASSERT_TRUE(waitFor([&] {
     std::lock_guard l(status.mutex);
@@ -101,13 +104,13 @@ TEST_P(ServoComponent, CommandsAsTheCoreAndFaultsOnBadInput) {
   }));
 
   phantom::SliceOptions options;
-  options.points = scenario.contour_points;
-  const Contour section = phantom::slice(scenario.phantom, scenario.start_pose, options).front();
+  options.points = scenario.servo.contour_points;
+  const Contour section = phantom::slice(scenario.world.phantom, scenario.world.start_pose, options).front();
   auto good = fieldOf(section, 1, std::chrono::system_clock::now());
   normals->write(&good);
   ASSERT_TRUE(waitFor([&] { return commands.count() >= 1 && features.count() >= 1; }));
-  pipeline::ServoStateMachine core(sim::servoSettings(scenario));
-  core.setTarget({0, captured.s_star, scenario.control.tolerance});
+  pipeline::ServoStateMachine core(pipeline::servoSettings(scenario));
+  core.setTarget({0, captured.s_star, scenario.servo.control.tolerance});
   const Twist expected = core.onFrame({1, {section}}).command;
   EXPECT_GT(expected.norm(), 0.0);
   EXPECT_LT((graph::fromTwistMsg(commands.first().twist()) - expected).norm(), 1e-15);
@@ -200,15 +203,15 @@ TEST_P(ServoComponent, SilenceGivesAZeroCommandAndAFaultThenResumesOrAbandons) {
     return normals->matchedReaders() >= 1 && targets->matchedReaders() >= 1 && commands.reader->matchedWriters() >= 1 &&
            status.reader->matchedWriters() >= 1;
   }));
-  const sim::Scenario scenario = sim::loadScenarioFile(kScenario);
-  const auto captured = sim::captureScenarioTarget(scenario, 0, nullptr).desired;
+  const config::Scenario scenario = config::loadScenarioFile(kScenario);
+  const auto captured = pipeline::captureScenarioTarget(scenario, 0, {}).desired;
   msgs::ServoTarget_ target;
   target.target_id(0);
   target.s_star(std::vector<double>(captured.s_star.data(), captured.s_star.data() + captured.s_star.size()));
   targets->write(&target);
   phantom::SliceOptions options;
-  options.points = scenario.contour_points;
-  const Contour section = phantom::slice(scenario.phantom, scenario.start_pose, options).front();
+  options.points = scenario.servo.contour_points;
+  const Contour section = phantom::slice(scenario.world.phantom, scenario.world.start_pose, options).front();
   auto lastStatus = [&] {
     std::lock_guard l(status.mutex);
     return status.received.empty() ? msgs::ServoStatus_() : status.received.back();
@@ -234,6 +237,70 @@ TEST_P(ServoComponent, SilenceGivesAZeroCommandAndAFaultThenResumesOrAbandons) {
   }
   ASSERT_TRUE(waitFor([&] { return lastStatus().fault_reason().starts_with("abandoned: no frames"); }, 5s))
       << lastStatus().fault_reason();
+}
+
+// Beside a real scanner and arm the servo gets a file without a world (no phantom, no probe): it
+// configures from the servo's keys, refuses a target given as a pose (only a phantom turns a pose
+// into s*) and servoes to an s* target exactly as the core does.
+TEST(ServoComponentServoFile, RunsWithoutAWorld) {
+  const int domain = graphDomain(14);
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / "sonoservo_servo_only.yaml";
+  {
+    std::ofstream out(file);
+    out << "targets: [{pose: [0, 0, 0.002, 0, 0.1, 0]}]\nfeatures: [xg, yg, alpha, sqrt_a, l1]\n"
+           "control: {gain: 0.7, period: 0.04, max_iterations: 100, tolerance: 1.0e-5}\n";
+  }
+  YAML::Node parameters;
+  parameters["scenario"] = file.string();
+  parameters["frame_timeout"] = 60.0;
+  parameters["abandon_after_silence"] = 120.0;
+  auto container = containerWith(Vendor::FastDds, domain, "servo", parameters);
+  auto probe = test::transportFor(Vendor::CycloneDds, domain, "servo_file_probe");
+  Collector<gm::TwistStamped_> commands(*probe, "rt/servo/cmd_twist", runtime::qos::stream());
+  Collector<msgs::ServoStatus_> status(*probe, "rt/servo/status", runtime::qos::latched());
+  auto targets =
+      probe->createWriter("rt/servo/target", runtime::messageType<msgs::ServoTarget_>(), runtime::qos::latched());
+  auto normals =
+      probe->createWriter("rt/estimation/normals", runtime::messageType<msgs::NormalField_>(), runtime::qos::stream());
+  ASSERT_TRUE(waitFor([&] {
+    return normals->matchedReaders() >= 1 && targets->matchedReaders() >= 1 && commands.reader->matchedWriters() >= 1 &&
+           status.reader->matchedWriters() >= 1;
+  }));
+  auto last = [&] {
+    std::lock_guard l(status.mutex);
+    return status.received.empty() ? msgs::ServoStatus_() : status.received.back();
+  };
+  msgs::ServoTarget_ as_pose;
+  as_pose.target_id(0);
+  as_pose.has_pose(true);
+  as_pose.pose(graph::toPoseMsg(Pose::fromVector(std::array<double, 6>{0, 0, 0.002, 0, 0.1, 0})));
+  targets->write(&as_pose);
+  ASSERT_TRUE(waitFor([&] { return last().fault_reason().find("needs the scenario's phantom") != std::string::npos; }))
+      << last().fault_reason();
+
+  // s* and the frames come from the simulation here, the servo does not know it.
+  const config::Scenario world = config::loadScenarioFile(kScenario);
+  const auto captured =
+      pipeline::captureTarget(world.world.phantom, Pose::fromVector(std::array<double, 6>{0, 0, 0.002, 0, 0.1, 0}),
+                              FeatureSet::fromNames({"xg", "yg", "alpha", "sqrt_a", "l1"}), 400);
+  msgs::ServoTarget_ target;
+  target.target_id(0);
+  target.s_star(std::vector<double>(captured.s_star.data(), captured.s_star.data() + captured.s_star.size()));
+  targets->write(&target);
+  ASSERT_TRUE(waitFor([&] { return last().state() == sonoservo_msgs::msg::ServoStatus_Constants::STATE_SERVOING; }));
+  phantom::SliceOptions options;
+  options.points = 400;
+  const Contour section = phantom::slice(world.world.phantom, world.world.start_pose, options).front();
+  auto frame = fieldOf(section, 1, std::chrono::system_clock::now());
+  normals->write(&frame);
+  ASSERT_TRUE(waitFor([&] { return commands.count() >= 1; }));
+  pipeline::ServoStateMachine core(
+      pipeline::servoSettings(config::loadScenarioFile(file.string(), config::ScenarioPart::Servo)));
+  core.setTarget({0, captured.s_star, 1.0e-5});
+  const Twist expected = core.onFrame({1, {section}}).command;
+  EXPECT_GT(expected.norm(), 0.0);
+  EXPECT_LT((graph::fromTwistMsg(commands.first().twist()) - expected).norm(), 1e-15);
+  std::filesystem::remove(file);
 }
 
 INSTANTIATE_TEST_SUITE_P(BothVendors, ServoComponent, ::testing::Values(Vendor::FastDds, Vendor::CycloneDds),

@@ -140,8 +140,8 @@ TEST(ChildProcess, StopsWithSigintAndAlwaysReaps) {
 
 using pipeline::ServoState;
 
-sim::Scenario twoTargets() {
-  return sim::loadScenarioFile(std::string(SONOSERVO_TEST_SCENARIO_DIR) + "/ellipsoid_fast_two_targets.yaml");
+config::Scenario twoTargets() {
+  return config::loadScenarioFile(std::string(SONOSERVO_TEST_SCENARIO_DIR) + "/ellipsoid_fast_two_targets.yaml");
 }
 
 TEST(MissionRecorder, SendsTheNextTargetAfterConvergenceAndReportsLikeTheSim) {
@@ -149,7 +149,7 @@ TEST(MissionRecorder, SendsTheNextTargetAfterConvergenceAndReportsLikeTheSim) {
   ASSERT_EQ(m.targetCount(), 2);
   EXPECT_EQ(m.currentTarget(), 0);
   EXPECT_EQ(m.target(0).s_star.size(), 5);
-  m.onPose({1.0, m.scenario().start_pose});
+  m.onPose({1.0, m.scenario().world.start_pose});
   m.onFeatures({1.0, 0, Eigen::VectorXd::Ones(5), m.target(0).s_star, Eigen::VectorXd::Constant(5, 1e-4),
                 Eigen::MatrixXd::Identity(5, 6)});
   m.onCommand({1.0, Twist::Constant(0.01)});
@@ -197,16 +197,16 @@ TEST(MissionRecorder, AnAbandonedTargetOrAnAbortFailsTheRun) {
 
 TEST(MissionRecorder, ACaptureFunctionReplacesTheScenarioRule) {
   int calls = 0;
-  MissionRecorder m(twoTargets(), [&](const sim::Scenario& s, const Pose& pose, int) {
+  MissionRecorder m(twoTargets(), [&](const config::Scenario& s, const Pose& pose, int) {
     ++calls;
-    return pipeline::captureTarget(s.phantom, pose, s.featureSet(), 100).sections;
+    return pipeline::captureTarget(s.world.phantom, pose, s.servo.featureSet(), 100).sections;
   });
   EXPECT_EQ(calls, 2);
   MissionRecorder exact(twoTargets());
   EXPECT_GT((m.target(0).s_star - exact.target(0).s_star).norm(), 0.0);  // 100 vs 400 points
   EXPECT_LT((m.target(0).s_star - exact.target(0).s_star).norm(), 1e-3);
   EXPECT_THROW(
-      MissionRecorder(twoTargets(), [](const sim::Scenario&, const Pose&, int) { return std::vector<Contour>{}; }),
+      MissionRecorder(twoTargets(), [](const config::Scenario&, const Pose&, int) { return std::vector<Contour>{}; }),
       std::runtime_error);
 }
 

@@ -10,7 +10,7 @@
 #include "sonoservo/hardware/simulated/binary_imager.hpp"
 #include "sonoservo/imaging/phantom_field.hpp"
 #include "sonoservo/phantom/slicer.hpp"
-#include "sonoservo/sim/scenario.hpp"
+#include "sonoservo/config/scenario.hpp"
 
 namespace sonoservo::test {
 
@@ -43,16 +43,16 @@ inline ImageGeometry centredGeometry() {
 
 struct PhantomTruth {
   explicit PhantomTruth(const std::string& scenario_path)
-      : scenario(std::make_shared<sim::Scenario>(sim::loadScenarioFile(scenario_path))),
+      : scenario(std::make_shared<config::Scenario>(config::loadScenarioFile(scenario_path))),
         field(std::make_shared<imaging::PhantomField>(
-            std::shared_ptr<const phantom::Phantom>(scenario, &scenario->phantom))),
+            std::shared_ptr<const phantom::Phantom>(scenario, &scenario->world.phantom))),
         probe(field, centredGeometry()) {}
 
   /// The exact largest section at a pose, densely sampled, with its exact normals.
   Contour exactSection(const Pose& pose, int points = 2000) const {
     phantom::SliceOptions options;
     options.points = points;
-    return phantom::slice(scenario->phantom, pose, options).front();
+    return phantom::slice(scenario->world.phantom, pose, options).front();
   }
 
   sensor_msgs::msg::dds_::Image_ imageMessage(const Pose& pose, std::uint32_t sequence,
@@ -83,7 +83,7 @@ struct PhantomTruth {
     return m;
   }
 
-  std::shared_ptr<sim::Scenario> scenario;
+  std::shared_ptr<config::Scenario> scenario;
   std::shared_ptr<imaging::PhantomField> field;
   hardware::simulated::BinaryImager probe;
 };

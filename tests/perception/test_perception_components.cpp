@@ -18,7 +18,7 @@
 #include "sonoservo/sim/servo_simulation.hpp"
 #include "sonoservo/perception/estimation_component.hpp"
 #include "sonoservo/perception/graph_probe.hpp"
-#include "sonoservo/perception/image_segmenter.hpp"
+#include "sonoservo/pipeline/image_segmenter.hpp"
 #include "sonoservo/perception/imaging_component.hpp"
 #include "sonoservo/perception/segmentation_component.hpp"
 
@@ -302,7 +302,7 @@ TEST_P(PerceptionComponents, EstimationModelFreeNormalsConvergeOnAMovingProbe) {
   EXPECT_EQ(rig.estimation.method(), "curved_line");
   Twist excitation;
   excitation << -0.004, 0.002, -0.003, 0.05, -0.04, 0.03;
-  Pose pose = truth.scenario->start_pose;
+  Pose pose = truth.scenario->world.start_pose;
   const int frames = 60;
   std::vector<double> mean_errors;
   for (int k = 0; k < frames; ++k) {
@@ -317,7 +317,7 @@ TEST_P(PerceptionComponents, EstimationModelFreeNormalsConvergeOnAMovingProbe) {
   for (const auto& entry : rig.normals.entries()) flagged += entry.sample.warming_up() ? 1 : 0;
   EXPECT_EQ(flagged, rig.estimation.warmingUpFrames());
   // Compare each trusted field with the true normals at its own points (the contour's) and pose.
-  Pose replay = truth.scenario->start_pose;
+  Pose replay = truth.scenario->world.start_pose;
   std::vector<Pose> frame_poses;
   for (int k = 0; k < frames; ++k, replay = applyBodyTwist(replay, excitation, 0.04)) frame_poses.push_back(replay);
   for (const auto& entry : rig.normals.entries()) {
@@ -327,7 +327,7 @@ TEST_P(PerceptionComponents, EstimationModelFreeNormalsConvergeOnAMovingProbe) {
     ASSERT_EQ(n.normals().size(), 400u);
     const auto points = graph::fromPointMsgs(n.points());
     const auto estimated = graph::fromVectorMsgs(n.normals());
-    const auto exact = phantom::normalsAt(truth.scenario->phantom, frame_poses[n.frame_sequence()], points);
+    const auto exact = phantom::normalsAt(truth.scenario->world.phantom, frame_poses[n.frame_sequence()], points);
     double sum = 0;
     for (std::size_t i = 0; i < points.size(); ++i) sum += angleDeg(estimated[i], exact[i]);
     mean_errors.push_back(sum / points.size());
@@ -388,7 +388,7 @@ TEST_P(PerceptionComponents, EstimationInterpolatesTheRobotsPosesForFramesThatCa
   };
   auto worstErrorDeg = [&](const so::NormalField_& n, double t) {
     const auto points = graph::fromPointMsgs(n.points());
-    const auto exact = phantom::normalsAt(truth.scenario->phantom, poseAt(t), points);
+    const auto exact = phantom::normalsAt(truth.scenario->world.phantom, poseAt(t), points);
     double worst = 0;
     for (std::size_t i = 0; i < points.size(); ++i)
       worst = std::max(worst, angleDeg(graph::fromVectorMsgs(n.normals())[i], exact[i]));
@@ -455,7 +455,7 @@ TEST_P(PerceptionComponents, ChainInOneContainerPublishesNormalsAtFrameRate) {
   EXPECT_GE(got.size(), 0.75 * frames_in_window) << "frames lost between imaging and estimation";
   EXPECT_GE(estimation.normalsPublished() + 1, segmentation.contoursPublished()) << "contours lost after segmentation";
   EXPECT_GT(rate, 10.0);
-  const Contour exact = truth.exactSection(truth.scenario->start_pose);
+  const Contour exact = truth.exactSection(truth.scenario->world.start_pose);
   const so::NormalField_& n = got.back().sample;
   const auto points = graph::fromPointMsgs(n.points());
   const auto estimated = graph::fromVectorMsgs(n.normals());
@@ -498,7 +498,7 @@ TEST_P(PerceptionComponents, SnakeSegmentationTracksTheSectionInBModeImages) {
   // second (the rate is the imaging test's subject); here the snake must keep tracking.
   EXPECT_GE(got.size(), 5u) << "contours in 1 s";
   ASSERT_FALSE(got.empty());
-  const Contour exact = truth.exactSection(truth.scenario->start_pose);
+  const Contour exact = truth.exactSection(truth.scenario->world.start_pose);
   const auto points = graph::fromPointMsgs(got.back().sample.points());
   double sum = 0;
   for (const auto& p : points) sum += distanceToPolygon(p, exact.points);
@@ -513,7 +513,7 @@ TEST(GraphPerceptionCore, ProbeAndSegmenterGiveTheExactSectionAtATargetPose) {
   const auto probe = perception::makeGraphImager(*truth.scenario);
   EXPECT_EQ(probe->name(), "binary");
   EXPECT_DOUBLE_EQ(probe->geometry().spacing_x, 1.6e-4) << "the geometry fitted to the ellipsoid sections";
-  perception::ImageSegmenter segmenter(probe->geometry(), perception::segmenterSettingsFor(*truth.scenario), nullptr);
+  pipeline::ImageSegmenter segmenter(probe->geometry(), pipeline::segmenterSettingsFor(*truth.scenario), nullptr);
   const Pose target = truth.scenario->targets.front().pose;
   const auto sections = segmenter.segment(probe->image(target, 0));
   ASSERT_EQ(sections.size(), 1u);
@@ -532,15 +532,16 @@ TEST(GraphPerceptionCore, ProbeAndSegmenterGiveTheExactSectionAtATargetPose) {
 TEST(GraphPerceptionCore, BinaryContoursAreTheSimulatorsOnAnImagingScenario) {
   imaging_sim::registerImagingModes();
   estimation_sim::registerNormalSources();  // the scenario is model-free
-  const sim::Scenario scenario = sim::loadScenarioFile(SONOSERVO_SCENARIOS_DIR "/binary_curved_line_6features.yaml");
+  const config::Scenario scenario =
+      config::loadScenarioFile(SONOSERVO_SCENARIOS_DIR "/binary_curved_line_6features.yaml");
   sim::Perception sim_perception = sim::makeDefaultPerception(scenario);
   const auto probe = perception::makeGraphImager(scenario);
-  perception::ImageSegmenter segmenter(probe->geometry(), perception::segmenterSettingsFor(scenario),
-                                       &scenario.phantom);
-  for (const Pose& pose : {scenario.start_pose, scenario.targets.front().pose}) {
+  pipeline::ImageSegmenter segmenter(probe->geometry(), pipeline::segmenterSettingsFor(scenario),
+                                     &scenario.world.phantom);
+  for (const Pose& pose : {scenario.world.start_pose, scenario.targets.front().pose}) {
     const std::vector<Contour> expected = sim_perception.sensor->capture(pose, std::nullopt);
     const auto got = segmenter.segment(probe->image(pose, 0), pose);
-    ASSERT_EQ(got.size(), std::min<std::size_t>(expected.size(), scenario.sections));
+    ASSERT_EQ(got.size(), std::min<std::size_t>(expected.size(), scenario.servo.sections));
     for (std::size_t i = 0; i < got.size(); ++i) {
       ASSERT_EQ(got[i].contour.points.size(), expected[i].points.size());
       for (std::size_t k = 0; k < expected[i].points.size(); ++k)

@@ -59,12 +59,12 @@ class PipelineGraph : public ::testing::TestWithParam<Vendor> {};
 TEST_P(PipelineGraph, GivesTheSimulatedLoopsFeaturesInteractionAndCommandsFrameForFrame) {
   const std::string path = std::string(SONOSERVO_SCENARIO_DIR) + "/ellipsoid_curved_line.yaml";
   estimation_sim::registerNormalSources();
-  const sim::Scenario scenario = sim::loadScenarioFile(path);
-  ASSERT_NE(scenario.normals, "model") << "the test is about the model-free stage";
+  const config::Scenario scenario = config::loadScenarioFile(path);
+  ASSERT_NE(scenario.servo.normals, config::NormalSource::Model) << "the test is about the model-free stage";
   std::vector<SensorFrame> frames;
   sim::Perception perception = sim::makeDefaultPerception(scenario);
   perception.sensor = std::make_unique<RecordingSensor>(std::move(perception.sensor), frames);
-  const sim::SimulationResult sim = sim::runScenario(scenario, perception);
+  const results::RunResult sim = sim::runScenario(scenario, perception);
   ASSERT_TRUE(sim.ok) << sim.error;
   ASSERT_EQ(frames.size(), sim.trace.size() + 1);  // the first observation is the start pose's picture
   frames.erase(frames.begin());
@@ -109,7 +109,7 @@ TEST_P(PipelineGraph, GivesTheSimulatedLoopsFeaturesInteractionAndCommandsFrameF
            status.received.back().state() == sonoservo_msgs::msg::ServoStatus_Constants::STATE_SERVOING;
   }));
 
-  const int sections = scenario.featureSet().sections();
+  const int sections = scenario.servo.featureSet().sections();
   double worst_L = 0, worst_command = 0;
   int compared_L = 0;
   for (std::size_t k = 0; k < frames.size(); ++k) {
@@ -128,7 +128,7 @@ TEST_P(PipelineGraph, GivesTheSimulatedLoopsFeaturesInteractionAndCommandsFrameF
       contours->write(&c);
     }
     ASSERT_TRUE(waitFor([&] { return commands.count() > k; })) << "no command for frame " << k;
-    const sim::TraceRow& row = sim.trace[k];
+    const results::TraceRow& row = sim.trace[k];
     const Twist command = [&] {
       std::lock_guard l(commands.mutex);
       return graph::fromTwistMsg(commands.received.at(k).twist());

@@ -8,23 +8,23 @@
 
 #include "sonoservo/phantom/slicer.hpp"
 #include "sonoservo/pipeline/section_normals.hpp"
-#include "sonoservo/sim/scenario.hpp"
+#include "sonoservo/config/scenario.hpp"
 
 namespace sonoservo::pipeline {
 namespace {
 
-sim::Scenario ellipsoid() {
-  return sim::loadScenarioFile(std::string(SONOSERVO_SCENARIO_DIR) + "/ellipsoid_curved_line.yaml");
+config::Scenario ellipsoid() {
+  return config::loadScenarioFile(std::string(SONOSERVO_SCENARIO_DIR) + "/ellipsoid_curved_line.yaml");
 }
 
-Contour sectionAt(const sim::Scenario& s, const Pose& pose) {
+Contour sectionAt(const config::Scenario& s, const Pose& pose) {
   phantom::SliceOptions options;
-  options.points = s.contour_points;
-  return Contour{phantom::slice(s.phantom, pose, options).front().points, {}};
+  options.points = s.servo.contour_points;
+  return Contour{phantom::slice(s.world.phantom, pose, options).front().points, {}};
 }
 
-double worstAngleDeg(const sim::Scenario& s, const Pose& pose, const Contour& c) {
-  const auto exact = phantom::normalsAt(s.phantom, pose, c.points);
+double worstAngleDeg(const config::Scenario& s, const Pose& pose, const Contour& c) {
+  const auto exact = phantom::normalsAt(s.world.phantom, pose, c.points);
   double worst = 0;
   for (std::size_t k = 0; k < c.points.size(); ++k) {
     const double cosine = std::abs(exact[k].normalized().dot(c.normals[k].normalized()));
@@ -40,9 +40,9 @@ estimation::ModelFreeConfig curvedLine(int points) {
 }
 
 TEST(SectionNormals, WarmsUpThenGivesNormalsAtTheDeliveredVertices) {
-  const sim::Scenario s = ellipsoid();
-  SectionNormals stage(curvedLine(s.contour_points), 1);
-  Pose pose = s.start_pose;
+  const config::Scenario s = ellipsoid();
+  SectionNormals stage(curvedLine(s.servo.contour_points), 1);
+  Pose pose = s.world.start_pose;
   const Twist excitation = (Twist() << -0.004, 0.0, -0.003, 0.02, -0.02, 0.0).finished();
   bool warmed = false, was_warming = false;
   for (int frame = 0; frame < 60; ++frame) {
@@ -69,30 +69,30 @@ TEST(SectionNormals, WarmsUpThenGivesNormalsAtTheDeliveredVertices) {
 }
 
 TEST(SectionNormals, SmoothPointsGivesTheResampledPolygon) {
-  const sim::Scenario s = ellipsoid();
+  const config::Scenario s = ellipsoid();
   auto config = curvedLine(64);
   config.resampling.smooth_points = true;
   SectionNormals stage(config, 1);
-  const SectionEstimate e = stage.update(0, sectionAt(s, s.start_pose), s.start_pose);
+  const SectionEstimate e = stage.update(0, sectionAt(s, s.world.start_pose), s.world.start_pose);
   ASSERT_TRUE(e.hasNormals()) << e.reason;
   EXPECT_EQ(e.contour.points.size(), 64u);
   EXPECT_EQ(e.contour.normals.size(), 64u);
 }
 
 TEST(SectionNormals, BadDataIsAFaultNotAThrow) {
-  const sim::Scenario s = ellipsoid();
-  SectionNormals stage(curvedLine(s.contour_points), 2);
-  const Contour good = sectionAt(s, s.start_pose);
-  const SectionEstimate beyond = stage.update(2, good, s.start_pose);  // ids 0 and 1 only
+  const config::Scenario s = ellipsoid();
+  SectionNormals stage(curvedLine(s.servo.contour_points), 2);
+  const Contour good = sectionAt(s, s.world.start_pose);
+  const SectionEstimate beyond = stage.update(2, good, s.world.start_pose);  // ids 0 and 1 only
   EXPECT_FALSE(beyond.hasNormals());
   EXPECT_NE(beyond.reason.find("section id 2"), std::string::npos) << beyond.reason;
   Contour nan = good;
   nan.points[3].x() = std::nan("");
-  const SectionEstimate bad = stage.update(0, nan, s.start_pose);
+  const SectionEstimate bad = stage.update(0, nan, s.world.start_pose);
   EXPECT_FALSE(bad.hasNormals());
   EXPECT_TRUE(bad.contour.points.empty());
   EXPECT_FALSE(bad.reason.empty());
-  EXPECT_THROW(SectionNormals(curvedLine(s.contour_points), 0), std::invalid_argument);
+  EXPECT_THROW(SectionNormals(curvedLine(s.servo.contour_points), 0), std::invalid_argument);
 }
 
 }  // namespace

@@ -5,11 +5,11 @@
 #include <cmath>
 
 #include "sonoservo/pipeline/command_shaper.hpp"
-#include "sonoservo/sim/servo_settings.hpp"
+#include "sonoservo/pipeline/settings_from_config.hpp"
 #include "sonoservo/pipeline/servo_state_machine.hpp"
 #include "sonoservo/pipeline/target_capture.hpp"
 #include "sonoservo/phantom/slicer.hpp"
-#include "sonoservo/sim/scenario_target.hpp"
+#include "sonoservo/pipeline/scenario_target.hpp"
 #include "sonoservo/sim/servo_simulation.hpp"
 
 #ifndef SONOSERVO_SCENARIO_DIR
@@ -19,32 +19,32 @@
 namespace sonoservo::pipeline {
 namespace {
 
-sim::Scenario defaultScenario() {
-  return sim::loadScenarioFile(std::string(SONOSERVO_SCENARIO_DIR) + "/ellipsoid_model_l1.yaml");
+config::Scenario defaultScenario() {
+  return config::loadScenarioFile(std::string(SONOSERVO_SCENARIO_DIR) + "/ellipsoid_model_l1.yaml");
 }
 
-ServoFrame frameAt(const sim::Scenario& s, const Pose& pose, std::uint64_t sequence = 0) {
+ServoFrame frameAt(const config::Scenario& s, const Pose& pose, std::uint64_t sequence = 0) {
   phantom::SliceOptions options;
-  options.points = s.contour_points;
-  auto sections = phantom::slice(s.phantom, pose, options);  // exact normals attached
+  options.points = s.servo.contour_points;
+  auto sections = phantom::slice(s.world.phantom, pose, options);  // exact normals attached
   return ServoFrame{sequence, sections};
 }
 
 TEST(ServoStateMachine, ReproducesTheSimulatedLoopFrameForFrame) {
-  const sim::Scenario s = defaultScenario();
-  const sim::SimulationResult reference = sim::runScenario(s);
+  const config::Scenario s = defaultScenario();
+  const results::RunResult reference = sim::runScenario(s);
   ASSERT_TRUE(reference.ok);
 
-  ServoStateMachine machine(sim::servoSettings(s));
-  const auto target = sim::captureScenarioTarget(s, 0, nullptr).desired;
+  ServoStateMachine machine(pipeline::servoSettings(s));
+  const auto target = pipeline::captureScenarioTarget(s, 0, {}).desired;
   machine.setTarget({0, target.s_star, std::nullopt});
-  Pose pose = s.start_pose;
+  Pose pose = s.world.start_pose;
   ServoStep step;
   int frames = 0;
   for (; frames < 2000; ++frames) {
     step = machine.onFrame(frameAt(s, pose, frames));
     if (step.state != ServoState::Servoing) break;
-    pose = applyBodyTwist(pose, step.command, s.control.period);
+    pose = applyBodyTwist(pose, step.command, s.servo.control.period);
   }
   ASSERT_EQ(step.state, ServoState::Finished) << step.reason;
   EXPECT_EQ(step.iteration, reference.targets[0].iterations);
@@ -52,34 +52,34 @@ TEST(ServoStateMachine, ReproducesTheSimulatedLoopFrameForFrame) {
   EXPECT_LT(rotationDistance(pose, reference.targets[0].reached_pose), 1e-10);
   // The first frame's command equals the simulated loop's first command.
   ASSERT_FALSE(reference.trace.empty());
-  ServoStateMachine again(sim::servoSettings(s));
+  ServoStateMachine again(pipeline::servoSettings(s));
   again.setTarget({0, target.s_star, std::nullopt});
-  const ServoStep first = again.onFrame(frameAt(s, s.start_pose));
+  const ServoStep first = again.onFrame(frameAt(s, s.world.start_pose));
   EXPECT_LT((first.command - reference.trace.front().velocity).norm(), 1e-15);
   EXPECT_EQ(first.phase, ServoPhase::Servo);
 }
 
 TEST(ServoStateMachine, IdleWithoutTargetCommandsNothing) {
-  const sim::Scenario s = defaultScenario();
-  ServoStateMachine machine(sim::servoSettings(s));
-  const ServoStep step = machine.onFrame(frameAt(s, s.start_pose));
+  const config::Scenario s = defaultScenario();
+  ServoStateMachine machine(pipeline::servoSettings(s));
+  const ServoStep step = machine.onFrame(frameAt(s, s.world.start_pose));
   EXPECT_EQ(step.state, ServoState::Idle);
   EXPECT_TRUE(step.command.isZero(0));
   EXPECT_TRUE(step.has_features);  // s is still reported
 }
 
 TEST(ServoStateMachine, BadFramesGiveZeroCommandAndAFaultThenResume) {
-  const sim::Scenario s = defaultScenario();
-  ServoStateMachine machine(sim::servoSettings(s));
-  machine.setTarget({0, sim::captureScenarioTarget(s, 0, nullptr).desired.s_star, std::nullopt});
-  ServoFrame nan = frameAt(s, s.start_pose);
+  const config::Scenario s = defaultScenario();
+  ServoStateMachine machine(pipeline::servoSettings(s));
+  machine.setTarget({0, pipeline::captureScenarioTarget(s, 0, {}).desired.s_star, std::nullopt});
+  ServoFrame nan = frameAt(s, s.world.start_pose);
   nan.sections[0].points[10].x() = std::nan("");
   ServoStep step = machine.onFrame(nan);
   EXPECT_EQ(step.state, ServoState::Fault);
   EXPECT_TRUE(step.command.isZero(0));
   EXPECT_FALSE(step.reason.empty());
 
-  ServoFrame crossed = frameAt(s, s.start_pose);
+  ServoFrame crossed = frameAt(s, s.world.start_pose);
   std::swap(crossed.sections[0].points[5], crossed.sections[0].points[200]);
   step = machine.onFrame(crossed);
   EXPECT_EQ(step.state, ServoState::Fault);
@@ -89,17 +89,17 @@ TEST(ServoStateMachine, BadFramesGiveZeroCommandAndAFaultThenResume) {
   EXPECT_EQ(step.state, ServoState::Fault);
   EXPECT_NE(step.reason.find("section"), std::string::npos) << step.reason;
 
-  step = machine.onFrame(frameAt(s, s.start_pose));
+  step = machine.onFrame(frameAt(s, s.world.start_pose));
   EXPECT_EQ(step.state, ServoState::Servoing);
   EXPECT_GT(step.command.norm(), 0.0);
   EXPECT_TRUE(step.reason.empty());
 }
 
 TEST(ServoStateMachine, ConsecutiveFaultsAbandonTheTarget) {
-  const sim::Scenario s = defaultScenario();
-  ServoSettings settings = sim::servoSettings(s);
+  const config::Scenario s = defaultScenario();
+  ServoSettings settings = pipeline::servoSettings(s);
   ServoStateMachine machine(settings);
-  machine.setTarget({0, sim::captureScenarioTarget(s, 0, nullptr).desired.s_star, std::nullopt});
+  machine.setTarget({0, pipeline::captureScenarioTarget(s, 0, {}).desired.s_star, std::nullopt});
   ServoStep step;
   for (int k = 0; k < settings.max_consecutive_faults; ++k) {
     EXPECT_FALSE(step.reason.starts_with(kAbandonedPrefix)) << k;
@@ -108,21 +108,21 @@ TEST(ServoStateMachine, ConsecutiveFaultsAbandonTheTarget) {
   EXPECT_EQ(step.state, ServoState::Fault);
   EXPECT_TRUE(step.reason.starts_with(kAbandonedPrefix)) << step.reason;
   // Abandoned is sticky: a good frame does not restart servoing, a new target does.
-  step = machine.onFrame(frameAt(s, s.start_pose));
+  step = machine.onFrame(frameAt(s, s.world.start_pose));
   EXPECT_EQ(step.state, ServoState::Fault);
   EXPECT_TRUE(step.command.isZero(0));
-  machine.setTarget({0, sim::captureScenarioTarget(s, 0, nullptr).desired.s_star, std::nullopt});
-  EXPECT_EQ(machine.onFrame(frameAt(s, s.start_pose)).state, ServoState::Servoing);
+  machine.setTarget({0, pipeline::captureScenarioTarget(s, 0, {}).desired.s_star, std::nullopt});
+  EXPECT_EQ(machine.onFrame(frameAt(s, s.world.start_pose)).state, ServoState::Servoing);
 }
 
 TEST(ServoStateMachine, SilenceFaultsWithoutCountingThenResumesOrAbandons) {
-  const sim::Scenario s = defaultScenario();
-  ServoSettings settings = sim::servoSettings(s);
+  const config::Scenario s = defaultScenario();
+  ServoSettings settings = pipeline::servoSettings(s);
   ServoStateMachine machine(settings);
   // Without a target, silence is nothing to report.
   EXPECT_EQ(machine.onSilence(10.0, 0.08, 5.0).state, ServoState::Idle);
-  machine.setTarget({0, sim::captureScenarioTarget(s, 0, nullptr).desired.s_star, std::nullopt});
-  ASSERT_EQ(machine.onFrame(frameAt(s, s.start_pose)).state, ServoState::Servoing);
+  machine.setTarget({0, pipeline::captureScenarioTarget(s, 0, {}).desired.s_star, std::nullopt});
+  ASSERT_EQ(machine.onFrame(frameAt(s, s.world.start_pose)).state, ServoState::Servoing);
   // Below the timeout: nothing changes.
   EXPECT_EQ(machine.onSilence(0.05, 0.08, 5.0).state, ServoState::Servoing);
   // Many silent ticks (more than max_consecutive_faults): a fault that names the silence, zero
@@ -136,56 +136,56 @@ TEST(ServoStateMachine, SilenceFaultsWithoutCountingThenResumesOrAbandons) {
   // The reason is the same on every tick (the status is published on change only).
   EXPECT_EQ(machine.onSilence(0.3, 0.08, 5.0).reason, machine.onSilence(2.0, 0.08, 5.0).reason);
   // Frames come back: servoing resumes on the next good frame.
-  step = machine.onFrame(frameAt(s, s.start_pose));
+  step = machine.onFrame(frameAt(s, s.world.start_pose));
   EXPECT_EQ(step.state, ServoState::Servoing);
   EXPECT_GT(step.command.norm(), 0.0);
   // A silence as long as abandon_after abandons the target, sticky until a new one.
   step = machine.onSilence(5.0, 0.08, 5.0);
   EXPECT_TRUE(step.reason.starts_with(kAbandonedPrefix)) << step.reason;
   EXPECT_FALSE(machine.targetInProgress());
-  EXPECT_EQ(machine.onFrame(frameAt(s, s.start_pose)).state, ServoState::Fault);
+  EXPECT_EQ(machine.onFrame(frameAt(s, s.world.start_pose)).state, ServoState::Fault);
 }
 
 TEST(ServoStateMachine, SilenceDuringTheExcitationKeepsItsFrameBudget) {
-  sim::Scenario s = defaultScenario();
-  ServoSettings settings = sim::servoSettings(s);
+  config::Scenario s = defaultScenario();
+  ServoSettings settings = pipeline::servoSettings(s);
   settings.excitation_frames = 3;
   settings.excitation_velocity << 0.001, 0, 0, 0, 0, 0;
   ServoStateMachine machine(settings);
-  machine.setTarget({0, sim::captureScenarioTarget(s, 0, nullptr).desired.s_star, std::nullopt});
-  EXPECT_EQ(machine.onFrame(frameAt(s, s.start_pose)).phase, ServoPhase::Excitation);
+  machine.setTarget({0, pipeline::captureScenarioTarget(s, 0, {}).desired.s_star, std::nullopt});
+  EXPECT_EQ(machine.onFrame(frameAt(s, s.world.start_pose)).phase, ServoPhase::Excitation);
   EXPECT_EQ(machine.onSilence(1.0, 0.08, 5.0).state, ServoState::Fault);
   // Two more open-loop frames remain: no frame was lost to the silence.
-  EXPECT_EQ(machine.onFrame(frameAt(s, s.start_pose)).phase, ServoPhase::Excitation);
-  const ServoStep last = machine.onFrame(frameAt(s, s.start_pose));
+  EXPECT_EQ(machine.onFrame(frameAt(s, s.world.start_pose)).phase, ServoPhase::Excitation);
+  const ServoStep last = machine.onFrame(frameAt(s, s.world.start_pose));
   EXPECT_EQ(last.phase, ServoPhase::Excitation);
   EXPECT_TRUE(last.command.isApprox(settings.excitation_velocity));
-  EXPECT_EQ(machine.onFrame(frameAt(s, s.start_pose)).phase, ServoPhase::Servo);
+  EXPECT_EQ(machine.onFrame(frameAt(s, s.world.start_pose)).phase, ServoPhase::Servo);
 }
 
 TEST(ServoStateMachine, ExcitationThenServoThenHoldThenNextTarget) {
-  const sim::Scenario s = defaultScenario();
-  ServoSettings settings = sim::servoSettings(s);
+  const config::Scenario s = defaultScenario();
+  ServoSettings settings = pipeline::servoSettings(s);
   settings.excitation_frames = 3;
   settings.excitation_velocity << 0.001, 0, 0, 0, 0, 0.01;
   settings.hold_frames = {2};
   settings.target_count = 2;
   settings.tolerance = 1e-3;
   ServoStateMachine machine(settings);
-  machine.setTarget({0, sim::captureScenarioTarget(s, 0, nullptr).desired.s_star, std::nullopt});
-  Pose pose = s.start_pose;
+  machine.setTarget({0, pipeline::captureScenarioTarget(s, 0, {}).desired.s_star, std::nullopt});
+  Pose pose = s.world.start_pose;
   for (int k = 0; k < 3; ++k) {
     const ServoStep step = machine.onFrame(frameAt(s, pose));
     EXPECT_EQ(step.phase, ServoPhase::Excitation);
     EXPECT_EQ(step.command, settings.excitation_velocity);
-    pose = applyBodyTwist(pose, step.command, s.control.period);
+    pose = applyBodyTwist(pose, step.command, s.servo.control.period);
   }
   ServoStep step;
   for (int k = 0; k < 1000; ++k) {
     step = machine.onFrame(frameAt(s, pose));
     if (step.state != ServoState::Servoing) break;
     EXPECT_EQ(step.phase, ServoPhase::Servo);
-    pose = applyBodyTwist(pose, step.command, s.control.period);
+    pose = applyBodyTwist(pose, step.command, s.servo.control.period);
   }
   ASSERT_EQ(step.state, ServoState::Holding);
   EXPECT_LT(step.error_norm, 1e-3);
@@ -202,21 +202,21 @@ TEST(ServoStateMachine, ExcitationThenServoThenHoldThenNextTarget) {
 }
 
 TEST(ServoStateMachine, MaxIterationsAbandonsWithoutApplyingTheLastCommand) {
-  const sim::Scenario s = defaultScenario();
-  ServoSettings settings = sim::servoSettings(s);
+  const config::Scenario s = defaultScenario();
+  ServoSettings settings = pipeline::servoSettings(s);
   settings.max_iterations = 5;
   ServoStateMachine machine(settings);
-  machine.setTarget({0, sim::captureScenarioTarget(s, 0, nullptr).desired.s_star, std::nullopt});
+  machine.setTarget({0, pipeline::captureScenarioTarget(s, 0, {}).desired.s_star, std::nullopt});
   ServoStep step;
-  for (int k = 0; k < 5; ++k) step = machine.onFrame(frameAt(s, s.start_pose));
+  for (int k = 0; k < 5; ++k) step = machine.onFrame(frameAt(s, s.world.start_pose));
   EXPECT_EQ(step.state, ServoState::Fault);
   EXPECT_TRUE(step.reason.starts_with(kAbandonedPrefix)) << step.reason;
   EXPECT_TRUE(step.command.isZero(0));
 }
 
 TEST(ServoStateMachine, RejectsMalformedTargets) {
-  const sim::Scenario s = defaultScenario();
-  ServoStateMachine machine(sim::servoSettings(s));
+  const config::Scenario s = defaultScenario();
+  ServoStateMachine machine(pipeline::servoSettings(s));
   EXPECT_THROW(machine.setTarget({0, Eigen::VectorXd::Zero(3), std::nullopt}), std::invalid_argument);
   Eigen::VectorXd bad = Eigen::VectorXd::Zero(5);
   bad[2] = std::nan("");
@@ -226,9 +226,10 @@ TEST(ServoStateMachine, RejectsMalformedTargets) {
 }
 
 TEST(TargetCapture, AMissedPlaneIsAnError) {
-  const sim::Scenario s = defaultScenario();
-  EXPECT_THROW(captureTarget(s.phantom, Pose::fromVector(Vector6d{0, 0, 0.5, 0, 0, 0}), s.featureSet(), 100),
-               std::exception);
+  const config::Scenario s = defaultScenario();
+  EXPECT_THROW(
+      captureTarget(s.world.phantom, Pose::fromVector(Vector6d{0, 0, 0.5, 0, 0, 0}), s.servo.featureSet(), 100),
+      std::exception);
 }
 
 TEST(CommandShaper, LimitsAccelerationAndReachesTheCommand) {

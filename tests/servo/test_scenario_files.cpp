@@ -4,9 +4,14 @@
 #include <filesystem>
 #include <fstream>
 
-#include "sonoservo/sim/scenario.hpp"
+#include "sonoservo/config/scenario.hpp"
 
 namespace sonoservo::sim {
+// The scenario types live in the configuration library.
+using config::ConfigError;
+using config::loadScenarioFile;
+using config::Scenario;
+using config::scenarioFromYaml;
 namespace {
 
 const char* kValid = R"(
@@ -36,10 +41,10 @@ std::string withReplaced(const std::string& from, const std::string& to) {
 
 TEST(ScenarioFile, ValidFileLoads) {
   const Scenario s = scenarioFromYaml(YAML::Load(kValid));
-  EXPECT_EQ(s.feature_names.size(), 5u);
-  EXPECT_DOUBLE_EQ(s.control.law.gain, 0.7);
-  EXPECT_EQ(s.contour_points, 400);
-  EXPECT_EQ(s.normals, "model");
+  EXPECT_EQ(s.servo.feature_names.size(), 5u);
+  EXPECT_DOUBLE_EQ(s.servo.control.law.gain, 0.7);
+  EXPECT_EQ(s.servo.contour_points, 400);
+  EXPECT_EQ(s.servo.normals, config::NormalSource::Model);
 }
 
 TEST(ScenarioFile, ErrorsNameTheKey) {
@@ -57,6 +62,41 @@ TEST(ScenarioFile, ErrorsNameTheKey) {
   EXPECT_NE(errorOf(withReplaced("targets: [{pose: [0, 0, 0.002, 0, 0.1, 0]}]", "targets: []")).find("targets"),
             std::string::npos);
   EXPECT_NE(errorOf(std::string(kValid) + "noise: {contour_std: -1}\n").find("noise.contour_std"), std::string::npos);
+}
+
+// The graph's servo, estimation and segmentation read only the servo's part: a file without a
+// world (what a deployment with a real scanner and arm gives them) loads as a servo file and is
+// refused as a whole scenario.
+TEST(ScenarioFile, AServoFileNeedsNoWorld) {
+  const char* servo_only = R"(
+targets: [{pose: [0, 0, 0.002, 0, 0.1, 0]}, {pose: [0, 0, 0, 0, 0, 0], hold: 5}]
+features: [xg, yg, alpha, sqrt_a, l1]
+normals: curved_line
+excitation: {velocity: [0, 0, 0.002, 0.05, 0, 0], iterations: 40}
+control: {gain: 0.7, tolerance: 1.0e-5}
+)";
+  const Scenario s = scenarioFromYaml(YAML::Load(servo_only), "servo", ".", config::ScenarioPart::Servo);
+  EXPECT_FALSE(s.world.hasPhantom());
+  EXPECT_EQ(s.servo.normals, config::NormalSource::CurvedLine);
+  ASSERT_TRUE(s.servo.estimator.has_value());
+  EXPECT_EQ(s.servo.estimator->resampling.point_count, 400);
+  EXPECT_EQ(s.targets.size(), 2u);
+  EXPECT_EQ(s.targets[1].hold_iterations, 5);
+  EXPECT_DOUBLE_EQ(s.servo.control.law.gain, 0.7);
+  EXPECT_NE(errorOf(servo_only).find("phantom: missing"), std::string::npos);
+  // Given keys are validated either way; a model normal source is left to the component using it.
+  try {
+    scenarioFromYaml(YAML::Load(std::string(servo_only) + "noise: {contour_std: -1}\n"), "servo", ".",
+                     config::ScenarioPart::Servo);
+    ADD_FAILURE() << "a bad key passed";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("noise.contour_std"), std::string::npos);
+  }
+  std::string model = servo_only;
+  model.replace(model.find("normals: curved_line"), 20, "normals: model");
+  model.replace(model.find("excitation:"), 0, "# ");
+  EXPECT_EQ(scenarioFromYaml(YAML::Load(model), "servo", ".", config::ScenarioPart::Servo).servo.normals,
+            config::NormalSource::Model);
 }
 
 TEST(ScenarioFile, MalformedYamlIsReported) {

@@ -3,9 +3,13 @@
 
 #include <cmath>
 
+#include "sonoservo/config/scenario.hpp"
 #include "sonoservo/sim/servo_simulation.hpp"
 
 namespace sonoservo::sim {
+// The scenario types live in the configuration library.
+using config::Scenario;
+using config::scenarioFromYaml;
 namespace {
 
 const char* kEllipsoid = R"(
@@ -32,15 +36,15 @@ TEST_P(ModelBasedEllipsoid, ErrorDecaysAtTheIdealRate) {
   ASSERT_TRUE(r.ok) << r.error;
   const auto& t = r.targets.at(0);
   // Every component decays like (1 - gain T)^k (METHOD 13.6: ratio 0.97197 against 0.972).
-  const double ideal = 1 - s.control.law.gain * s.control.period;
+  const double ideal = 1 - s.servo.control.law.gain * s.servo.control.period;
   const double e0 = r.trace.front().error.norm();
   for (std::size_t k = 1; k < r.trace.size(); ++k) {
     const double ratio = r.trace[k].error.norm() / r.trace[k - 1].error.norm();
     EXPECT_NEAR(ratio, ideal, 2e-3) << "iteration " << k;
   }
-  const double ideal_iterations = std::log(s.control.tolerance / e0) / std::log(ideal);
+  const double ideal_iterations = std::log(s.servo.control.tolerance / e0) / std::log(ideal);
   EXPECT_NEAR(t.iterations, ideal_iterations, 0.02 * ideal_iterations);
-  EXPECT_LT(t.feature_error_norm, s.control.tolerance);
+  EXPECT_LT(t.feature_error_norm, s.servo.control.tolerance);
 }
 
 INSTANTIATE_TEST_SUITE_P(FeatureSets, ModelBasedEllipsoid, ::testing::Values("l1", "l1_over_sqrt_a", "phi1"));
@@ -65,14 +69,15 @@ control: {gain: 0.7, period: 0.04, max_iterations: 1500, tolerance: 1.0e-9}
 
 TEST(ModelBasedEllipsoid, NoisyContoursStillConvergeToANoiseFloor) {
   Scenario s = ellipsoidScenario("l1");
-  s.noise.contour_std = 3e-4;  // 0.3 mm (B4)
-  s.noise.seed = 5;
-  s.control.tolerance = 1e-4;
-  s.control.max_iterations = 600;
+  s.world.noise.contour_std = 3e-4;  // 0.3 mm (B4)
+  s.world.noise.seed = 5;
+  s.servo.control.tolerance = 1e-4;
+  s.servo.control.max_iterations = 600;
   const SimulationResult r = runScenario(s);
   ASSERT_FALSE(r.trace.empty());
   // Bounded: never a huge command, and the error ends two orders of magnitude below its start.
-  for (const auto& row : r.trace) EXPECT_LT(row.velocity.head<3>().norm(), s.control.law.max_linear_velocity + 1e-12);
+  for (const auto& row : r.trace)
+    EXPECT_LT(row.velocity.head<3>().norm(), s.servo.control.law.max_linear_velocity + 1e-12);
   EXPECT_LT(r.trace.back().error.norm(), 0.01 * r.trace.front().error.norm());
 }
 
@@ -93,7 +98,7 @@ class FlakySensor : public SectionSensor {
 TEST(ServoLoopSafety, LostSectionHoldsStillThenReportsTheFault) {
   const Scenario s = ellipsoidScenario("l1");
   Perception p = makeDefaultPerception(s);
-  p.sensor = std::make_unique<FlakySensor>(s.phantom, 10);
+  p.sensor = std::make_unique<FlakySensor>(s.world.phantom, 10);
   const SimulationResult r = runScenario(s, p);
   EXPECT_FALSE(r.ok);
   ASSERT_EQ(r.targets.size(), 1u);
@@ -111,7 +116,7 @@ TEST(ServoLoopSafety, LostSectionHoldsStillThenReportsTheFault) {
 
 TEST(ServoLoopSafety, StartPoseMissingThePhantomIsAnError) {
   Scenario s = ellipsoidScenario("l1");
-  s.start_pose = Pose::fromVector(Vector6d((Vector6d() << 0, 0, 0.5, 0, 0, 0).finished()));
+  s.world.start_pose = Pose::fromVector(Vector6d((Vector6d() << 0, 0, 0.5, 0, 0, 0).finished()));
   const SimulationResult r = runScenario(s);
   EXPECT_FALSE(r.ok);
   EXPECT_NE(r.error.find("start pose"), std::string::npos);

@@ -111,7 +111,7 @@ std::string randomScenario(std::mt19937_64& rng, const std::string& method) {
   return o.str();
 }
 
-CaseOutcome classify(const sim::SimulationResult& r) {
+CaseOutcome classify(const results::RunResult& r) {
   CaseOutcome out;
   if (!r.error.empty()) return {"setup", 0, 0, 0, 0, r.error};
   for (const auto& t : r.targets) {
@@ -138,12 +138,12 @@ CaseOutcome classify(const sim::SimulationResult& r) {
 // Sign of det L (exact normals) at a pose: the sheet of the map pose -> s it lies on. The loop
 // cannot leave its sheet without crossing a fold (det L = 0, where the command blows up), so a
 // target on the other sheet than the servo start is reached at another pose or not at all.
-char determinantSign(const sim::Scenario& s, const Pose& pose) {
+char determinantSign(const config::Scenario& s, const Pose& pose) {
   try {
     phantom::SliceOptions options;
-    options.points = s.contour_points;
-    const auto sections = phantom::slice(s.phantom, pose, options);
-    const double det = s.featureSet().interaction({computeSectionFeatures(sections.front())}).determinant();
+    options.points = s.servo.contour_points;
+    const auto sections = phantom::slice(s.world.phantom, pose, options);
+    const double det = s.servo.featureSet().interaction({computeSectionFeatures(sections.front())}).determinant();
     return det > 0 ? '+' : det < 0 ? '-' : '0';
   } catch (const std::exception&) {
     return '?';
@@ -151,11 +151,11 @@ char determinantSign(const sim::Scenario& s, const Pose& pose) {
 }
 
 // "det start/target/reached" per target, e.g. "-/+/-" when the loop began on the other sheet.
-std::string sheets(const sim::Scenario& s, const sim::SimulationResult& r) {
+std::string sheets(const config::Scenario& s, const results::RunResult& r) {
   std::string out = "det start/target/reached";
   for (std::size_t k = 0; k < r.targets.size(); ++k) {
-    const auto start = std::find_if(r.trace.begin(), r.trace.end(), [&](const sim::TraceRow& row) {
-      return row.target == static_cast<int>(k) && row.phase == sim::Phase::Servo;
+    const auto start = std::find_if(r.trace.begin(), r.trace.end(), [&](const results::TraceRow& row) {
+      return row.target == static_cast<int>(k) && row.phase == results::Phase::Servo;
     });
     if (start == r.trace.end()) continue;
     out += std::string(" ") + determinantSign(s, Pose::fromVector(start->pose)) + "/" +
@@ -166,9 +166,9 @@ std::string sheets(const sim::Scenario& s, const sim::SimulationResult& r) {
 
 CaseOutcome runYaml(const std::string& text, const std::string& name) {
   try {
-    const sim::Scenario s = sim::scenarioFromYaml(YAML::Load(text), name);
-    if (s.featureSet().rows() != 6) return classify(sim::runScenario(s));
-    const sim::SimulationResult r = sim::runScenario(s);
+    const config::Scenario s = config::scenarioFromYaml(YAML::Load(text), name);
+    if (s.servo.featureSet().rows() != 6) return classify(sim::runScenario(s));
+    const results::RunResult r = sim::runScenario(s);
     CaseOutcome out = classify(r);
     if (r.error.empty()) out.detail = sheets(s, r) + (out.detail.empty() ? "" : "; " + out.detail);
     return out;
@@ -190,12 +190,12 @@ double condition(const Eigen::MatrixXd& L) {
 // smallest real part of the eigenvalues of L_true L_est^-1 (the stability condition of METHOD 6).
 class ComparingProvider : public sim::NormalProvider {
  public:
-  ComparingProvider(std::unique_ptr<sim::NormalProvider> inner, const sim::Scenario& s)
-      : inner_(std::move(inner)), scenario_(s), set_(s.featureSet()) {}
+  ComparingProvider(std::unique_ptr<sim::NormalProvider> inner, const config::Scenario& s)
+      : inner_(std::move(inner)), scenario_(s), set_(s.servo.featureSet()) {}
   std::vector<Contour> attach(const std::vector<Contour>& sections, const Pose& pose) override {
     auto out = inner_->attach(sections, pose);
     if (++frame_ % 25 == 0 && !out.empty()) {
-      Contour exact{out[0].points, phantom::normalsAt(scenario_.phantom, pose, out[0].points)};
+      Contour exact{out[0].points, phantom::normalsAt(scenario_.world.phantom, pose, out[0].points)};
       const Eigen::MatrixXd Le = set_.interaction({computeSectionFeatures(out[0])});
       const Eigen::MatrixXd Lt = set_.interaction({computeSectionFeatures(exact)});
       std::printf("%5d", frame_);
@@ -220,30 +220,30 @@ class ComparingProvider : public sim::NormalProvider {
 
  private:
   std::unique_ptr<sim::NormalProvider> inner_;
-  const sim::Scenario& scenario_;
+  const config::Scenario& scenario_;
   FeatureSet set_;
   int frame_ = 0;
 };
 
 void compareRows(const std::string& file) {
-  const sim::Scenario s = sim::loadScenarioFile(file);
+  const config::Scenario s = config::loadScenarioFile(file);
   sim::Perception p = sim::makeDefaultPerception(s);
   p.normals = std::make_unique<ComparingProvider>(std::move(p.normals), s);
-  const sim::SimulationResult r = sim::runScenario(s, p);
+  const results::RunResult r = sim::runScenario(s, p);
   for (const auto& t : r.targets)
     std::printf("target: converged %d |e| %.2e pos %.2e rot %.2e %s\n", t.converged, t.feature_error_norm,
                 t.position_error, t.rotation_error, t.fault.c_str());
 }
 
 void diagnose(const std::string& file) {
-  const sim::Scenario s = sim::loadScenarioFile(file);
-  const sim::SimulationResult r = sim::runScenario(s);
-  const FeatureSet set = s.featureSet();
+  const config::Scenario s = config::loadScenarioFile(file);
+  const results::RunResult r = sim::runScenario(s);
+  const FeatureSet set = s.servo.featureSet();
   for (std::size_t k = 0; k < r.trace.size(); k += 50) {
     const auto& row = r.trace[k];
     phantom::SliceOptions options;
-    options.points = s.contour_points;
-    const auto sections = phantom::slice(s.phantom, Pose::fromVector(row.pose), options);
+    options.points = s.servo.contour_points;
+    const auto sections = phantom::slice(s.world.phantom, Pose::fromVector(row.pose), options);
     if (sections.empty()) continue;
     const SectionFeatures f = computeSectionFeatures(sections.front());
     Eigen::MatrixXd L = set.interaction({f});

@@ -6,9 +6,13 @@
 
 #include "sonoservo/estimation_sim/register.hpp"
 #include "sonoservo/imaging_sim/register.hpp"
+#include "sonoservo/config/scenario.hpp"
 #include "sonoservo/sim/servo_simulation.hpp"
 
 namespace sonoservo::sim {
+// The scenario types live in the configuration library.
+using config::loadScenarioFile;
+using config::Scenario;
 namespace {
 
 Scenario load(const std::string& name) {
@@ -30,7 +34,7 @@ Eigen::VectorXd tailRms(const SimulationResult& r, int target, int frames) {
 
 void expectBothEggTargetsReached(const std::string& name) {
   Scenario s = load(name);
-  s.control.max_iterations = 300;
+  s.servo.control.max_iterations = 300;
   const SimulationResult r = runScenario(s);
   ASSERT_TRUE(r.error.empty()) << r.error;
   ASSERT_EQ(r.targets.size(), 2u);
@@ -59,7 +63,7 @@ TEST(ImagingReproduction, EggStraightLineReachesBothTargets_U2) {
 // excitation sees every frame.
 TEST(ImagingReproduction, BinaryAsymmetricObjectCapturesSixFeaturesFromImages_V1) {
   Scenario s = load("binary_curved_line_6features");
-  s.control.max_iterations = 50;
+  s.servo.control.max_iterations = 50;
   s.targets.resize(1);
   const SimulationResult r = runScenario(s);
   ASSERT_TRUE(r.error.empty()) << r.error;

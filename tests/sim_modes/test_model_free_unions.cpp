@@ -6,9 +6,13 @@
 #include <gtest/gtest.h>
 
 #include "sonoservo/estimation_sim/register.hpp"
+#include "sonoservo/config/scenario.hpp"
 #include "sonoservo/sim/servo_simulation.hpp"
 
 namespace sonoservo::sim {
+// The scenario types live in the configuration library.
+using config::loadScenarioFile;
+using config::Scenario;
 namespace {
 
 Scenario load(const std::string& name) {
@@ -33,7 +37,7 @@ void expectPoseRecovered(const std::string& name) {
     excitation_frames += row.phase == Phase::Excitation;
     EXPECT_EQ(row.status.rfind("fault", 0), std::string::npos) << name << " frame " << row.time << ": " << row.status;
   }
-  EXPECT_GE(excitation_frames, scenario.excitation.iterations);
+  EXPECT_GE(excitation_frames, scenario.servo.excitation.iterations);
 }
 
 TEST(ModelFreeUnions, StraightLineRecoversThePoseOnTheTiltedUnion) {

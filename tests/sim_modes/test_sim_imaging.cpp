@@ -12,10 +12,16 @@
 #include "sonoservo/imaging/volume_generators.hpp"
 #include "sonoservo/imaging/volume_io.hpp"
 #include "sonoservo/imaging_sim/register.hpp"
-#include "sonoservo/sim/result_files.hpp"
+#include "sonoservo/config/scenario.hpp"
+#include "sonoservo/results/result_files.hpp"
 #include "sonoservo/sim/servo_simulation.hpp"
 
 namespace sonoservo::sim {
+// The scenario types live in the configuration library.
+using config::ConfigError;
+using config::loadScenarioFile;
+using config::Scenario;
+using config::scenarioFromYaml;
 namespace {
 
 namespace fs = std::filesystem;
@@ -270,8 +276,8 @@ TEST(ImagingSources, BModeObjectLeavingTheImageHoldsTheProbeStill) { expectHolds
 TEST(ImagingSources, DesiredFeaturesComeFromTheTargetImageAndBothAreRecorded) {
   registerModes();
   Scenario s = loadScenarioFile(source("bringup/scenarios/ellipsoid_model_l1_bmode.yaml"));
-  s.capture = "image";
-  s.control.max_iterations = 150;
+  s.servo.capture = config::Capture::Image;
+  s.servo.control.max_iterations = 150;
   const SimulationResult r = runScenario(s);
   ASSERT_TRUE(r.error.empty()) << r.error;
   const auto& t = r.targets.at(0);
@@ -288,7 +294,7 @@ TEST(ImagingSources, DesiredFeaturesComeFromTheTargetImageAndBothAreRecorded) {
 
 TEST(ImagingSources, ContourScenariosKeepTheExactDesiredFeatures) {
   const Scenario s = loadScenarioFile(source("bringup/scenarios/ellipsoid_model_l1.yaml"));
-  EXPECT_EQ(s.capture, "exact");
+  EXPECT_EQ(s.servo.capture, config::Capture::Exact);
   YAML::Node root = YAML::LoadFile(source("bringup/scenarios/ellipsoid_model_l1.yaml"));
   root["capture"] = "image";
   EXPECT_THROW(scenarioFromYaml(root), ConfigError);  // exact sections form no image

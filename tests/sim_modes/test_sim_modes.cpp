@@ -4,9 +4,15 @@
 
 #include "sonoservo/estimation_sim/register.hpp"
 #include "sonoservo/imaging_sim/register.hpp"
+#include "sonoservo/config/scenario.hpp"
 #include "sonoservo/sim/servo_simulation.hpp"
 
 namespace sonoservo::sim {
+// The scenario types live in the configuration library.
+using config::ConfigError;
+using config::loadScenarioFile;
+using config::Scenario;
+using config::scenarioFromYaml;
 namespace {
 
 Scenario load(const std::string& name) {
@@ -40,7 +46,7 @@ TEST(ModelFree, MissingExcitationIsAConfigError) {
 
 TEST(BMode, RenderedImagesAndSnakeInTheLoopConverge) {
   Scenario s = load("ellipsoid_model_l1_bmode");
-  s.control.max_iterations = 200;
+  s.servo.control.max_iterations = 200;
   Perception perception = makeDefaultPerception(s);
   const SimulationResult r = runScenario(s, perception);
   ASSERT_TRUE(r.error.empty()) << r.error;
@@ -60,7 +66,7 @@ TEST(BMode, RenderedImagesAndSnakeInTheLoopConverge) {
 TEST(BMode, ExactSensorsWriteNoSnapshots) {
   const Scenario s = load("ellipsoid_model_l1");
   Perception perception = makeDefaultPerception(s);
-  EXPECT_FALSE(perception.sensor->writeSnapshot(s.start_pose, {}, {}, "/tmp/unused.png"));
+  EXPECT_FALSE(perception.sensor->writeSnapshot(s.world.start_pose, {}, {}, "/tmp/unused.png"));
 }
 
 }  // namespace

@@ -19,8 +19,8 @@
 #include "graph_host.hpp"
 #include "sonoservo/launch/child_process.hpp"
 #include "sonoservo/launch/mission_component.hpp"
-#include "sonoservo/sim/plots.hpp"
-#include "sonoservo/sim/result_files.hpp"
+#include "sonoservo/results/plots.hpp"
+#include "sonoservo/results/result_files.hpp"
 
 namespace sonoservo::cli {
 namespace {
@@ -50,10 +50,10 @@ std::string selfExecutable() {
   return path.string();
 }
 
-double defaultTimeout(const sim::Scenario& s) {
-  double frames = s.excitation.iterations;
-  for (const auto& t : s.targets) frames += s.control.max_iterations + t.hold_iterations;
-  return 20.0 + 1.5 * frames * s.control.period;  // start-up (discovery) + the frame budget in real time
+double defaultTimeout(const config::Scenario& s) {
+  double frames = s.servo.excitation.iterations;
+  for (const auto& t : s.targets) frames += s.servo.control.max_iterations + t.hold_iterations;
+  return 20.0 + 1.5 * frames * s.servo.control.period;  // start-up (discovery) + the frame budget in real time
 }
 
 /// The running graph: child processes or in-process containers, stopped in a safe order.
@@ -160,7 +160,7 @@ int runLaunch(const LaunchOptions& o) {
   auto& mission = dynamic_cast<launch::MissionComponent&>(missionContainer->component("mission"));
   const double timeout =
       o.timeout > 0 ? o.timeout
-                    : file.mission.timeout.value_or(defaultTimeout(sim::loadScenarioFile(file.scenario.string())));
+                    : file.mission.timeout.value_or(defaultTimeout(config::loadScenarioFile(file.scenario.string())));
 
   Graph graph(file, o);
   graph.start();
@@ -195,16 +195,16 @@ int runLaunch(const LaunchOptions& o) {
   }
   graph.stopRank(1);
   graph.stopRank(2);
-  const sim::SimulationResult result = mission.result();
+  const results::RunResult result = mission.result();
   missionContainer.reset();
 
   const std::filesystem::path out(o.out);
   std::filesystem::create_directories(out);
-  sim::writeSummary(result, out / "summary.json");
-  sim::writeTrace(result, out / "trace.csv");
+  results::writeSummary(result, out / "summary.json");
+  results::writeTrace(result, out / "trace.csv");
   if (!o.no_plots && !result.trace.empty()) {
     std::cout << "plots:";
-    for (const auto& f : sim::writePlots(result, out)) std::cout << " " << f.string();
+    for (const auto& f : results::writePlots(result, out)) std::cout << " " << f.string();
     std::cout << "\n";
   }
   printRunReport(result, out, "sonoservo launch");

@@ -6,8 +6,8 @@
 
 #include "commands.hpp"
 #include "run_report.hpp"
-#include "sonoservo/sim/plots.hpp"
-#include "sonoservo/sim/result_files.hpp"
+#include "sonoservo/results/plots.hpp"
+#include "sonoservo/results/result_files.hpp"
 #include "sonoservo/sim/servo_simulation.hpp"
 
 namespace sonoservo::cli {
@@ -15,9 +15,9 @@ namespace {
 
 // One picture per observed frame, numbered by frame (an image sensor is needed: exact contours
 // form no image).
-void addFrameWriter(const sim::Scenario& scenario, sim::Perception& perception, const std::filesystem::path& dir) {
-  if (scenario.imaging == "contour")
-    throw sim::ConfigError("--frames: this scenario forms no images (imaging: contour); use bmode or binary");
+void addFrameWriter(const config::Scenario& scenario, sim::Perception& perception, const std::filesystem::path& dir) {
+  if (scenario.world.imaging == config::ImagingMode::Contour)
+    throw config::ConfigError("--frames: this scenario forms no images (imaging: contour); use bmode or binary");
   std::filesystem::create_directories(dir);
   sim::SectionSensor* sensor = perception.sensor.get();
   // Numbered by observation (one per trace row that saw an image), not by time step: a target's last
@@ -52,15 +52,15 @@ void addSimCommand(CLI::App& app) {
                   "imaging runs: also write every frame's image as DIR/frame_<n>.png (current contour green,\n"
                   "desired red), for an animation (created)");
   cmd->callback([=] {
-    const sim::Scenario s = sim::loadScenarioFile(*scenario);
+    const config::Scenario s = config::loadScenarioFile(*scenario);
     sim::Perception perception = sim::makeDefaultPerception(s);
     if (!frames->empty()) addFrameWriter(s, perception, *frames);
-    const sim::SimulationResult r = sim::runScenario(s, perception);
+    const results::RunResult r = sim::runScenario(s, perception);
     std::filesystem::create_directories(*out);
-    sim::writeSummary(r, std::filesystem::path(*out) / "summary.json");
-    sim::writeTrace(r, std::filesystem::path(*out) / "trace.csv");
+    results::writeSummary(r, std::filesystem::path(*out) / "summary.json");
+    results::writeTrace(r, std::filesystem::path(*out) / "trace.csv");
     if (!*no_plots) {
-      const auto files = sim::writePlots(r, *out);
+      const auto files = results::writePlots(r, *out);
       std::cout << "plots:";
       for (const auto& f : files) std::cout << " " << f.string();
       for (const auto& f : sim::writeSnapshots(s, r, *perception.sensor, *out)) std::cout << " " << f;

@@ -11,7 +11,7 @@ namespace {
 /// A feature set that fixes fewer than 6 DOF (five features; a symmetric section) leaves the pose
 /// free along the rest: the distance to the capture pose is then not an error of the servo, and
 /// the line says so instead of printing it as "pose error".
-void printPoseDistance(const sim::TargetResult& t, std::size_t feature_rows) {
+void printPoseDistance(const results::TargetResult& t, std::size_t feature_rows) {
   const int dofs =
       t.constrained_dofs >= 0 ? t.constrained_dofs : static_cast<int>(std::min<std::size_t>(feature_rows, 6));
   if (dofs >= 6) {
@@ -25,7 +25,7 @@ void printPoseDistance(const sim::TargetResult& t, std::size_t feature_rows) {
 
 }  // namespace
 
-void printRunReport(const sim::SimulationResult& r, const std::filesystem::path& out, const std::string& command) {
+void printRunReport(const results::RunResult& r, const std::filesystem::path& out, const std::string& command) {
   if (!r.error.empty()) std::cerr << command << ": " << r.error << "\n";
   for (std::size_t i = 0; i < r.targets.size(); ++i) {
     const auto& t = r.targets[i];

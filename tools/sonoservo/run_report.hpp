@@ -3,12 +3,12 @@
 #include <filesystem>
 #include <string>
 
-#include "sonoservo/sim/servo_simulation.hpp"
+#include "sonoservo/results/run_result.hpp"
 
 namespace sonoservo::cli {
 
 /// One line per target (reached or not, iterations, |s - s*|, pose error, fault) and where the
 /// result files are; a run that could not start is reported on stderr as "<command>: <error>".
-void printRunReport(const sim::SimulationResult& result, const std::filesystem::path& out, const std::string& command);
+void printRunReport(const results::RunResult& result, const std::filesystem::path& out, const std::string& command);
 
 }  // namespace sonoservo::cli

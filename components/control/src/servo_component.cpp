@@ -17,11 +17,11 @@
 #include <optional>
 
 #include "message_conversion.hpp"
-#include "sonoservo/sim/servo_settings.hpp"
+#include "sonoservo/pipeline/settings_from_config.hpp"
 #include "sonoservo/pipeline/frame_assembler.hpp"
 #include "sonoservo/pipeline/servo_state_machine.hpp"
 #include "sonoservo/pipeline/target_capture.hpp"
-#include "sonoservo/sim/scenario.hpp"
+#include "sonoservo/config/scenario.hpp"
 
 namespace sonoservo::control {
 namespace {
@@ -36,9 +36,9 @@ using pipeline::ServoTargetSpec;
 using runtime::ComponentOptions;
 using NormalField = msgs::NormalField_;
 
-sim::Scenario loadScenario(const std::string& component, const std::string& path) {
+config::Scenario loadScenario(const std::string& component, const std::string& path) {
   try {
-    return sim::loadScenarioFile(path);
+    return config::loadScenarioFile(path, config::ScenarioPart::Servo);  // no world needed beside real devices
   } catch (const std::exception& e) {
     throw runtime::ParameterError("component '" + component + "': parameter 'scenario': " + e.what());
   }
@@ -76,8 +76,8 @@ class Servo : public runtime::Component {
   // The scenario (features, sections, gains, excitation, holds) is read here, not at construction.
   void onConfigure() override {
     scenario_ = loadScenario(name(), scenario_path_);
-    frame_timeout_ = given_frame_timeout_.value_or(5.0 * scenario_.control.period);
-    machine_.emplace(sim::servoSettings(scenario_));
+    frame_timeout_ = given_frame_timeout_.value_or(5.0 * scenario_.servo.control.period);
+    machine_.emplace(pipeline::servoSettings(scenario_));
     assembler_.emplace(machine_->settings().features.sections());
     labels_ = machine_->settings().features.labels();
   }
@@ -107,8 +107,11 @@ class Servo : public runtime::Component {
             Eigen::Map<const Eigen::VectorXd>(t.s_star().data(), static_cast<Eigen::Index>(t.s_star().size()));
       } else if (t.has_pose()) {
         // s* from a pose: the exact section of the scenario's phantom there (as the simulated loop).
-        spec.s_star = pipeline::captureTarget(scenario_.phantom, graph::fromPoseMsg(t.pose()),
-                                              machine_->settings().features, scenario_.contour_points)
+        if (!scenario_.world.hasPhantom())
+          throw std::invalid_argument("target " + std::to_string(spec.id) +
+                                      " is a pose, which needs the scenario's phantom (give s_star)");
+        spec.s_star = pipeline::captureTarget(scenario_.world.phantom, graph::fromPoseMsg(t.pose()),
+                                              machine_->settings().features, scenario_.servo.contour_points)
                           .s_star;
       } else {
         throw std::invalid_argument("target " + std::to_string(spec.id) + " has neither s_star nor a pose");
@@ -195,7 +198,7 @@ class Servo : public runtime::Component {
   using Clock = std::chrono::steady_clock;
 
   std::string scenario_path_;
-  sim::Scenario scenario_;  ///< from onConfigure
+  config::Scenario scenario_;  ///< from onConfigure
   double max_frame_age_;
   double max_future_stamp_;
   std::optional<double> given_frame_timeout_;

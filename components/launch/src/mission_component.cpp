@@ -10,7 +10,7 @@
 
 #ifdef SONOSERVO_HAVE_GRAPH_CAPTURE
 #include <sonoservo/perception/graph_probe.hpp>
-#include <sonoservo/perception/image_segmenter.hpp>
+#include <sonoservo/pipeline/image_segmenter.hpp>
 #endif
 
 namespace sonoservo::launch {
@@ -35,9 +35,9 @@ Eigen::MatrixXd interactionOf(const msgs::ServoFeatures_& m) {
   return Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 6, Eigen::RowMajor>>(data.data(), m.rows(), 6);
 }
 
-sim::Scenario loadScenario(const std::string& component, const std::string& path) {
+config::Scenario loadScenario(const std::string& component, const std::string& path) {
   try {
-    return sim::loadScenarioFile(path);
+    return config::loadScenarioFile(path);
   } catch (const std::exception& e) {
     throw runtime::ParameterError("component '" + component + "': parameter 'scenario': " + e.what());
   }
@@ -49,10 +49,10 @@ sim::Scenario loadScenario(const std::string& component, const std::string& path
 SectionCapture captureFor(const std::string& mode) {
   if (mode == "scenario") return {};
 #ifdef SONOSERVO_HAVE_GRAPH_CAPTURE
-  return [](const sim::Scenario& scenario, const Pose& pose, int index) {
+  return [](const config::Scenario& scenario, const Pose& pose, int index) {
     auto imager = perception::makeGraphImager(scenario);
-    perception::ImageSegmenter segmenter(imager->geometry(), perception::segmenterSettingsFor(scenario),
-                                         &scenario.phantom);
+    pipeline::ImageSegmenter segmenter(imager->geometry(), pipeline::segmenterSettingsFor(scenario),
+                                       &scenario.world.phantom);
     const cv::Mat image = imager->image(pose, 1000000u + static_cast<std::uint64_t>(index));
     std::vector<Contour> sections;
     for (auto& s : segmenter.segment(image, pose)) sections.push_back(std::move(s.contour));
@@ -99,13 +99,13 @@ struct MissionComponent::Impl {
     t.header().frame_id("world");
     t.target_id(static_cast<std::uint32_t>(index));
     std::string names;
-    for (const auto& n : recorder->scenario().feature_names) names += (names.empty() ? "" : ",") + n;
+    for (const auto& n : recorder->scenario().servo.feature_names) names += (names.empty() ? "" : ",") + n;
     t.feature_set(names);
     const auto& s_star = recorder->target(index).s_star;
     t.s_star(std::vector<double>(s_star.data(), s_star.data() + s_star.size()));
     t.has_pose(true);  // informational: the servo uses s_star when it is given
     t.pose(graph::toPoseMsg(recorder->scenario().targets[index].pose));
-    t.tolerance(recorder->scenario().control.tolerance);
+    t.tolerance(recorder->scenario().servo.control.tolerance);
     if (target.publish(t)) sent = index;
   }
 };
@@ -176,7 +176,7 @@ MissionComponent::~MissionComponent() = default;
 // The scenario is read and every target's s* captured here, not at construction (a capture from
 // images renders and segments one frame per target).
 void MissionComponent::onConfigure() {
-  sim::Scenario scenario = loadScenario(name(), impl_->scenario_path);
+  config::Scenario scenario = loadScenario(name(), impl_->scenario_path);
   std::optional<MissionRecorder> recorder;
   try {
     recorder.emplace(std::move(scenario), captureFor(impl_->capture));
@@ -205,7 +205,7 @@ void MissionComponent::abort(const std::string& reason) {
   if (impl_->recorder) impl_->recorder->abort(reason);
   if (impl_->outcome == MissionAction::None) impl_->outcome = MissionAction::Failed;
 }
-sim::SimulationResult MissionComponent::result() const {
+results::RunResult MissionComponent::result() const {
   std::lock_guard lock(impl_->mutex);
   if (!impl_->recorder) throw std::logic_error("mission '" + name() + "': no result before configure");
   return impl_->recorder->result();

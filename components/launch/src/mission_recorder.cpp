@@ -5,7 +5,8 @@
 
 #include "sonoservo/core/pose_observability.hpp"
 #include "sonoservo/phantom/slicer.hpp"
-#include "sonoservo/sim/scenario_target.hpp"
+#include "sonoservo/hardware/simulated/world_imager.hpp"
+#include "sonoservo/pipeline/scenario_target.hpp"
 
 namespace sonoservo::launch {
 namespace {
@@ -17,21 +18,21 @@ std::string statusText(const StatusSample& s) {
   return std::string(pipeline::toString(s.state));
 }
 
-std::vector<Contour> exactSections(const sim::Scenario& scenario, const Pose& pose) {
-  if (!scenario.hasPhantom()) return {};
+std::vector<Contour> exactSections(const config::Scenario& scenario, const Pose& pose) {
+  if (!scenario.world.hasPhantom()) return {};
   try {
     phantom::SliceOptions options;
-    options.points = scenario.contour_points;
-    return phantom::slice(scenario.phantom, pose, options);
+    options.points = scenario.servo.contour_points;
+    return phantom::slice(scenario.world.phantom, pose, options);
   } catch (const std::exception&) {
     return {};
   }
 }
 
 // s* of the exact section at a pose, or empty when the phantom shows none usable there.
-Eigen::VectorXd exactFeatures(const sim::Scenario& scenario, const FeatureSet& set, const Pose& pose) {
+Eigen::VectorXd exactFeatures(const config::Scenario& scenario, const FeatureSet& set, const Pose& pose) {
   try {
-    return pipeline::captureTarget(scenario.phantom, pose, set, scenario.contour_points).s_star;
+    return pipeline::captureTarget(scenario.world.phantom, pose, set, scenario.servo.contour_points).s_star;
   } catch (const std::exception&) {
     return {};
   }
@@ -39,21 +40,28 @@ Eigen::VectorXd exactFeatures(const sim::Scenario& scenario, const FeatureSet& s
 
 }  // namespace
 
-MissionRecorder::MissionRecorder(sim::Scenario scenario, SectionCapture capture)
-    : scenario_(std::move(scenario)), set_(scenario_.featureSet()) {
+MissionRecorder::MissionRecorder(config::Scenario scenario, SectionCapture capture)
+    : scenario_(std::move(scenario)), set_(scenario_.servo.featureSet()) {
   if (scenario_.targets.empty()) throw std::runtime_error("the scenario has no targets");
-  std::unique_ptr<sim::SectionSensor> sensor;
-  if (!capture && scenario_.capture == "image") sensor = sim::makeDefaultPerception(scenario_).sensor;
+  // The scenario's rule, as `sonoservo sim` captures it: the simulated probe's desired image.
+  std::unique_ptr<hardware::simulated::Imager> imager;
+  if (!capture && scenario_.servo.capture == config::Capture::Image)
+    imager = hardware::simulated::makeWorldImager(scenario_.world);
+  std::uint64_t captures = 0;
+  const pipeline::DesiredSections desired = [&](const Pose& pose, const std::optional<Eigen::Vector2d>& seed) {
+    const std::uint64_t frame = hardware::simulated::captureFrameIndex(captures++);
+    return pipeline::segmentDesiredImage(scenario_, imager->image(pose, frame), imager->geometry(), pose, seed);
+  };
   for (std::size_t i = 0; i < scenario_.targets.size(); ++i) {
     const Pose& pose = scenario_.targets[i].pose;
-    sim::ScenarioTarget target;
+    pipeline::ScenarioTarget target;
     try {
       if (capture) {
         target.desired =
             pipeline::targetFromSections(capture(scenario_, pose, static_cast<int>(i)), set_, "the target image");
-        if (scenario_.hasPhantom()) target.exact_s_star = exactFeatures(scenario_, set_, pose);
+        if (scenario_.world.hasPhantom()) target.exact_s_star = exactFeatures(scenario_, set_, pose);
       } else {
-        target = sim::captureScenarioTarget(scenario_, static_cast<int>(i), sensor.get());
+        target = pipeline::captureScenarioTarget(scenario_, static_cast<int>(i), imager ? desired : nullptr);
       }
     } catch (const std::exception& e) {
       throw std::runtime_error("target " + std::to_string(i) + " cannot be captured: " + e.what());
@@ -70,12 +78,12 @@ void MissionRecorder::onFeatures(const FeatureSample& sample) {
                        (status_->state == ServoState::Holding || status_->state == ServoState::Converged ||
                         status_->state == ServoState::Finished);
   const int index = rows_per_target_[sample.target_id]++;
-  sim::Phase phase = holding ? sim::Phase::Hold : sim::Phase::Servo;
-  if (sample.target_id == 0 && index < scenario_.excitation.iterations) phase = sim::Phase::Excitation;
+  results::Phase phase = holding ? results::Phase::Hold : results::Phase::Servo;
+  if (sample.target_id == 0 && index < scenario_.servo.excitation.iterations) phase = results::Phase::Excitation;
   if (rows_.empty() || phase != last_phase_ || rows_.back().sample.target_id != sample.target_id) phase_iteration_ = 0;
   last_phase_ = phase;
   rows_.push_back(Row{sample, phase, phase_iteration_++, status_ ? statusText(*status_) : "idle"});
-  if (phase == sim::Phase::Servo && sample.target_id == current_) last_servo_row_ = rows_.size() - 1;
+  if (phase == results::Phase::Servo && sample.target_id == current_) last_servo_row_ = rows_.size() - 1;
 }
 
 void MissionRecorder::onCommand(const CommandSample& sample) { commands_.push_back(sample); }
@@ -114,10 +122,10 @@ void MissionRecorder::abort(const std::string& reason) {
 }
 
 void MissionRecorder::closeTarget(bool converged, int iterations, const std::string& fault) {
-  sim::TargetResult r;
+  results::TargetResult r;
   r.converged = converged;
   r.iterations = iterations;
-  r.time = iterations * scenario_.control.period;
+  r.time = iterations * scenario_.servo.control.period;
   r.fault = fault;
   r.target_pose = scenario_.targets[current_].pose;
   r.desired_sections = targets_[current_].sections;
@@ -132,7 +140,7 @@ void MissionRecorder::closeTarget(bool converged, int iterations, const std::str
     r.feature_error = Eigen::VectorXd::Constant(set_.rows(), std::nan(""));
     r.feature_error_norm = std::nan("");
   }
-  r.reached_pose = latestPose().value_or(scenario_.start_pose);
+  r.reached_pose = latestPose().value_or(scenario_.world.start_pose);
   r.position_error = positionDistance(r.reached_pose, r.target_pose);
   r.rotation_error = rotationDistance(r.reached_pose, r.target_pose);
   r.reached_sections = exactSections(scenario_, r.reached_pose);
@@ -155,7 +163,7 @@ bool MissionRecorder::atRest(double window, double max_translation, double max_r
 }
 
 Pose MissionRecorder::poseAt(double stamp) const {
-  if (poses_.empty()) return scenario_.start_pose;
+  if (poses_.empty()) return scenario_.world.start_pose;
   // Poses arrive in stamp order from one robot; take the last one not after the frame.
   auto it =
       std::upper_bound(poses_.begin(), poses_.end(), stamp, [](double t, const PoseSample& p) { return t < p.stamp; });
@@ -163,15 +171,15 @@ Pose MissionRecorder::poseAt(double stamp) const {
   return std::prev(it)->pose;
 }
 
-sim::SimulationResult MissionRecorder::result() const {
-  sim::SimulationResult out;
+results::RunResult MissionRecorder::result() const {
+  results::RunResult out;
   out.labels = set_.labels();
   out.targets = results_;
-  out.initial_sections = exactSections(scenario_, scenario_.start_pose);
+  out.initial_sections = exactSections(scenario_, scenario_.world.start_pose);
   if (static_cast<int>(out.initial_sections.size()) > set_.sections()) out.initial_sections.resize(set_.sections());
   const double t0 = rows_.empty() ? 0.0 : rows_.front().sample.stamp;
   for (const auto& row : rows_) {
-    sim::TraceRow r;
+    results::TraceRow r;
     r.time = row.sample.stamp - t0;
     r.target = row.sample.target_id;
     r.iteration = row.iteration;
@@ -189,7 +197,7 @@ sim::SimulationResult MissionRecorder::result() const {
     out.trace.push_back(std::move(r));
   }
   out.ok = !results_.empty() && static_cast<int>(results_.size()) == targetCount() &&
-           std::all_of(results_.begin(), results_.end(), [](const sim::TargetResult& t) { return t.converged; });
+           std::all_of(results_.begin(), results_.end(), [](const results::TargetResult& t) { return t.converged; });
   out.error = error_;
   return out;
 }

@@ -3,7 +3,6 @@
 #include <sonoservo/runtime/component_registry.hpp>
 
 #include "scenario_source.hpp"
-#include "sonoservo/estimation_sim/register.hpp"
 #include "sonoservo/graph/message_conversions.hpp"
 #include "sonoservo/phantom/slicer.hpp"
 
@@ -25,9 +24,7 @@ EstimationComponent::EstimationComponent(const runtime::ComponentOptions& option
       method_(options.parameters.declare<std::string>(
           "normals", "",
           [](const std::string& v) -> std::optional<std::string> {
-            if (v.empty() || v == "model" || v == "straight_line" || v == "curved_line" || v == "quadric" ||
-                v == "kalman")
-              return std::nullopt;
+            if (v.empty() || config::normalSourceFromName(v)) return std::nullopt;
             return "must be one of model, straight_line, curved_line, quadric, kalman (empty: the scenario's)";
           })),
       pose_history_(options.parameters.declare<int>("pose_history", 500, runtime::check::inRange(1, 100000))),
@@ -45,25 +42,25 @@ EstimationComponent::EstimationComponent(const runtime::ComponentOptions& option
 
 EstimationComponent::~EstimationComponent() = default;
 
+// The scenario's estimator settings for its own method; the thesis tuning of another method the
+// `normals` parameter asks for (the scenario's `estimator:` keys were read for its own method).
+estimation::ModelFreeConfig EstimationComponent::estimatorConfig() const {
+  if (source_ == scenario_->servo.normals) return scenario_->servo.estimator.value();
+  estimation::ModelFreeConfig c = estimation::ModelFreeConfig::defaultsFor(config::estimationMethod(source_));
+  c.resampling.point_count = scenario_->servo.contour_points;
+  return c;
+}
+
 void EstimationComponent::onConfigure() {
-  scenario_ = loadScenarioParameter(name(), scenario_path_);
-  if (method_.empty()) method_ = scenario_->normals;
-  if (method_ == "model" && !scenario_->hasPhantom())
+  scenario_ = loadScenarioParameter(name(), scenario_path_, config::ScenarioPart::Servo);
+  source_ = method_.empty() ? scenario_->servo.normals : config::normalSourceFromName(method_).value();
+  if (source_ == config::NormalSource::Model && !scenario_->world.hasPhantom())
     throw runtime::ParameterError("component '" + name() + "': normals 'model' needs the scenario's phantom");
-  if (method_ != "model") {
-    try {  // validate the estimator settings now, not at the first contour
-      estimation_sim::configFromYaml(method_, scenario_->estimator, scenario_->contour_points);
-    } catch (const std::exception& e) {
-      throw runtime::ParameterError("component '" + name() + "': parameter 'scenario': " + e.what());
-    }
-  }
   stage_.reset();
-  if (method_ != "model")
-    stage_.emplace(estimation_sim::configFromYaml(method_, scenario_->estimator, scenario_->contour_points),
-                   static_cast<int>(kMaxSectionId) + 1);
+  if (source_ != config::NormalSource::Model) stage_.emplace(estimatorConfig(), static_cast<int>(kMaxSectionId) + 1);
   poses_.emplace(static_cast<std::size_t>(pose_history_));
   pending_.clear();
-  logger().info("normals: " + method_);
+  logger().info("normals: " + method());
 }
 
 void EstimationComponent::onPose(const gm::PoseStamped_& msg) {
@@ -125,9 +122,9 @@ void EstimationComponent::process(const so::Contour_& msg, const Pose& world_T_p
   field.header().frame_id("probe");
   field.frame_sequence(msg.frame_sequence());
   field.section_id(msg.section_id());
-  if (method_ == "model") {
+  if (source_ == config::NormalSource::Model) {
     field.points(graph::toPointMsgs(contour.points));
-    field.normals(graph::toVectorMsgs(phantom::normalsAt(scenario_->phantom, world_T_probe, contour.points)));
+    field.normals(graph::toVectorMsgs(phantom::normalsAt(scenario_->world.phantom, world_T_probe, contour.points)));
   } else {
     const pipeline::SectionEstimate e = stage_->update(msg.section_id(), contour, world_T_probe);
     if (!e.hasNormals()) {

@@ -36,7 +36,8 @@ ImagingComponent::~ImagingComponent() = default;
 std::string ImagingComponent::probeName() const { return probe_ ? probe_->name() : "none"; }
 
 void ImagingComponent::onConfigure() {
-  scenario_ = loadScenarioParameter(name(), scenario_path_);  // kept: the imager points to its phantom
+  scenario_ = loadScenarioParameter(name(), scenario_path_,
+                                    config::ScenarioPart::Whole);  // kept: the imager points to its phantom
   try {
     probe_ = std::make_unique<hardware::simulated::SimulatedProbe>(makeGraphImager(*scenario_),
                                                                    [this] { return latestPose(); });

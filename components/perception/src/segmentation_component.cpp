@@ -5,7 +5,7 @@
 #include "scenario_source.hpp"
 #include "sonoservo/graph/message_conversions.hpp"
 #include "sonoservo/imaging/errors.hpp"
-#include "sonoservo/sim/scenario.hpp"
+#include "sonoservo/config/scenario.hpp"
 
 #include <algorithm>
 
@@ -18,8 +18,8 @@ namespace so = sonoservo_msgs::msg::dds_;
 
 namespace {
 
-std::shared_ptr<sim::Scenario> optionalScenario(const std::string& component, const std::string& path) {
-  return path.empty() ? nullptr : loadScenarioParameter(component, path);
+std::shared_ptr<config::Scenario> optionalScenario(const std::string& component, const std::string& path) {
+  return path.empty() ? nullptr : loadScenarioParameter(component, path, config::ScenarioPart::Servo);
 }
 
 imaging::ObjectPolarity parsePolarity(const std::string& text) {
@@ -57,16 +57,18 @@ SegmentationComponent::SegmentationComponent(const runtime::ComponentOptions& op
 // The scenario (method, sections, points, the snake's start) is read here; given parameters win.
 void SegmentationComponent::onConfigure() {
   scenario_ = optionalScenario(name(), given_.scenario);
-  SegmenterSettings settings;
+  pipeline::SegmenterSettings settings;
   try {
-    if (scenario_) settings = segmenterSettingsFor(*scenario_);
+    if (scenario_) settings = pipeline::segmenterSettingsFor(*scenario_);
   } catch (const std::exception& e) {
     throw runtime::ParameterError("component '" + name() + "': parameter 'scenario': " + e.what());
   }
-  if (given_.method != "auto") settings.method = given_.method;
-  if (settings.method == "snake" && !scenario_)
+  if (given_.method != "auto")
+    settings.method = given_.method == "snake" ? config::Segmentation::Snake : config::Segmentation::Threshold;
+  const bool snake = settings.method == config::Segmentation::Snake;
+  if (snake && !scenario_)
     throw runtime::ParameterError("component '" + name() + "': method 'snake' needs a scenario (where it starts)");
-  if (settings.method == "snake" && !settings.seed_point && !scenario_->hasPhantom())
+  if (snake && !settings.seed_point && !scenario_->world.hasPhantom())
     throw runtime::ParameterError("component '" + name() + "': the snake needs probe_image.seed_point or a phantom");
   if (given_.sections) settings.sections = *given_.sections;
   if (given_.points) {
@@ -76,11 +78,12 @@ void SegmentationComponent::onConfigure() {
   settings.binary.threshold = given_.threshold;
   settings.binary.polarity = parsePolarity(given_.polarity);
   if (given_.min_area_px) settings.binary.min_area_px = *given_.min_area_px;
-  if (settings.method == "snake") settings.sections = 1;  // the snake tracks one section
+  if (snake) settings.sections = 1;  // the snake tracks one section
   settings_ = settings;
   if (segmenter_) {  // configured again: the same geometry with the new settings
     const ImageGeometry g = segmenter_->geometry();
-    segmenter_ = std::make_unique<ImageSegmenter>(g, settings_, scenario_ ? &scenario_->phantom : nullptr);
+    segmenter_ =
+        std::make_unique<pipeline::ImageSegmenter>(g, settings_, scenario_ ? &scenario_->world.phantom : nullptr);
   }
 }
 
@@ -103,7 +106,8 @@ void SegmentationComponent::onGeometry(const so::ImageGeometry_& m) {
       segmenter_->geometry().spacing_x == g.spacing_x && segmenter_->geometry().spacing_y == g.spacing_y &&
       segmenter_->geometry().origin == g.origin)
     return;  // the same geometry again (latched re-delivery): keep the snake's track
-  segmenter_ = std::make_unique<ImageSegmenter>(g, settings_, scenario_ ? &scenario_->phantom : nullptr);
+  segmenter_ =
+      std::make_unique<pipeline::ImageSegmenter>(g, settings_, scenario_ ? &scenario_->world.phantom : nullptr);
 }
 
 void SegmentationComponent::onPose(const gm::PoseStamped_& msg) {
@@ -136,7 +140,7 @@ void SegmentationComponent::onImage(const sm::Image_& image) {
                                     [&](const auto& p) { return graph::sameStamp(p.first, image.header().stamp()); });
     if (found != poses_.rend()) pose = found->second;
   }
-  std::vector<SegmentedContour> found;
+  std::vector<pipeline::SegmentedContour> found;
   try {
     found = segmenter_->segment(pixels, pose);
   } catch (const imaging::InvalidImage& e) {  // size not the geometry's, ...
@@ -159,7 +163,7 @@ void SegmentationComponent::onImage(const sm::Image_& image) {
     msg.header().stamp(image.header().stamp());
     msg.header().frame_id("probe");
     msg.frame_sequence(frame_sequence);
-    msg.section_id(static_cast<uint32_t>(i));
+    msg.section_id(found[i].id);
     msg.points(graph::toPointMsgs(found[i].contour.points));
     msg.quality(found[i].quality);
     contour_.publish(msg);

@@ -7,7 +7,7 @@
 
 #include "sonoservo/hardware/simulated/simulated_robot.hpp"
 #include "sonoservo/robot/robot_driver_component.hpp"
-#include "sonoservo/sim/scenario.hpp"
+#include "sonoservo/config/scenario.hpp"
 
 namespace sonoservo::robot {
 
@@ -23,7 +23,7 @@ Pose startPoseFromScenario(const std::string& component, const std::string& path
   const std::string where = "component '" + component + "': parameter 'scenario': ";
   if (!std::filesystem::exists(path)) throw runtime::ParameterError(where + "no such file '" + path + "'");
   try {
-    return sim::loadScenarioFile(path).start_pose;
+    return config::loadScenarioFile(path).world.start_pose;
   } catch (const std::exception& e) {
     throw runtime::ParameterError(where + "'" + path + "': " + e.what());
   }

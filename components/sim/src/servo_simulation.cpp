@@ -7,21 +7,21 @@
 
 #include "sonoservo/core/pose_observability.hpp"
 #include "sonoservo/phantom/slicer.hpp"
-#include "sonoservo/sim/scenario_target.hpp"
-#include "sonoservo/sim/servo_settings.hpp"
+#include "sonoservo/pipeline/scenario_target.hpp"
+#include "sonoservo/pipeline/settings_from_config.hpp"
 
 namespace sonoservo::sim {
 namespace {
 
-using NormalFactory = std::function<std::unique_ptr<NormalProvider>(const Scenario&)>;
-using ImagingFactory = std::function<std::unique_ptr<SectionSensor>(const Scenario&)>;
+using NormalFactory = std::function<std::unique_ptr<NormalProvider>(const config::Scenario&)>;
+using ImagingFactory = std::function<std::unique_ptr<SectionSensor>(const config::Scenario&)>;
 
-std::map<std::string, NormalFactory>& normalFactories() {
-  static std::map<std::string, NormalFactory> factories;
+std::map<config::NormalSource, NormalFactory>& normalFactories() {
+  static std::map<config::NormalSource, NormalFactory> factories;
   return factories;
 }
-std::map<std::string, ImagingFactory>& imagingFactories() {
-  static std::map<std::string, ImagingFactory> factories;
+std::map<config::ImagingMode, ImagingFactory>& imagingFactories() {
+  static std::map<config::ImagingMode, ImagingFactory> factories;
   return factories;
 }
 
@@ -66,12 +66,12 @@ bool targetDone(const pipeline::ServoStep& step) {
 // object) turns them into a command, and the probe moves by that twist for one period.
 class Loop {
  public:
-  Loop(const Scenario& scenario, Perception& perception)
+  Loop(const config::Scenario& scenario, Perception& perception)
       : scenario_(scenario),
         perception_(perception),
-        set_(scenario.featureSet()),
-        machine_(servoSettings(scenario)),
-        pose_(scenario.start_pose) {}
+        set_(scenario.servo.featureSet()),
+        machine_(pipeline::servoSettings(scenario)),
+        pose_(scenario.world.start_pose) {}
 
   SimulationResult run() {
     result_.labels = set_.labels();
@@ -83,8 +83,11 @@ class Loop {
     }
     for (std::size_t i = 0; i < scenario_.targets.size(); ++i) {
       try {
-        targets_.push_back(captureScenarioTarget(scenario_, static_cast<int>(i), perception_.sensor.get()));
-      } catch (const ConfigError&) {
+        targets_.push_back(pipeline::captureScenarioTarget(
+            scenario_, static_cast<int>(i), [this](const Pose& pose, const std::optional<Eigen::Vector2d>& seed) {
+              return perception_.sensor->capture(pose, seed);
+            }));
+      } catch (const config::ConfigError&) {
         throw;  // a bad seed point is the scenario's fault, not the run's
       } catch (const std::exception& e) {
         result_.error = "target " + std::to_string(i) + " cannot be captured: " + e.what();
@@ -130,7 +133,7 @@ class Loop {
         obs ? machine_.onFrame({static_cast<std::uint64_t>(frame_), obs->sections, obs->warming_up})
             : machine_.onBadFrame(problem);
     r = TraceRow{};
-    r.time = frame_ * scenario_.control.period;
+    r.time = frame_ * scenario_.servo.control.period;
     r.target = target;
     r.phase = step.phase == Phase::None ? Phase::Servo : step.phase;
     r.iteration = r.phase == phase_ ? ++phase_frame_ : (phase_frame_ = 0);
@@ -165,7 +168,7 @@ class Loop {
   }
 
   void move(const Twist& v) {
-    pose_ = applyBodyTwist(pose_, v, scenario_.control.period);
+    pose_ = applyBodyTwist(pose_, v, scenario_.servo.control.period);
     ++frame_;
   }
 
@@ -174,7 +177,7 @@ class Loop {
   // start-up, METHOD 9.9), then servoing, then still frames during which the estimators keep
   // receiving contours with no excitation (9.7). A bad frame holds the probe still.
   TargetResult runTarget(int index) {
-    const ScenarioTarget& target = targets_[index];
+    const pipeline::ScenarioTarget& target = targets_[index];
     TargetResult out;
     out.target_pose = scenario_.targets[index].pose;
     out.desired_sections = target.desired.sections;
@@ -217,14 +220,14 @@ class Loop {
       move(step.command);
     }
     move(Twist::Zero());  // the frame that ended the target took its period too
-    out.time = out.iterations * scenario_.control.period;
+    out.time = out.iterations * scenario_.servo.control.period;
     if (last_interaction.size() > 0) out.constrained_dofs = constrainedDofs(last_interaction);
     out.position_error = positionDistance(out.reached_pose, out.target_pose);
     out.rotation_error = rotationDistance(out.reached_pose, out.target_pose);
     return out;
   }
 
-  const Scenario& scenario_;
+  const config::Scenario& scenario_;
   Perception& perception_;
   FeatureSet set_;
   pipeline::ServoStateMachine machine_;
@@ -232,51 +235,54 @@ class Loop {
   long frame_ = 0;
   Phase phase_ = Phase::None;  ///< of the previous frame, for the per-phase frame index
   int phase_frame_ = 0;
-  std::vector<ScenarioTarget> targets_;
+  std::vector<pipeline::ScenarioTarget> targets_;
   std::vector<Contour> current_desired_;  ///< the active target's sections (frame pictures)
   SimulationResult result_;
 };
 
 }  // namespace
 
-void registerNormalSource(const std::string& name, NormalFactory factory) {
-  normalFactories()[name] = std::move(factory);
+void registerNormalSource(config::NormalSource source, NormalFactory factory) {
+  normalFactories()[source] = std::move(factory);
 }
-void registerImagingMode(const std::string& name, ImagingFactory factory) {
-  imagingFactories()[name] = std::move(factory);
+void registerImagingMode(config::ImagingMode mode, ImagingFactory factory) {
+  imagingFactories()[mode] = std::move(factory);
 }
 
-Perception makeDefaultPerception(const Scenario& s) {
+Perception makeDefaultPerception(const config::Scenario& s) {
   Perception p;
-  if (s.imaging == "contour") {
-    p.sensor = std::make_unique<SlicerSensor>(s.phantom, s.contour_points, s.noise.contour_std, s.noise.seed);
-  } else if (auto it = imagingFactories().find(s.imaging); it != imagingFactories().end()) {
+  if (s.world.imaging == config::ImagingMode::Contour) {
+    p.sensor = std::make_unique<SlicerSensor>(s.world.phantom, s.world.contour_points, s.world.noise.contour_std,
+                                              s.world.noise.seed);
+  } else if (auto it = imagingFactories().find(s.world.imaging); it != imagingFactories().end()) {
     p.sensor = it->second(s);
   } else {
-    throw ConfigError("imaging: '" + s.imaging + "' is not available in this build");
+    throw config::ConfigError("imaging: '" + config::imagingModeName(s.world.imaging) +
+                              "' is not available in this build");
   }
-  if (s.normals == "model") {
-    p.normals = std::make_unique<ModelNormals>(s.phantom);
-  } else if (auto it = normalFactories().find(s.normals); it != normalFactories().end()) {
+  if (s.servo.normals == config::NormalSource::Model) {
+    p.normals = std::make_unique<ModelNormals>(s.world.phantom);
+  } else if (auto it = normalFactories().find(s.servo.normals); it != normalFactories().end()) {
     p.normals = it->second(s);
-    p.truth = s.hasPhantom() ? &s.phantom : nullptr;  // a volume alone has no known normals
+    p.truth = s.world.hasPhantom() ? &s.world.phantom : nullptr;  // a volume alone has no known normals
   } else {
-    throw ConfigError("normals: '" + s.normals + "' is not available in this build");
+    throw config::ConfigError("normals: '" + config::normalSourceName(s.servo.normals) +
+                              "' is not available in this build");
   }
   return p;
 }
 
-SimulationResult runScenario(const Scenario& scenario) {
+SimulationResult runScenario(const config::Scenario& scenario) {
   Perception perception = makeDefaultPerception(scenario);
   return runScenario(scenario, perception);
 }
 
-SimulationResult runScenario(const Scenario& scenario, Perception& perception) {
+SimulationResult runScenario(const config::Scenario& scenario, Perception& perception) {
   return Loop(scenario, perception).run();
 }
 
-std::vector<std::string> writeSnapshots(const Scenario& scenario, const SimulationResult& result, SectionSensor& sensor,
-                                        const std::string& dir) {
+std::vector<std::string> writeSnapshots(const config::Scenario& scenario, const SimulationResult& result,
+                                        SectionSensor& sensor, const std::string& dir) {
   std::vector<std::string> files;
   auto write = [&](const Pose& pose, const std::vector<Contour>& current, const std::vector<Contour>& desired,
                    const std::string& name) {
@@ -285,7 +291,7 @@ std::vector<std::string> writeSnapshots(const Scenario& scenario, const Simulati
   };
   const std::vector<Contour> none;
   const auto& first_desired = result.targets.empty() ? none : result.targets.front().desired_sections;
-  write(scenario.start_pose, result.initial_sections, first_desired, "initial");
+  write(scenario.world.start_pose, result.initial_sections, first_desired, "initial");
   for (std::size_t i = 0; i < result.targets.size(); ++i) {
     const auto& t = result.targets[i];
     write(t.target_pose, t.desired_sections, t.desired_sections, "target_" + std::to_string(i + 1));

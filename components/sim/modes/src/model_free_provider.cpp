@@ -3,7 +3,7 @@
 #include "sonoservo/estimation_sim/register.hpp"
 #include "sonoservo/pipeline/section_normals.hpp"
 #include "sonoservo/sim/servo_simulation.hpp"
-#include "sonoservo/sim/yaml_fields.hpp"
+#include "sonoservo/config/config_error.hpp"
 
 namespace sonoservo::estimation_sim {
 namespace {
@@ -40,62 +40,12 @@ class ModelFreeProvider : public sim::NormalProvider {
 
 }  // namespace
 
-estimation::ModelFreeConfig configFromYaml(const std::string& method_name, const YAML::Node& node, int points) {
-  using sim::ConfigError;
-  estimation::ModelFreeConfig c = estimation::ModelFreeConfig::defaultsFor(estimation::parseMethod(method_name));
-  c.resampling.point_count = points;
-  if (node && !node.IsNull()) {
-    const sim::YamlFields f(node, "estimator");
-    f.allowOnly({"beta", "beta0", "f0", "epsilon0", "n_ls", "segment_points", "start_up", "length_scale",
-                 "kalman_measurement_sigma", "kalman_process_sigma", "tangent", "fourier_harmonics", "smooth_points",
-                 "k_guard", "k_max", "max_point_jump", "outlier_angle", "outlier_window"});
-    auto& e = c.estimator;
-    e.beta = f.number("beta", e.beta);
-    if (f.has("beta0")) e.beta0 = f.number("beta0");
-    e.f0 = f.number("f0", e.f0);
-    e.epsilon0 = f.number("epsilon0", e.epsilon0);
-    e.n_ls = f.integer("n_ls", e.n_ls);
-    e.segment_points = f.integer("segment_points", e.segment_points);
-    e.length_scale = f.number("length_scale", e.length_scale);
-    e.kalman_measurement_sigma = f.number("kalman_measurement_sigma", e.kalman_measurement_sigma);
-    e.kalman_process_sigma = f.number("kalman_process_sigma", e.kalman_process_sigma);
-    try {
-      if (f.has("start_up")) e.start_up = estimation::parseStartUp(f.text("start_up"));
-      if (f.has("k_guard")) c.guard.mode = estimation::parseKGuardMode(f.text("k_guard"));
-    } catch (const std::invalid_argument& err) {
-      throw ConfigError(std::string("estimator: ") + err.what());
-    }
-    c.guard.k_max = f.number("k_max", c.guard.k_max);
-    c.outliers.max_angle = f.number("outlier_angle", c.outliers.max_angle);
-    c.outliers.window = f.integer("outlier_window", c.outliers.window);
-    c.health.max_point_jump = f.number("max_point_jump", c.health.max_point_jump);
-    const std::string tangent = f.text("tangent", "central_difference");
-    if (tangent == "fourier") {
-      c.resampling.tangent_source = estimation::TangentSource::FourierSmoothed;
-    } else if (tangent != "central_difference") {
-      throw ConfigError("estimator.tangent: '" + tangent + "' is not supported (use central_difference or fourier)");
-    }
-    c.resampling.fourier_harmonics = f.integer("fourier_harmonics", c.resampling.fourier_harmonics);
-    if (f.has("smooth_points")) {
-      try {
-        c.resampling.smooth_points = f.node("smooth_points").as<bool>();
-      } catch (const YAML::Exception&) {
-        throw ConfigError("estimator.smooth_points: expected true or false");
-      }
-    }
-  }
-  try {
-    c.validate();
-  } catch (const std::invalid_argument& err) {
-    throw ConfigError(std::string("estimator: ") + err.what());
-  }
-  return c;
-}
-
 void registerNormalSources() {
-  for (const char* method : {"straight_line", "curved_line", "quadric", "kalman"})
-    sim::registerNormalSource(method, [method](const sim::Scenario& s) -> std::unique_ptr<sim::NormalProvider> {
-      return std::make_unique<ModelFreeProvider>(configFromYaml(method, s.estimator, s.contour_points), s.sections);
+  using config::NormalSource;
+  for (NormalSource source :
+       {NormalSource::StraightLine, NormalSource::CurvedLine, NormalSource::Quadric, NormalSource::Kalman})
+    sim::registerNormalSource(source, [](const config::Scenario& s) -> std::unique_ptr<sim::NormalProvider> {
+      return std::make_unique<ModelFreeProvider>(s.servo.estimator.value(), s.servo.sections);
     });
 }
 

@@ -20,7 +20,7 @@ class MissionComponent : public runtime::Component {
 
   MissionAction outcome() const;  ///< None while running
   void abort(const std::string& reason);
-  sim::SimulationResult result() const;  ///< throws std::logic_error before configure
+  results::RunResult result() const;  ///< throws std::logic_error before configure
   bool robotAtRest(double window) const;
   std::string lastStatus() const;
 

@@ -2,7 +2,7 @@
 // The launcher's mission and recorder, DDS-free: computes each target's s* (the same capture as the
 // simulated loop), decides when to send the next target (after the servo reports the current one
 // converged and held), records what the graph publishes (servo features and status, commands,
-// probe poses) and assembles the same SimulationResult that `sonoservo sim` writes, so both runs
+// probe poses) and assembles the same results::RunResult that `sonoservo sim` writes, so both runs
 // produce summary.json, trace.csv and plots in one format.
 #include <functional>
 #include <optional>
@@ -11,8 +11,10 @@
 
 #include "sonoservo/pipeline/servo_state_machine.hpp"
 #include "sonoservo/pipeline/target_capture.hpp"
-#include "sonoservo/sim/scenario.hpp"
-#include "sonoservo/sim/servo_simulation.hpp"
+#include "sonoservo/config/scenario.hpp"
+#include "sonoservo/config/scenario.hpp"
+#include "sonoservo/pipeline/target_capture.hpp"
+#include "sonoservo/results/run_result.hpp"
 
 namespace sonoservo::launch {
 
@@ -44,19 +46,19 @@ enum class MissionAction { None, SendTarget, Done, Failed };
 /// The sections (largest first, no normals needed) seen in the image acquired at a target pose:
 /// lets the mission capture s* through the graph's own imaging and segmentation.
 using SectionCapture =
-    std::function<std::vector<Contour>(const sim::Scenario& scenario, const Pose& world_T_probe, int target_index)>;
+    std::function<std::vector<Contour>(const config::Scenario& scenario, const Pose& world_T_probe, int target_index)>;
 
 class MissionRecorder {
  public:
   /// Throws std::runtime_error when a target cannot be captured (its pose sees too few sections).
   /// Without `capture`, s* follows the scenario's `capture` rule exactly as `sonoservo sim` does
-  /// (sim::captureScenarioTarget); with it, s* comes from the sections it returns. Either way
+  /// (pipeline::captureScenarioTarget); with it, s* comes from the sections it returns. Either way
   /// the exact section's s* is kept as exact_desired_features when the phantom shows one.
-  explicit MissionRecorder(sim::Scenario scenario, SectionCapture capture = {});
+  explicit MissionRecorder(config::Scenario scenario, SectionCapture capture = {});
 
   int targetCount() const { return static_cast<int>(targets_.size()); }
   const pipeline::CapturedTarget& target(int index) const { return targets_.at(index); }
-  const sim::Scenario& scenario() const { return scenario_; }
+  const config::Scenario& scenario() const { return scenario_; }
   /// The target to publish now (0 at the start), or -1 when the mission is over.
   int currentTarget() const { return current_; }
   bool finished() const { return current_ < 0; }
@@ -70,7 +72,7 @@ class MissionRecorder {
   void abort(const std::string& reason);
 
   /// The run as `sonoservo sim` reports it (trace velocities and poses matched by stamp).
-  sim::SimulationResult result() const;
+  results::RunResult result() const;
   std::optional<Pose> latestPose() const;
   /// True when the last poses over `window` (s of stamps) moved less than the given bounds.
   bool atRest(double window, double max_translation, double max_rotation) const;
@@ -78,14 +80,14 @@ class MissionRecorder {
  private:
   struct Row {
     FeatureSample sample;
-    sim::Phase phase;
+    results::Phase phase;
     int iteration;
     std::string status;
   };
   void closeTarget(bool converged, int iterations, const std::string& fault);
   Pose poseAt(double stamp) const;
 
-  sim::Scenario scenario_;
+  config::Scenario scenario_;
   FeatureSet set_;
   std::vector<pipeline::CapturedTarget> targets_;
   std::vector<Eigen::VectorXd> exact_;  ///< s* of the exact section per target (empty without one)
@@ -93,11 +95,11 @@ class MissionRecorder {
   std::vector<Row> rows_;
   std::vector<CommandSample> commands_;
   std::vector<PoseSample> poses_;
-  std::vector<sim::TargetResult> results_;
+  std::vector<results::TargetResult> results_;
   std::optional<StatusSample> status_;
   std::vector<int> rows_per_target_;
   int phase_iteration_ = 0;
-  sim::Phase last_phase_ = sim::Phase::Excitation;
+  results::Phase last_phase_ = results::Phase::Excitation;
   std::optional<std::size_t> last_servo_row_;
   std::string error_;
 };

@@ -26,11 +26,12 @@
 #include <memory>
 #include <optional>
 
+#include "sonoservo/config/servo_config.hpp"
 #include "sonoservo/core/pose.hpp"
 #include "sonoservo/pipeline/pose_cache.hpp"
 #include "sonoservo/pipeline/section_normals.hpp"
 
-namespace sonoservo::sim {
+namespace sonoservo::config {
 struct Scenario;
 }
 
@@ -42,12 +43,12 @@ class EstimationComponent : public runtime::Component {
   ~EstimationComponent() override;
 
   std::uint64_t normalsPublished() const { return published_.load(); }
-  std::uint64_t posesReceived() const { return poses_received_.load(); }  ///< usable, into the cache
-  std::uint64_t warmingUpFrames() const { return warming_up_.load(); }    ///< published as warming_up
-  std::uint64_t faultFrames() const { return faults_.load(); }            ///< estimator faults
-  std::uint64_t rejectedContours() const { return rejected_.load(); }     ///< invalid contour, quality 0
-  std::uint64_t unmatchedContours() const { return unmatched_.load(); }   ///< no pose with their stamp
-  const std::string& method() const { return method_; }
+  std::uint64_t posesReceived() const { return poses_received_.load(); }    ///< usable, into the cache
+  std::uint64_t warmingUpFrames() const { return warming_up_.load(); }      ///< published as warming_up
+  std::uint64_t faultFrames() const { return faults_.load(); }              ///< estimator faults
+  std::uint64_t rejectedContours() const { return rejected_.load(); }       ///< invalid contour, quality 0
+  std::uint64_t unmatchedContours() const { return unmatched_.load(); }     ///< no pose with their stamp
+  std::string method() const { return config::normalSourceName(source_); }  ///< once configured
 
  protected:
   void onConfigure() override;
@@ -59,12 +60,15 @@ class EstimationComponent : public runtime::Component {
   bool tryProcess(const ContourPtr& contour);
   void process(const sonoservo_msgs::msg::dds_::Contour_& contour, const Pose& world_T_probe);
 
+  estimation::ModelFreeConfig estimatorConfig() const;
+
   std::string scenario_path_;
-  std::string method_;
+  std::string method_;  ///< the `normals` parameter; empty: the scenario's
+  config::NormalSource source_ = config::NormalSource::Model;
   int pose_history_;
   bool from_robot_;               ///< pose_source robot: robot/probe_pose interpolated at the contour's stamp
   std::int64_t max_pose_gap_ns_;  ///< robot poses further apart than this are not interpolated
-  std::shared_ptr<const sim::Scenario> scenario_;
+  std::shared_ptr<const config::Scenario> scenario_;
   std::optional<pipeline::PoseCache> poses_;       ///< from onConfigure
   std::deque<ContourPtr> pending_;                 ///< contours whose pose has not arrived yet
   std::optional<pipeline::SectionNormals> stage_;  ///< model-free methods; from onConfigure

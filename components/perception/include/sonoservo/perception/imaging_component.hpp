@@ -24,7 +24,7 @@ struct ProbeFrame;
 namespace sonoservo::hardware::simulated {
 struct PoseLookup;
 }
-namespace sonoservo::sim {
+namespace sonoservo::config {
 struct Scenario;
 }
 
@@ -57,7 +57,7 @@ class ImagingComponent : public runtime::Component {
   double rate_;
   double pose_timeout_;
   double max_future_stamp_;  // s: a pose stamped further ahead of this clock is refused
-  std::shared_ptr<const sim::Scenario> scenario_;
+  std::shared_ptr<const config::Scenario> scenario_;
   std::unique_ptr<hardware::ProbeDriver> probe_;
   std::optional<geometry_msgs::msg::dds_::PoseStamped_> latest_pose_;
   bool reporting_stale_ = false;

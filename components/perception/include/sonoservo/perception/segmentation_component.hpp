@@ -24,9 +24,9 @@
 #include "sonoservo/core/contour.hpp"
 #include "sonoservo/core/image_geometry.hpp"
 #include "sonoservo/core/pose.hpp"
-#include "sonoservo/perception/image_segmenter.hpp"
+#include "sonoservo/pipeline/image_segmenter.hpp"
 
-namespace sonoservo::sim {
+namespace sonoservo::config {
 struct Scenario;
 }
 
@@ -40,7 +40,8 @@ class SegmentationComponent : public runtime::Component {
   std::uint64_t framesSegmented() const { return frames_segmented_.load(); }
   std::uint64_t rejectedImages() const { return rejected_images_.load(); }  ///< bad encoding/size/empty, no geometry
   std::uint64_t framesWithoutObject() const { return frames_without_object_.load(); }  ///< or snake lost
-  const std::string& method() const { return settings_.method; }  ///< "binary" or "snake", once configured
+  /// "binary" or "snake", once configured
+  std::string method() const { return config::segmentationName(settings_.method); }
 
  protected:
   void onConfigure() override;
@@ -59,9 +60,9 @@ class SegmentationComponent : public runtime::Component {
   void reject(const std::string& why);
 
   Given given_;
-  SegmenterSettings settings_;
-  std::shared_ptr<const sim::Scenario> scenario_;                            ///< snake: the phantom it starts from
-  std::unique_ptr<ImageSegmenter> segmenter_;                                ///< made when the geometry arrives
+  pipeline::SegmenterSettings settings_;
+  std::shared_ptr<const config::Scenario> scenario_;                         ///< snake: the phantom it starts from
+  std::unique_ptr<pipeline::ImageSegmenter> segmenter_;                      ///< made when the geometry arrives
   std::deque<std::pair<builtin_interfaces::msg::dds_::Time_, Pose>> poses_;  ///< until the snake starts
   std::uint32_t unsequenced_frames_ = 0;
   std::atomic<std::uint64_t> contours_published_{0}, frames_segmented_{0}, rejected_images_{0},

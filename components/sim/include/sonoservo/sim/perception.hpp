@@ -36,7 +36,7 @@ class SectionSensor {
   /// The sections of the desired image: acquired at the target pose and segmented afresh (a
   /// segmentation started at `seed_point`, probe frame, or from the exact section), without
   /// disturbing the frame-to-frame tracking. Throws SectionLost when nothing is found there,
-  /// ConfigError for a seed that cannot start a segmentation; std::logic_error for sensors that
+  /// config::ConfigError for a seed that cannot start a segmentation; std::logic_error for sensors that
   /// form no image.
   virtual std::vector<Contour> capture(const Pose& /*world_T_probe*/,
                                        const std::optional<Eigen::Vector2d>& /*seed_point*/) {

@@ -1,6 +1,7 @@
 #pragma once
 // Strict reading of YAML maps for user-facing files: every unknown key and every missing
-// required key is an error that names the key by its full path (e.g. "control.gain").
+// required key is an error that names the key by its full path (e.g. "control.gain"). Used only
+// inside the configuration parsers: no YAML node leaves this library.
 #include <yaml-cpp/yaml.h>
 
 #include <array>
@@ -9,12 +10,9 @@
 #include <string>
 #include <vector>
 
-namespace sonoservo::sim {
+#include "sonoservo/config/config_error.hpp"
 
-class ConfigError : public std::invalid_argument {
- public:
-  using std::invalid_argument::invalid_argument;
-};
+namespace sonoservo::config {
 
 class YamlFields {
  public:
@@ -44,4 +42,4 @@ class YamlFields {
 /// A 6-vector [x, y, z, tux, tuy, tuz] (or a twist) from a YAML sequence; names `path` on error.
 std::array<double, 6> sixVector(const YAML::Node& node, const std::string& path);
 
-}  // namespace sonoservo::sim
+}  // namespace sonoservo::config

@@ -1,4 +1,4 @@
-#include "sonoservo/sim/plots.hpp"
+#include "sonoservo/results/plots.hpp"
 
 #include <plplot/plstream.h>
 
@@ -7,7 +7,7 @@
 #include <limits>
 #include <string>
 
-namespace sonoservo::sim {
+namespace sonoservo::results {
 namespace {
 
 struct Series {
@@ -86,7 +86,7 @@ void panel(plstream& pls, const std::vector<Series>& series, const char* xlabel,
              widths.data(), nullptr, nullptr, nullptr, nullptr);
 }
 
-std::vector<double> column(const SimulationResult& r, auto get) {
+std::vector<double> column(const RunResult& r, auto get) {
   std::vector<double> out;
   for (const auto& row : r.trace) out.push_back(get(row));
   return out;
@@ -98,7 +98,7 @@ bool isLength(const std::string& label) {
 }
 
 // Lengths in mm, like the thesis's cm plots, so they are visible next to angles and ratios.
-std::vector<Series> featureErrors(const SimulationResult& r, const std::vector<double>& t) {
+std::vector<Series> featureErrors(const RunResult& r, const std::vector<double>& t) {
   std::vector<Series> out;
   for (std::size_t i = 0; i < r.labels.size(); ++i) {
     const double scale = isLength(r.labels[i]) ? 1e3 : 1.0;
@@ -109,7 +109,7 @@ std::vector<Series> featureErrors(const SimulationResult& r, const std::vector<d
   return out;
 }
 
-std::vector<Series> components(const SimulationResult& r, const std::vector<double>& t, auto get, int first,
+std::vector<Series> components(const RunResult& r, const std::vector<double>& t, auto get, int first,
                                const char* const* names) {
   std::vector<Series> out;
   for (int i = 0; i < 3; ++i)
@@ -129,7 +129,7 @@ Series contourSeries(const Contour& c, const std::string& label, int style) {
 
 }  // namespace
 
-std::vector<std::filesystem::path> writePlots(const SimulationResult& r, const std::filesystem::path& dir) {
+std::vector<std::filesystem::path> writePlots(const RunResult& r, const std::filesystem::path& dir) {
   std::vector<std::filesystem::path> files;
   const std::vector<double> t = column(r, [](const TraceRow& row) { return row.time; });
   {
@@ -192,4 +192,4 @@ std::vector<std::filesystem::path> writePlots(const SimulationResult& r, const s
   return files;
 }
 
-}  // namespace sonoservo::sim
+}  // namespace sonoservo::results

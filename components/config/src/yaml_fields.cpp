@@ -1,9 +1,9 @@
-#include "sonoservo/sim/yaml_fields.hpp"
+#include "yaml_fields.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace sonoservo::sim {
+namespace sonoservo::config {
 namespace {
 
 double toNumber(const YAML::Node& n, const std::string& path) {
@@ -92,4 +92,4 @@ std::array<double, 6> sixVector(const YAML::Node& n, const std::string& path) {
   return out;
 }
 
-}  // namespace sonoservo::sim
+}  // namespace sonoservo::config

@@ -3,12 +3,12 @@
 #include <filesystem>
 #include <vector>
 
-#include "sonoservo/sim/servo_simulation.hpp"
+#include "sonoservo/results/run_result.hpp"
 
-namespace sonoservo::sim {
+namespace sonoservo::results {
 
 /// Writes feature_errors.png, velocities.png, trajectory.png, contours.png and, for model-free
 /// runs, normal_errors.png into `dir`. Returns the files written.
-std::vector<std::filesystem::path> writePlots(const SimulationResult& result, const std::filesystem::path& dir);
+std::vector<std::filesystem::path> writePlots(const RunResult& result, const std::filesystem::path& dir);
 
-}  // namespace sonoservo::sim
+}  // namespace sonoservo::results

@@ -1,4 +1,4 @@
-#include "sonoservo/sim/result_files.hpp"
+#include "sonoservo/results/result_files.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-namespace sonoservo::sim {
+namespace sonoservo::results {
 namespace {
 
 nlohmann::json finiteOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
@@ -48,7 +48,7 @@ std::ofstream openForWriting(const std::filesystem::path& file) {
 
 }  // namespace
 
-std::string summaryJson(const SimulationResult& result) {
+std::string summaryJson(const RunResult& result) {
   nlohmann::json j;
   j["ok"] = result.ok;
   j["features"] = result.labels;
@@ -58,11 +58,11 @@ std::string summaryJson(const SimulationResult& result) {
   return j.dump(2);
 }
 
-void writeSummary(const SimulationResult& result, const std::filesystem::path& file) {
+void writeSummary(const RunResult& result, const std::filesystem::path& file) {
   openForWriting(file) << summaryJson(result) << "\n";
 }
 
-void writeTrace(const SimulationResult& result, const std::filesystem::path& file) {
+void writeTrace(const RunResult& result, const std::filesystem::path& file) {
   std::ofstream out = openForWriting(file);
   out << "time,target,phase,iteration";
   for (const char* prefix : {"s_", "s_star_", "error_"})
@@ -95,4 +95,4 @@ void writeTrace(const SimulationResult& result, const std::filesystem::path& fil
   }
 }
 
-}  // namespace sonoservo::sim
+}  // namespace sonoservo::results

@@ -1,0 +1,70 @@
+#pragma once
+// What a scenario says about the simulated world: the object, the probe's start pose, how images
+// form (image physics and geometry, a voxel volume), contour noise. Only simulated devices read it
+// (the simulated probe and robot, the exact slicer, the judges of the results): a component for a
+// real device needs none of it. Lengths in m, angles in rad.
+#include <Eigen/Core>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "sonoservo/core/image_geometry.hpp"
+#include "sonoservo/core/pose.hpp"
+#include "sonoservo/imaging/bmode_model.hpp"
+#include "sonoservo/imaging/volume.hpp"
+#include "sonoservo/imaging/volume_generators.hpp"
+#include "sonoservo/phantom/phantom.hpp"
+
+namespace sonoservo::config {
+
+/// How the simulated probe sees the object (`imaging:`): exact sections from the slicer, B-mode
+/// images, or binary images.
+enum class ImagingMode { Contour, BMode, Binary };
+
+struct NoiseSettings {
+  double contour_std = 0.0;  ///< m, per coordinate, white Gaussian (SCENARIOS: sigma = "amplitude")
+  unsigned long seed = 0;
+};
+
+/// The simulated probe's image (`probe_image:` keys of image physics and geometry).
+struct ProbeImageSettings {
+  ImageGeometry geometry;          ///< default 256 x 256 px, centred on the probe origin
+  imaging::BModeParameters bmode;  ///< speckle seed, frame noise, echogenicity
+  /// `edge_px`: width of the edge ramp of binary images of a phantom (0: hard edges, as the thesis).
+  double binary_edge_px = 0.0;
+};
+
+/// `volume.generate:`, a built-in volume (written to `file` when that does not exist yet).
+struct VolumeGenerator {
+  enum class Shape { Egg, Asymmetric };
+  Shape shape = Shape::Egg;
+  imaging::VolumeBox box;
+  std::uint64_t seed = 1;  ///< speckle (egg only)
+};
+
+/// `volume:`, a voxel volume as the image source, as parsed (loaded by the simulated probe).
+struct VolumeSpec {
+  std::optional<std::filesystem::path> file;   ///< resolved against the scenario file's folder
+  std::optional<VolumeGenerator> generate;     ///< at least one of file and generate is set
+  std::optional<imaging::VolumeContent> kind;  ///< unset: as the file says
+  std::optional<Pose> pose;                    ///< world_T_volume correction, applied after the file's
+  std::optional<Eigen::Vector2f> window;       ///< intensity grey window [low, high]
+};
+
+struct WorldConfig {
+  phantom::Phantom phantom;  ///< the analytic object; empty when a volume is the only truth
+  std::optional<VolumeSpec> volume;
+  Pose start_pose;  ///< world_T_probe at the start
+  ImagingMode imaging = ImagingMode::Contour;
+  ProbeImageSettings probe_image;
+  NoiseSettings noise;
+  int contour_points = 400;  ///< points per exact section (the slicer)
+
+  bool hasPhantom() const { return !phantom.empty(); }
+};
+
+std::string imagingModeName(ImagingMode mode);
+std::string volumeShapeName(VolumeGenerator::Shape shape);
+
+}  // namespace sonoservo::config

@@ -1,0 +1,24 @@
+#pragma once
+// The parsers of the scenario's sections, one per key (internal to the configuration library).
+// Each takes the key's node (null when absent) and throws ConfigError naming the key.
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <string>
+
+#include "sonoservo/config/scenario.hpp"
+
+namespace sonoservo::config::detail {
+
+ControlSettings parseControl(const YAML::Node& node);
+NoiseSettings parseNoise(const YAML::Node& node);
+ExcitationSettings parseExcitation(const YAML::Node& node);
+std::vector<TargetSpec> parseTargets(const YAML::Node& node);
+/// `estimator:` over the thesis tuning of `source` (model-free), with `points` resampled points.
+estimation::ModelFreeConfig parseEstimator(NormalSource source, const YAML::Node& node, int points);
+/// `probe_image:`: the image physics and geometry into `world`, the segmentation keys into `servo`.
+void parseProbeImage(const YAML::Node& node, WorldConfig& world, ServoConfig& servo);
+/// `volume:`; relative files are resolved against `directory`.
+VolumeSpec parseVolume(const YAML::Node& node, const std::filesystem::path& directory);
+
+}  // namespace sonoservo::config::detail

@@ -1,0 +1,200 @@
+#include "sonoservo/pipeline/image_segmenter.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "sonoservo/imaging/arc_length_resampling.hpp"
+#include "sonoservo/imaging/image_checks.hpp"
+#include "sonoservo/phantom/slicer.hpp"
+
+namespace sonoservo::pipeline {
+
+using config::Segmentation;
+
+namespace {
+
+// Area centroid and area of a simple polygon (shoelace).
+std::pair<Eigen::Vector2d, double> centroidAndArea(const std::vector<Eigen::Vector2d>& p) {
+  double a2 = 0;
+  Eigen::Vector2d c = Eigen::Vector2d::Zero();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Eigen::Vector2d& u = p[i];
+    const Eigen::Vector2d& v = p[(i + 1) % p.size()];
+    const double cross = u.x() * v.y() - v.x() * u.y();
+    a2 += cross;
+    c += (u + v) * cross;
+  }
+  if (a2 == 0) return {p.empty() ? Eigen::Vector2d::Zero() : p.front(), 0.0};
+  return {c / (3 * a2), std::abs(a2) / 2};
+}
+
+}  // namespace
+
+SegmenterSettings segmenterSettingsFor(const config::Scenario& s) {
+  SegmenterSettings out;
+  const config::SegmentationSettings& given = s.servo.segmentation;
+  // Exact contours (imaging: contour) reach the graph as binary images with ramped edges.
+  out.method = given.method == Segmentation::Snake ? Segmentation::Snake : Segmentation::Threshold;
+  out.sections = out.method == Segmentation::Snake ? 1 : s.servo.sections;
+  out.binary.resample_points = s.servo.contour_points;
+  out.start_points = s.servo.contour_points;
+  out.snake = given.snake;
+  out.seed_point = given.seed_point;
+  out.binary.threshold = given.binary.threshold;
+  out.binary.polarity = given.binary.polarity;
+  out.binary.min_area_px = given.binary.min_area_px;
+  out.snake.output_points = s.servo.contour_points;
+  return out;
+}
+
+ImageSegmenter::ImageSegmenter(const ImageGeometry& geometry, const SegmenterSettings& settings,
+                               const phantom::Phantom* phantom)
+    : geometry_(geometry), settings_(settings), phantom_(phantom) {
+  geometry_.validate();
+  if (settings_.method == Segmentation::None)
+    throw std::invalid_argument("segmentation method 'none': images need binary or snake");
+  if (settings_.method == Segmentation::Snake) {
+    settings_.snake.validate();
+    if (!settings_.seed_point && !phantom_)
+      throw std::invalid_argument("the snake needs a seed point or a phantom to start from");
+  }
+}
+
+ImageSegmenter::~ImageSegmenter() = default;
+
+bool ImageSegmenter::needsPoseToStart() const {
+  return settings_.method == Segmentation::Snake && !snake_ && !settings_.seed_point;
+}
+
+std::vector<SegmentedContour> ImageSegmenter::segment(const cv::Mat& image, const std::optional<Pose>& world_T_probe) {
+  problem_.clear();
+  imaging::requireMono8Image(image, geometry_, "segmentation");
+  std::vector<SegmentedContour> found =
+      settings_.method == Segmentation::Snake ? segmentSnake(image, world_T_probe) : segmentBinary(image);
+  assignIds(found);
+  // Never hand out a polygon the method cannot use.
+  std::vector<SegmentedContour> usable;
+  for (auto& s : found) {
+    try {
+      validateContour(s.contour);
+      usable.push_back(std::move(s));
+    } catch (const InvalidContour& e) {
+      problem_ = std::string("section contour unusable: ") + e.what();
+    }
+  }
+  std::sort(usable.begin(), usable.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
+  std::erase_if(usable,
+                [&](const SegmentedContour& s) { return s.id >= static_cast<std::uint32_t>(settings_.sections); });
+  return usable;
+}
+
+// `sections` arrive by decreasing area. The first image orders them seed first; later images
+// match them to the previous image's sections (closest centroid pairs first, within the gate).
+void ImageSegmenter::assignIds(std::vector<SegmentedContour>& sections) {
+  if (sections.empty()) return;  // keep the last sections: a dropped frame does not reset the ids
+  std::vector<Tracked> now;
+  for (const auto& s : sections) {
+    const auto [centroid, area] = centroidAndArea(s.contour.points);
+    now.push_back({0, centroid, std::sqrt(area / std::numbers::pi)});
+  }
+  std::vector<bool> taken_id(std::max(tracked_.size(), sections.size()) + 1, false);
+  std::vector<bool> assigned(sections.size(), false);
+  if (tracked_.empty()) {
+    std::size_t first = 0;
+    if (settings_.seed_point) {
+      const auto seeded = std::find_if(sections.begin(), sections.end(), [&](const SegmentedContour& c) {
+        return imaging::insidePolygon(c.contour.points, *settings_.seed_point);
+      });
+      seed_found_ = seeded != sections.end();
+      first = seed_found_ ? static_cast<std::size_t>(seeded - sections.begin()) : 0;
+    }
+    now[first].id = 0;
+    assigned[first] = true;
+    taken_id[0] = true;
+  } else {
+    struct Pair {
+      double distance;
+      std::size_t previous, current;
+    };
+    std::vector<Pair> pairs;
+    for (std::size_t i = 0; i < tracked_.size(); ++i)
+      for (std::size_t j = 0; j < now.size(); ++j) {
+        const double d = (tracked_[i].centroid - now[j].centroid).norm();
+        if (d <= tracked_[i].radius) pairs.push_back({d, i, j});
+      }
+    std::stable_sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.distance < b.distance; });
+    std::vector<bool> used(tracked_.size(), false);
+    for (const Pair& p : pairs) {
+      if (used[p.previous] || assigned[p.current]) continue;
+      used[p.previous] = assigned[p.current] = true;
+      now[p.current].id = tracked_[p.previous].id;
+      if (now[p.current].id < taken_id.size()) taken_id[now[p.current].id] = true;
+    }
+  }
+  // The rest, by decreasing area, take the lowest free ids.
+  std::uint32_t next = 0;
+  for (std::size_t j = 0; j < now.size(); ++j) {
+    if (assigned[j]) continue;
+    while (next < taken_id.size() && taken_id[next]) ++next;
+    now[j].id = next;
+    if (next < taken_id.size()) taken_id[next] = true;
+    ++next;
+  }
+  for (std::size_t j = 0; j < sections.size(); ++j) sections[j].id = now[j].id;
+  tracked_ = std::move(now);
+}
+
+// Raw sub-pixel polygon, then `points` vertices at uniform arc length (the simulator's binary
+// sensor); the section holding the seed point (if any) first.
+std::vector<SegmentedContour> ImageSegmenter::segmentBinary(const cv::Mat& image) {
+  imaging::BinarySegmentationOptions raw = settings_.binary;
+  raw.resample_points = 0;
+  std::vector<SegmentedContour> all;
+  for (auto& s : imaging::segmentBinaryImage(image, geometry_, raw)) {
+    if (imaging::touchesImageBorder(s.contour.points, geometry_)) {
+      problem_ = "the section touches the image border (the object leaves the image)";
+      return {};
+    }
+    if (settings_.binary.resample_points >= 3)
+      s.contour.points = imaging::resampleArcLength(s.contour.points, settings_.binary.resample_points);
+    all.push_back({std::move(s.contour), s.quality});
+  }
+  if (all.empty()) problem_ = "no object in the image";
+  return all;  // by decreasing area
+}
+
+// The snake starts once (the user's click in the thesis's interface: the seed point, or the exact
+// section at this image's pose, as `sonoservo sim` does), then tracks.
+std::vector<SegmentedContour> ImageSegmenter::segmentSnake(const cv::Mat& image,
+                                                           const std::optional<Pose>& world_T_probe) {
+  imaging::SnakeResult r;
+  if (!snake_) {
+    auto snake = std::make_unique<imaging::PolarSnake>(geometry_, settings_.snake);
+    try {
+      if (settings_.seed_point) {
+        r = snake->initialiseFromSeed(image, *settings_.seed_point);
+      } else if (!world_T_probe) {
+        problem_ = "snake not started: no probe pose for this image";
+        return {};
+      } else {
+        const auto exact = phantom::slice(*phantom_, *world_T_probe, {settings_.start_points, std::nullopt});
+        r = snake->initialiseFromContour(image, exact.front());
+      }
+    } catch (const std::exception& e) {  // no section there, seed outside the object, ...
+      problem_ = std::string("snake not started: ") + e.what();
+      return {};
+    }
+    if (r.tracking()) snake_ = std::move(snake);
+  } else {
+    r = snake_->track(image);
+  }
+  if (!r.tracking()) {
+    problem_ = "snake: no section (" + r.reason + ")";
+    return {};
+  }
+  return {SegmentedContour{r.contour, r.quality}};
+}
+
+}  // namespace sonoservo::pipeline
