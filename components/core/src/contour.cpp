@@ -6,6 +6,7 @@
 #include <set>
 
 namespace sonoservo {
+inline namespace core {
 namespace {
 
 double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
@@ -129,4 +130,5 @@ Contour counterClockwise(Contour contour) {
   return contour;
 }
 
+}  // namespace core
 }  // namespace sonoservo

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 namespace sonoservo {
+inline namespace core {
 
 void ControlLawParameters::validate() const {
   if (!(gain > 0.0) || !std::isfinite(gain)) throw std::invalid_argument("control.gain must be a positive number");
@@ -85,4 +86,5 @@ ControlCommand ControlLaw::compute(const Eigen::MatrixXd& L, const Eigen::Vector
   return out;
 }
 
+}  // namespace core
 }  // namespace sonoservo

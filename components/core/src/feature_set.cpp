@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 namespace sonoservo {
+inline namespace core {
 
 double wrapHalfTurn(double angle) {
   const double pi = std::numbers::pi;
@@ -88,4 +89,5 @@ Eigen::VectorXd FeatureSet::error(const Eigen::VectorXd& s, const Eigen::VectorX
   return e;
 }
 
+}  // namespace core
 }  // namespace sonoservo

@@ -5,6 +5,7 @@
 #include "sonoservo/core/pose.hpp"
 
 namespace sonoservo {
+inline namespace core {
 namespace {
 
 constexpr std::array<std::string_view, kFeatureCount> kNames = {
@@ -175,4 +176,5 @@ SectionFeatures computeSectionFeatures(const Contour& input) {
   return out;
 }
 
+}  // namespace core
 }  // namespace sonoservo

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 namespace sonoservo {
+inline namespace core {
 
 void ImageGeometry::validate() const {
   if (width_px <= 0) throw std::invalid_argument("image geometry: width_px must be positive");
@@ -15,4 +16,5 @@ void ImageGeometry::validate() const {
   if (!origin.allFinite()) throw std::invalid_argument("image geometry: origin must be finite");
 }
 
+}  // namespace core
 }  // namespace sonoservo

@@ -1,6 +1,7 @@
 #include "sonoservo/core/moment_interaction.hpp"
 
 namespace sonoservo {
+inline namespace core {
 
 ContourIntegrals contourIntegrals(const Contour& c) { return contourIntegrals(c.points, c.normals); }
 
@@ -53,4 +54,5 @@ MomentInteraction momentInteraction(const Contour& ccw_contour) {
   return momentInteraction(polygonMoments(ccw_contour.points), contourIntegrals(ccw_contour));
 }
 
+}  // namespace core
 }  // namespace sonoservo

@@ -3,6 +3,7 @@
 #include <cmath>
 
 namespace sonoservo {
+inline namespace core {
 namespace {
 
 // Binomial expansion Σ_k Σ_l C(p,k) C(q,l) dx^(p-k) dy^(q-l) m_kl for every p + q <= 3 (METHOD 5.2),
@@ -119,4 +120,5 @@ CentralMoments centralMoments(const RawMoments& raw) {
   return c;
 }
 
+}  // namespace core
 }  // namespace sonoservo

@@ -6,6 +6,7 @@
 #include <vector>
 
 namespace sonoservo {
+inline namespace core {
 
 Eigen::Matrix3d skew(const Eigen::Vector3d& a) {
   Eigen::Matrix3d m;
@@ -112,4 +113,5 @@ Pose parsePose(const std::string& text) {
   return Pose::fromVector(v);
 }
 
+}  // namespace core
 }  // namespace sonoservo

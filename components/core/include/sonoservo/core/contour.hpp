@@ -7,6 +7,7 @@
 #include <vector>
 
 namespace sonoservo {
+inline namespace core {
 
 /// Raised for contours the method cannot use (empty, too few points, NaN, self-intersecting).
 class InvalidContour : public std::invalid_argument {
@@ -36,4 +37,5 @@ Contour counterClockwise(Contour contour);
 /// True when two non-adjacent edges of the closed polygon cross (O(n log n) sweep).
 bool isSelfIntersecting(const std::vector<Eigen::Vector2d>& points);
 
+}  // namespace core
 }  // namespace sonoservo

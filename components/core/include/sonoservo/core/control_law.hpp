@@ -16,6 +16,7 @@
 #include "sonoservo/core/pose.hpp"
 
 namespace sonoservo {
+inline namespace core {
 
 struct ControlLawParameters {
   double gain = 0.7;                  ///< lambda, 1/s
@@ -56,4 +57,5 @@ class ControlLaw {
 /// A zero twist with a Fault status and the reason: the one safe output.
 ControlCommand holdStill(std::string reason);
 
+}  // namespace core
 }  // namespace sonoservo

@@ -8,6 +8,7 @@
 #include "sonoservo/core/features.hpp"
 
 namespace sonoservo {
+inline namespace core {
 
 class FeatureSet {
  public:
@@ -39,4 +40,5 @@ class FeatureSet {
 /// Wraps an angle difference into (-pi/2, pi/2] (alpha is defined modulo pi).
 double wrapHalfTurn(double angle);
 
+}  // namespace core
 }  // namespace sonoservo

@@ -12,6 +12,7 @@
 #include "sonoservo/core/moments.hpp"
 
 namespace sonoservo {
+inline namespace core {
 
 enum class Feature { Xg, Yg, Alpha, SqrtA, L1, L1OverSqrtA, Phi1, Phi2 };
 inline constexpr int kFeatureCount = 8;
@@ -54,4 +55,5 @@ struct SectionFeatures {
 /// section is far from the probe origin.
 SectionFeatures computeSectionFeatures(const Contour& contour);
 
+}  // namespace core
 }  // namespace sonoservo

@@ -6,6 +6,7 @@
 #include <string>
 
 namespace sonoservo {
+inline namespace core {
 
 enum class ProbeKind { Linear, Convex };
 
@@ -29,4 +30,5 @@ struct ImageGeometry {
   void validate() const;
 };
 
+}  // namespace core
 }  // namespace sonoservo

@@ -6,6 +6,7 @@
 #include "sonoservo/core/moments.hpp"
 
 namespace sonoservo {
+inline namespace core {
 
 using RowVector6d = Eigen::Matrix<double, 1, 6>;
 
@@ -41,4 +42,5 @@ MomentInteraction momentInteraction(const RawMoments& moments, const ContourInte
 /// Convenience: orients nothing, validates nothing; contour must be CCW with normals.
 MomentInteraction momentInteraction(const Contour& ccw_contour);
 
+}  // namespace core
 }  // namespace sonoservo

@@ -4,6 +4,7 @@
 #include <vector>
 
 namespace sonoservo {
+inline namespace core {
 
 /// Raw moments m_ij = ∬_S x^i y^j dx dy for i + j <= 3 (METHOD 2.1), in m^(2+i+j).
 struct RawMoments {
@@ -42,4 +43,5 @@ CentralMoments centralMoments(const RawMoments& raw);
 /// Binomial coefficient C(n, k) for small n.
 double binomial(int n, int k);
 
+}  // namespace core
 }  // namespace sonoservo

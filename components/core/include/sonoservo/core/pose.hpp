@@ -5,7 +5,11 @@
 #include <array>
 #include <string>
 
+// The core's namespace is sonoservo::core (folder = target = include prefix = namespace). It is an
+// inline namespace: its vocabulary types (Pose, Twist, Contour, ImageGeometry, FeatureSet) are
+// spoken by every layer, which names them unqualified from within sonoservo.
 namespace sonoservo {
+inline namespace core {
 
 using Vector6d = Eigen::Matrix<double, 6, 1>;
 using Matrix6d = Eigen::Matrix<double, 6, 6>;
@@ -59,4 +63,5 @@ double rotationDistance(const Pose& a, const Pose& b);
 /// Parses "x,y,z,tux,tuy,tuz"; throws std::invalid_argument naming the problem.
 Pose parsePose(const std::string& text);
 
+}  // namespace core
 }  // namespace sonoservo

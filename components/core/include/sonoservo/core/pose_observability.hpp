@@ -6,6 +6,7 @@
 #include <Eigen/SVD>
 
 namespace sonoservo {
+inline namespace core {
 
 /// Singular values of L, each row scaled to unit norm first (the features have different units:
 /// m, rad, m^-1, ...), above `relative_tolerance` times the largest one. 0 for an empty or zero L;
@@ -21,4 +22,5 @@ inline int constrainedDofs(const Eigen::MatrixXd& L, double relative_tolerance =
   return static_cast<int>((sigma.array() > relative_tolerance * sigma(0)).count());
 }
 
+}  // namespace core
 }  // namespace sonoservo
