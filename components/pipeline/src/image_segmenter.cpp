@@ -5,6 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "sonoservo/core/moments.hpp"
 #include "sonoservo/imaging/arc_length_resampling.hpp"
 #include "sonoservo/imaging/image_checks.hpp"
 #include "sonoservo/phantom/slicer.hpp"
@@ -12,25 +13,6 @@
 namespace sonoservo::pipeline {
 
 using config::Segmentation;
-
-namespace {
-
-// Area centroid and area of a simple polygon (shoelace).
-std::pair<Eigen::Vector2d, double> centroidAndArea(const std::vector<Eigen::Vector2d>& p) {
-  double a2 = 0;
-  Eigen::Vector2d c = Eigen::Vector2d::Zero();
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const Eigen::Vector2d& u = p[i];
-    const Eigen::Vector2d& v = p[(i + 1) % p.size()];
-    const double cross = u.x() * v.y() - v.x() * u.y();
-    a2 += cross;
-    c += (u + v) * cross;
-  }
-  if (a2 == 0) return {p.empty() ? Eigen::Vector2d::Zero() : p.front(), 0.0};
-  return {c / (3 * a2), std::abs(a2) / 2};
-}
-
-}  // namespace
 
 SegmenterSettings segmenterSettingsFor(const config::Scenario& s) {
   SegmenterSettings out;
@@ -96,8 +78,9 @@ void ImageSegmenter::assignIds(std::vector<SegmentedContour>& sections) {
   if (sections.empty()) return;  // keep the last sections: a dropped frame does not reset the ids
   std::vector<Tracked> now;
   for (const auto& s : sections) {
-    const auto [centroid, area] = centroidAndArea(s.contour.points);
-    now.push_back({0, centroid, std::sqrt(area / std::numbers::pi)});
+    const Eigen::Vector3d m = areaAndFirstMoments(s.contour.points);  // m00, m10, m01 (METHOD 2)
+    const Eigen::Vector2d centroid = m.x() != 0 ? Eigen::Vector2d(m.tail<2>() / m.x()) : s.contour.points.front();
+    now.push_back({0, centroid, std::sqrt(std::abs(m.x()) / std::numbers::pi)});
   }
   std::vector<bool> taken_id(std::max(tracked_.size(), sections.size()) + 1, false);
   std::vector<bool> assigned(sections.size(), false);

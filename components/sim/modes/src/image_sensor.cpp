@@ -33,8 +33,8 @@ pipeline::SegmenterSettings checkedSettings(const config::Scenario& scenario) {
 ImageSensor::ImageSensor(const config::Scenario& scenario, std::unique_ptr<hardware::simulated::Imager> probe)
     : scenario_(scenario),
       probe_(std::move(probe)),
-      settings_(checkedSettings(scenario)),
-      segmenter_(probe_->geometry(), settings_, scenario.world.hasPhantom() ? &scenario.world.phantom : nullptr) {}
+      segmenter_(probe_->geometry(), checkedSettings(scenario),
+                 scenario.world.hasPhantom() ? &scenario.world.phantom : nullptr) {}
 
 std::vector<Contour> ImageSensor::observe(const Pose& world_T_probe) {
   last_image_ = probe_->image(world_T_probe, frame_++);
@@ -43,11 +43,12 @@ std::vector<Contour> ImageSensor::observe(const Pose& world_T_probe) {
   const bool first = !started_;
   if (!found.empty()) started_ = true;
   // A seed that starts nothing is the scenario's error (the user clicked outside the object).
-  if (first && settings_.seed_point && !found.empty() && !segmenter_.seedFound())
-    throw ConfigError("probe_image.seed_point: " + seedText(*settings_.seed_point) +
+  const pipeline::SegmenterSettings& settings = segmenter_.settings();
+  if (first && settings.seed_point && !found.empty() && !segmenter_.seedFound())
+    throw ConfigError("probe_image.seed_point: " + seedText(*settings.seed_point) +
                       " is outside every section of the image (seed outside the object)");
-  if (first && settings_.seed_point && found.empty() && settings_.method == Segmentation::Snake)
-    throw ConfigError("probe_image.seed_point: " + seedText(*settings_.seed_point) +
+  if (first && settings.seed_point && found.empty() && settings.method == Segmentation::Snake)
+    throw ConfigError("probe_image.seed_point: " + seedText(*settings.seed_point) +
                       ": cannot start the segmentation there: " + segmenter_.lastProblem());
   if (found.empty()) throw sim::SectionLost(segmenter_.lastProblem());
   return contoursOf(std::move(found));

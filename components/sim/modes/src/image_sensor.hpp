@@ -27,7 +27,6 @@ class ImageSensor : public sim::SectionSensor {
  private:
   const config::Scenario& scenario_;
   std::unique_ptr<hardware::simulated::Imager> probe_;
-  pipeline::SegmenterSettings settings_;
   pipeline::ImageSegmenter segmenter_;
   bool started_ = false;
   std::uint64_t frame_ = 0, captures_ = 0;
