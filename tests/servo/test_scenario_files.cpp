@@ -62,6 +62,15 @@ TEST(ScenarioFile, ErrorsNameTheKey) {
   EXPECT_NE(errorOf(withReplaced("targets: [{pose: [0, 0, 0.002, 0, 0.1, 0]}]", "targets: []")).find("targets"),
             std::string::npos);
   EXPECT_NE(errorOf(std::string(kValid) + "noise: {contour_std: -1}\n").find("noise.contour_std"), std::string::npos);
+  // Sizes from the file are bounded before anything is allocated from them.
+  const std::string binary = std::string(kValid) + "imaging: binary\n";
+  EXPECT_EQ(errorOf(binary + "probe_image: {pixels: [8192, 16]}\n"), "");
+  EXPECT_NE(errorOf(binary + "probe_image: {pixels: [8193, 16]}\n").find("probe_image.pixels: expected 16 .. 8192"),
+            std::string::npos);
+  EXPECT_NE(errorOf(binary + "probe_image: {pixels: [1.0e30, 100]}\n").find("probe_image.pixels"), std::string::npos);
+  EXPECT_EQ(errorOf(std::string(kValid) + "contour_points: 100000\n"), "");
+  EXPECT_NE(errorOf(std::string(kValid) + "contour_points: 100001\n").find("contour_points: at most 100000"),
+            std::string::npos);
 }
 
 // The graph's servo, estimation and segmentation read only the servo's part: a file without a
