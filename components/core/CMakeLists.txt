@@ -7,6 +7,7 @@ add_library(sonoservo_core
   src/moment_interaction.cpp
   src/features.cpp
   src/feature_set.cpp
-  src/control_law.cpp)
+  src/control_law.cpp
+  src/force_loop.cpp)
 target_include_directories(sonoservo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(sonoservo_core PUBLIC Eigen3::Eigen)

@@ -3,10 +3,11 @@
 # sonoservo_results'..
 add_library(sonoservo_sim
   src/perception.cpp
+  src/probe_motion.cpp
   src/servo_simulation.cpp)
 target_include_directories(sonoservo_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(sonoservo_sim PUBLIC sonoservo_core sonoservo_phantom sonoservo_config sonoservo_pipeline
-                                           sonoservo_results)
+                                           sonoservo_results sonoservo_hardware_simulated)
 
 # Model-free normals for the simulator, when the estimation library is in the build.
 if(TARGET sonoservo_estimation)

@@ -91,6 +91,15 @@ std::vector<ScenarioExpectation> build() {
                  {withNormals(near(502, 1e-6), 0.749), withNormals(near(537, 1e-6), 1.283)},
                  {},
                  "502 + 537 with 250 still frames between"});
+  // --- in contact, vy under force control (METHOD 10.4) ---
+  {
+    TargetBounds b = near(321, 1e-5);
+    b.forceMean = {1.99, 2.01};          // measured 1.9995 N
+    b.maxForceRmsError = 1.15 * 0.0508;  // measured 0.0508 N: the sensor's 0.05 N of noise
+    b.maxForce = 1.15 * 2.178;           // measured 2.178 N
+    all.push_back(
+        {"ellipsoid_contact_force", true, {b}, {}, "321 to 1e-5, force 2.000 N, RMS error 0.0508 N, max 2.18 N"});
+  }
   // --- six features on unions (pose recovered) ---
   all.push_back({"union_model_6features",
                  true,

@@ -26,8 +26,11 @@ struct TargetBounds {
   std::optional<double> minPositionError;       ///< m: the symmetric ellipsoid's non-unique pose
   std::optional<double> maxNormalErrorMeanDeg;  ///< model-free runs with a known truth
   std::optional<double> minNormalErrorMeanDeg;
-  std::optional<double> maxCentroidError;  ///< m, hypot of the final xg, yg errors
-  int floorRows = 0;                       ///< last rows of the target the floors are taken over
+  std::optional<double> maxCentroidError;              ///< m, hypot of the final xg, yg errors
+  std::optional<std::pair<double, double>> forceMean;  ///< N, [min, max] of force_mean (force control)
+  std::optional<double> maxForceRmsError;              ///< N
+  std::optional<double> maxForce;                      ///< N, the target's max_force
+  int floorRows = 0;                                   ///< last rows of the target the floors are taken over
   std::vector<FloorBound> floors;
 };
 

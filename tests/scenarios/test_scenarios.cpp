@@ -172,6 +172,16 @@ TEST_P(ScenarioRun, ReproducesItsFigures) {
     if (b.minNormalErrorMeanDeg) {
       EXPECT_GE(t.at("normal_error_mean_deg").get<double>(), *b.minNormalErrorMeanDeg);
     }
+    if (b.forceMean) {
+      EXPECT_GE(t.at("force_mean").get<double>(), b.forceMean->first);
+      EXPECT_LE(t.at("force_mean").get<double>(), b.forceMean->second);
+    }
+    if (b.maxForceRmsError) {
+      EXPECT_LE(t.at("force_rms_error").get<double>(), *b.maxForceRmsError);
+    }
+    if (b.maxForce) {
+      EXPECT_LE(t.at("max_force").get<double>(), *b.maxForce);
+    }
     if (b.maxCentroidError) {
       EXPECT_LE(std::hypot(featureError(summary, t, "xg"), featureError(summary, t, "yg")), *b.maxCentroidError);
     }

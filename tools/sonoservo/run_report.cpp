@@ -1,6 +1,7 @@
 #include "run_report.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <iomanip>
 #include <iostream>
 
@@ -33,6 +34,9 @@ void printRunReport(const results::RunResult& r, const std::filesystem::path& ou
               << " iterations (" << t.time << " s), |s - s*| = " << std::setprecision(3) << t.feature_error_norm;
     printPoseDistance(t, r.labels.size());
     if (!t.fault.empty()) std::cout << ", fault: " << t.fault;
+    if (std::isfinite(t.force_mean))
+      std::cout << "; force " << t.force_mean << " N (RMS error " << t.force_rms_error << " N)";
+    if (std::isfinite(t.max_force)) std::cout << ", max force " << t.max_force << " N";
     std::cout << "\n";
   }
   std::cout << "results: " << (out / "summary.json").string() << ", " << (out / "trace.csv").string() << "\n";

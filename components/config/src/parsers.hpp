@@ -11,6 +11,8 @@
 namespace sonoservo::config::detail {
 
 ControlSettings parseControl(const YAML::Node& node);
+/// `force:`, the force loop of hybrid control (METHOD 10.4).
+ForceLoopParameters parseForce(const YAML::Node& node);
 NoiseSettings parseNoise(const YAML::Node& node);
 ExcitationSettings parseExcitation(const YAML::Node& node);
 std::vector<TargetSpec> parseTargets(const YAML::Node& node);
@@ -18,6 +20,10 @@ std::vector<TargetSpec> parseTargets(const YAML::Node& node);
 estimation::ModelFreeConfig parseEstimator(NormalSource source, const YAML::Node& node, int points);
 /// `probe_image:`: the image physics and geometry into `world`, the segmentation keys into `servo`.
 void parseProbeImage(const YAML::Node& node, WorldConfig& world, ServoConfig& servo);
+/// `contact:` (the face width defaults to the image width of `world`, whose probe_image is parsed).
+ContactSettings parseContact(const YAML::Node& node, const WorldConfig& world);
+/// `force_sensor:` (null: the defaults).
+ForceSensorSettings parseForceSensor(const YAML::Node& node);
 /// `volume:`; relative files are resolved against `directory`.
 VolumeSpec parseVolume(const YAML::Node& node, const std::filesystem::path& directory);
 

@@ -53,6 +53,16 @@ void parseWorld(const YamlFields& f, const std::filesystem::path& directory, Sce
     throw ConfigError("volume: a volume is imaged; use imaging: bmode (intensity or labels) or binary (labels)");
 }
 
+// `contact:` and its sensor, after probe_image (the face spans the image unless said otherwise).
+void parseBody(const YamlFields& f, ScenarioPart part, WorldConfig& w) {
+  if (f.has("contact")) w.contact = detail::parseContact(f.node("contact"), w);
+  if (f.has("force_sensor") && !w.contact)
+    throw ConfigError("force_sensor: only with contact: (a force sensor measures the contact with the body)");
+  if (part == ScenarioPart::Whole && f.has("force") && !w.contact)
+    throw ConfigError("force: needs contact: in a simulation (there is no force without a body to touch)");
+  w.force_sensor = detail::parseForceSensor(optionalNode(f, "force_sensor"));
+}
+
 void parseServo(const YamlFields& f, const WorldConfig& world, ScenarioPart part, ServoConfig& s) {
   const bool whole = part == ScenarioPart::Whole;
   s.feature_names = f.texts("features");
@@ -74,6 +84,10 @@ void parseServo(const YamlFields& f, const WorldConfig& world, ScenarioPart part
     throw ConfigError("excitation: model-free normals (normals: " + normalSourceName(s.normals) +
                       ") need an open-loop excitation {velocity: [6 values], iterations: n} with out-of-plane motion");
   s.control = detail::parseControl(optionalNode(f, "control"));
+  if (f.has("force")) {
+    s.force = detail::parseForce(f.node("force"));
+    s.control.law.excluded_axis = s.force->axis;
+  }
   s.segmentation.snake.output_points = s.contour_points;
   s.segmentation.method = world.imaging == ImagingMode::BMode    ? Segmentation::Snake
                           : world.imaging == ImagingMode::Binary ? Segmentation::Threshold
@@ -94,7 +108,8 @@ Scenario scenarioFromYaml(const YAML::Node& root, const std::string& name, const
                           ScenarioPart part) {
   const YamlFields f(root, "");
   f.allowOnly({"phantom", "probe", "targets", "features", "sections", "normals", "estimator", "excitation",
-               "contour_points", "control", "noise", "imaging", "probe_image", "volume", "capture", "description"});
+               "contour_points", "control", "noise", "imaging", "probe_image", "volume", "capture", "contact",
+               "force_sensor", "force", "description"});
   Scenario s;
   s.name = name;
   s.directory = directory;
@@ -102,6 +117,7 @@ Scenario scenarioFromYaml(const YAML::Node& root, const std::string& name, const
   s.targets = detail::parseTargets(f.node("targets"));
   parseServo(f, s.world, part, s.servo);
   detail::parseProbeImage(optionalNode(f, "probe_image"), s.world, s.servo);
+  parseBody(f, part, s.world);
   return s;
 }
 

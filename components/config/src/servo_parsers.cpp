@@ -1,4 +1,6 @@
-// The servo's keys of a scenario: control, excitation, targets, estimator.
+// The servo's keys of a scenario: control, force, excitation, targets, estimator.
+#include <algorithm>
+
 #include "parsers.hpp"
 #include "yaml_fields.hpp"
 
@@ -32,6 +34,39 @@ std::vector<TargetSpec> parseTargets(const YAML::Node& node) {
     targets.push_back(spec);
   }
   return targets;
+}
+
+ForceLoopParameters parseForce(const YAML::Node& node) {
+  const YamlFields f(node, "force");
+  f.allowOnly({"axis", "desired", "gain", "max", "max_speed", "approach_speed", "approach_distance", "retract_speed",
+               "contact_lost_below", "priority"});
+  ForceLoopParameters p;
+  const std::string axis = f.text("axis", "y");
+  if (axis != "x" && axis != "y" && axis != "z")
+    throw ConfigError("force.axis: '" + axis + "' is not a translation of the probe (use x, y or z)");
+  p.axis = axis[0] - 'x';
+  p.desired = f.number("desired");
+  p.gain = f.number("gain", p.gain);
+  p.max = f.number("max");
+  p.max_speed = f.number("max_speed", p.max_speed);
+  p.approach_speed = f.number("approach_speed", p.approach_speed);
+  p.approach_distance = f.number("approach_distance", p.approach_distance);
+  p.retract_speed = f.number("retract_speed", p.retract_speed);
+  p.contact_lost_below = f.number("contact_lost_below", std::min(p.contact_lost_below, p.desired / 2));
+  if (f.has("priority")) {
+    const YamlFields priority(f.node("priority"), "force.priority");
+    priority.allowOnly({"above", "below"});
+    p.priority_above = priority.number("above");
+    p.priority_below = priority.number("below");
+  }
+  try {
+    p.validate();
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(e.what());
+  }
+  if (p.max_speed > 0.1 || p.approach_speed > 0.05 || p.retract_speed > 0.1)
+    throw ConfigError("force: speeds at most 0.1 m/s (max_speed, retract_speed), 0.05 m/s (approach_speed)");
+  return p;
 }
 
 ControlSettings parseControl(const YAML::Node& node) {

@@ -92,6 +92,47 @@ void parseProbeImage(const YAML::Node& node, WorldConfig& world, ServoConfig& se
   }
 }
 
+ContactSettings parseContact(const YAML::Node& node, const WorldConfig& world) {
+  const YamlFields f(node, "contact");
+  f.allowOnly({"plane", "stiffness", "damping", "face_width"});
+  ContactSettings c;
+  const YamlFields plane(f.node("plane"), "contact.plane");
+  plane.allowOnly({"point", "normal"});
+  const auto point = plane.numbers("point", 3), normal = plane.numbers("normal", 3);
+  c.point = Eigen::Vector3d(point[0], point[1], point[2]);
+  const Eigen::Vector3d n(normal[0], normal[1], normal[2]);
+  if (!n.allFinite() || !(n.norm() > 1e-9)) throw ConfigError("contact.plane.normal: must be a non-zero direction");
+  c.normal = n.normalized();  // a direction as written; unit from here on
+  c.stiffness = f.number("stiffness");
+  c.damping = f.number("damping", 0.0);
+  // A linear probe's elements span the image width, unless the face is said to be narrower.
+  const bool imaged = world.imaging != ImagingMode::Contour;
+  c.face_width = f.number("face_width", imaged ? world.probe_image.geometry.width() : c.face_width);
+  c.validate();
+  return c;
+}
+
+ForceSensorSettings parseForceSensor(const YAML::Node& node) {
+  ForceSensorSettings s;
+  if (!node || node.IsNull()) return s;
+  const YamlFields f(node, "force_sensor");
+  f.allowOnly({"rate", "force_noise", "torque_noise", "bias", "force_range", "torque_range", "seed"});
+  s.rate = f.number("rate", s.rate);
+  s.force_noise = f.number("force_noise", s.force_noise);
+  s.torque_noise = f.number("torque_noise", s.torque_noise);
+  if (f.has("bias")) {
+    const auto b = f.numbers("bias", 6);
+    for (int i = 0; i < 6; ++i) s.bias[i] = b[static_cast<std::size_t>(i)];
+  }
+  s.force_range = f.number("force_range", s.force_range);
+  s.torque_range = f.number("torque_range", s.torque_range);
+  const int seed = f.integer("seed", 0);
+  if (seed < 0) throw ConfigError("force_sensor.seed: must be >= 0");
+  s.seed = static_cast<std::uint64_t>(seed);
+  s.validate();
+  return s;
+}
+
 VolumeSpec parseVolume(const YAML::Node& node, const std::filesystem::path& directory) {
   const YamlFields f(node, "volume");
   f.allowOnly({"file", "kind", "pose", "window", "generate"});

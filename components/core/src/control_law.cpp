@@ -13,6 +13,8 @@ void ControlLawParameters::validate() const {
   if (!(max_condition > 1.0)) throw std::invalid_argument("control.max_condition must be greater than 1");
   if (!(max_linear_velocity > 0.0)) throw std::invalid_argument("control.max_linear_velocity must be positive");
   if (!(max_angular_velocity > 0.0)) throw std::invalid_argument("control.max_angular_velocity must be positive");
+  if (excluded_axis < -1 || excluded_axis > 5)
+    throw std::invalid_argument("control law: excluded_axis must be -1 .. 5");
 }
 
 std::string_view toString(ControlStatus status) {
@@ -55,7 +57,21 @@ ControlCommand ControlLaw::compute(const Eigen::MatrixXd& L, const Eigen::Vector
   if (L.rows() < 1) return holdStill("no features");
   if (!L.allFinite()) return holdStill("interaction matrix is not finite");
   if (!error.allFinite()) return holdStill("feature error is not finite");
+  const int excluded = parameters_.excluded_axis;
+  if (excluded < 0) return limited(solve(L, error));
+  // The columns vision drives (all but the excluded one), solved alone; the excluded component is 0.
+  Eigen::MatrixXd reduced(L.rows(), 5);
+  for (int c = 0, k = 0; c < 6; ++c)
+    if (c != excluded) reduced.col(k++) = L.col(c);
+  ControlCommand out = solve(reduced, error);
+  if (out.status == ControlStatus::Fault) return out;
+  const Eigen::VectorXd five = out.velocity.head(5);
+  for (int c = 0, k = 0; c < 6; ++c) out.velocity[c] = c == excluded ? 0.0 : five[k++];
+  return limited(out);
+}
 
+// v = -lambda pinv(L) e over L's columns (its velocity sized like them, padded to 6), or a fault.
+ControlCommand ControlLaw::solve(const Eigen::MatrixXd& L, const Eigen::VectorXd& error) const {
   // SVD pseudo-inverse: for k <= 6 independent rows it equals L^T (L L^T)^-1 (5.3), for k = 6 the
   // inverse, and it exposes the singular values the safety check needs.
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(L, Eigen::ComputeThinU | Eigen::ComputeThinV);
@@ -74,9 +90,14 @@ ControlCommand ControlLaw::compute(const Eigen::MatrixXd& L, const Eigen::Vector
   }
   const Eigen::VectorXd y = svd.matrixU().transpose() * error;
   const Eigen::VectorXd pinv_e = svd.matrixV() * y.cwiseQuotient(sigma);
-  out.velocity = -parameters_.gain * pinv_e;
+  out.velocity.head(L.cols()) = -parameters_.gain * pinv_e;
   out.status = ControlStatus::Ok;
+  return out;
+}
 
+// The twist scaled down uniformly to the velocity limits (Saturated when it was).
+ControlCommand ControlLaw::limited(ControlCommand out) const {
+  if (out.status == ControlStatus::Fault) return out;
   const double lin = out.velocity.head<3>().norm(), ang = out.velocity.tail<3>().norm();
   const double scale = std::min({1.0, parameters_.max_linear_velocity / lin, parameters_.max_angular_velocity / ang});
   if (scale < 1.0) {

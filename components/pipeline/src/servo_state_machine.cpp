@@ -22,6 +22,7 @@ std::string_view toString(ServoPhase phase) {
     case ServoPhase::Excitation: return "excitation";
     case ServoPhase::Servo: return "servo";
     case ServoPhase::Hold: return "hold";
+    case ServoPhase::Approach: return "approach";
   }
   return "none";
 }

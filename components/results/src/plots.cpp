@@ -189,6 +189,24 @@ std::vector<std::filesystem::path> writePlots(const RunResult& r, const std::fil
     panel(pls, s, "time (s)", "deg", "Angle between estimated and true normals");
     files.push_back(file);
   }
+  if (r.hasWrench()) {
+    const auto file = dir / "force.png";
+    plstream pls;
+    setUp(pls, file, 2);
+    static const char* force[] = {"fx", "fy", "fz"};
+    static const char* torque[] = {"tx", "ty", "tz"};
+    auto wrench = [](const TraceRow& row) { return row.wrench.value_or(Vector6d::Constant(std::nan(""))); };
+    std::vector<Series> forces = components(r, t, wrench, 0, force);
+    if (r.force) {  // the controlled force against its reference
+      const int axis = r.force->axis;
+      forces.push_back({"pressing (-f" + std::string(1, char('x' + axis)) + ")", t,
+                        column(r, [&](const TraceRow& row) { return -wrench(row)[axis]; })});
+      forces.push_back({"desired", t, column(r, [&](const TraceRow&) { return r.force->desired; })});
+    }
+    panel(pls, forces, "time (s)", "N", "Contact force on the probe (sensor, probe frame)");
+    panel(pls, components(r, t, wrench, 3, torque), "time (s)", "N m", "Contact torque about the probe origin");
+    files.push_back(file);
+  }
   return files;
 }
 

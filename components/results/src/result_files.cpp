@@ -36,6 +36,9 @@ nlohmann::json targetJson(const TargetResult& t) {
     j["normal_error_mean_deg"] = t.final_normal_error_mean_deg;
     j["normal_error_max_deg"] = t.final_normal_error_max_deg;
   }
+  if (std::isfinite(t.max_force)) j["max_force"] = t.max_force;
+  if (std::isfinite(t.force_mean)) j["force_mean"] = t.force_mean;
+  if (std::isfinite(t.force_rms_error)) j["force_rms_error"] = t.force_rms_error;
   return j;
 }
 
@@ -55,6 +58,8 @@ std::string summaryJson(const RunResult& result) {
   j["targets"] = nlohmann::json::array();
   for (const auto& t : result.targets) j["targets"].push_back(targetJson(t));
   if (!result.error.empty()) j["error"] = result.error;
+  if (std::isfinite(result.max_force)) j["max_force"] = result.max_force;
+  if (result.force) j["force_desired"] = result.force->desired;
   return j.dump(2);
 }
 
@@ -67,7 +72,10 @@ void writeTrace(const RunResult& result, const std::filesystem::path& file) {
   out << "time,target,phase,iteration";
   for (const char* prefix : {"s_", "s_star_", "error_"})
     for (const auto& label : result.labels) out << "," << prefix << label;
-  out << ",vx,vy,vz,wx,wy,wz,x,y,z,tux,tuy,tuz,normal_error_mean_deg,normal_error_max_deg,status\n";
+  out << ",vx,vy,vz,wx,wy,wz,x,y,z,tux,tuy,tuz,normal_error_mean_deg,normal_error_max_deg";
+  const bool wrench = result.hasWrench();  // contact runs only: other runs' files stay as they were
+  if (wrench) out << ",fx,fy,fz,tx,ty,tz";
+  out << ",status\n";
   const std::size_t k = result.labels.size();
   auto put = [&](const Eigen::VectorXd& v) {
     for (std::size_t i = 0; i < k; ++i) {
@@ -88,6 +96,8 @@ void writeTrace(const RunResult& result, const std::filesystem::path& file) {
     for (int i = 0; i < 6; ++i) out << "," << r.pose[i];
     putNumber(r.normal_error_mean_deg);
     putNumber(r.normal_error_max_deg);
+    if (wrench)
+      for (int i = 0; i < 6; ++i) putNumber(r.wrench ? (*r.wrench)[i] : std::nan(""));
     std::string status = r.status;
     for (char& c : status)
       if (c == ',' || c == '\n') c = ';';

@@ -4,8 +4,24 @@
 
 namespace sonoservo::sim {
 
-SlicerSensor::SlicerSensor(const phantom::Phantom& phantom, int points, double noise_std, unsigned long seed)
-    : phantom_(phantom), points_(points), noise_std_(noise_std), rng_(seed) {}
+SlicerSensor::SlicerSensor(const phantom::Phantom& phantom, int points, double noise_std, unsigned long seed,
+                           const std::optional<config::ContactSettings>& contact)
+    : phantom_(phantom), points_(points), noise_std_(noise_std), rng_(seed) {
+  if (contact) contact_.emplace(*contact);
+}
+
+void SlicerSensor::checkCoupling(const std::vector<Contour>& sections, const Pose& world_T_probe) const {
+  const hardware::simulated::ContactState state = contact_->at(world_T_probe, Twist::Zero());
+  if (!state.inContact()) throw SectionLost("no acoustic coupling: the transducer face does not touch the skin");
+  for (const auto& c : sections)
+    for (const auto& p : c.points) {
+      const bool coupled = p.x() >= state.coupled_from && p.x() <= state.coupled_to;
+      if (!coupled || !(contact_->depthOf(world_T_probe.transform(Eigen::Vector3d(p.x(), p.y(), 0.0))) > 0.0))
+        throw SectionLost(
+            "no acoustic coupling under the whole section: part of it is outside the tissue under "
+            "the touching face");
+    }
+}
 
 // White Gaussian noise of the thesis's simulations, applied to the polar radius about the
 // centroid (the contour is a polar curve r(theta), METHOD 9.2): independent 2-D jitter of
@@ -45,6 +61,7 @@ std::vector<Contour> SlicerSensor::observe(const Pose& world_T_probe) {
   } catch (const phantom::NoSection& e) {
     throw SectionLost(e.what());
   }
+  if (contact_) checkCoupling(sections, world_T_probe);
   // Noise-free sections keep the slicer's exact normals (each corner carries one per side); noisy
   // points are off the surface, so their normals are the NormalProvider's job.
   for (auto& c : sections)

@@ -9,6 +9,7 @@
 #include "sonoservo/phantom/slicer.hpp"
 #include "sonoservo/pipeline/scenario_target.hpp"
 #include "sonoservo/pipeline/settings_from_config.hpp"
+#include "probe_motion.hpp"
 
 namespace sonoservo::sim {
 namespace {
@@ -71,12 +72,14 @@ class Loop {
         perception_(perception),
         set_(scenario.servo.featureSet()),
         machine_(pipeline::servoSettings(scenario)),
-        pose_(scenario.world.start_pose) {}
+        motion_(scenario) {}
 
   SimulationResult run() {
     result_.labels = set_.labels();
+    if (const auto& force = scenario_.servo.force) result_.force = results::ForceReference{force->axis, force->desired};
+    if (motion_.forceLoop() && !approach()) return result_;
     try {
-      result_.initial_sections = perception_.sensor->observe(pose_);
+      result_.initial_sections = perception_.sensor->observe(motion_.pose());
     } catch (const SectionLost& e) {
       result_.error = std::string("the start pose sees no section: ") + e.what();
       return result_;
@@ -110,14 +113,15 @@ class Loop {
   std::optional<Observation> observe(std::string& problem) {
     try {
       Observation obs;
-      auto raw = perception_.sensor->observe(pose_);
+      const Pose& pose = motion_.pose();
+      auto raw = perception_.sensor->observe(pose);
       if (static_cast<int>(raw.size()) < set_.sections())
         throw SectionLost("only " + std::to_string(raw.size()) + " section(s) visible, " +
                           std::to_string(set_.sections()) + " needed");
       raw.resize(set_.sections());
-      obs.sections = perception_.normals->attach(raw, pose_);
+      obs.sections = perception_.normals->attach(raw, pose);
       obs.warming_up = perception_.normals->warmingUp();
-      if (perception_.truth) measureNormalError(obs, *perception_.truth, pose_);
+      if (perception_.truth) measureNormalError(obs, *perception_.truth, pose);
       return obs;
     } catch (const std::exception& e) {
       problem = e.what();
@@ -138,7 +142,7 @@ class Loop {
     r.phase = step.phase == Phase::None ? Phase::Servo : step.phase;
     r.iteration = r.phase == phase_ ? ++phase_frame_ : (phase_frame_ = 0);
     phase_ = r.phase;
-    r.pose = pose_.toVector();
+    r.pose = motion_.pose().toVector();
     r.s_star = targets_[target].desired.s_star;
     if (step.has_features) {
       r.s = step.s;
@@ -150,9 +154,10 @@ class Loop {
       r.normal_error_max_deg = obs->normal_error_max_deg;
     }
     r.velocity = step.command;
+    r.wrench = motion_.reading(r.time);  // contact runs: the force sensor's sample at the frame
     r.status = statusOf(step, obs ? std::string() : problem);
     result_.trace.push_back(r);
-    if (obs && perception_.on_frame) perception_.on_frame(frame_, pose_, obs->sections, current_desired_);
+    if (obs && perception_.on_frame) perception_.on_frame(frame_, motion_.pose(), obs->sections, current_desired_);
     return step;
   }
 
@@ -167,9 +172,78 @@ class Loop {
     return std::string(toString(step.control_status));
   }
 
-  void move(const Twist& v) {
-    pose_ = applyBodyTwist(pose_, v, scenario_.servo.control.period);
+  // One period under the vision twist `v`; the frame's row (the last one) gets the twist the
+  // robot was sent (under force control, its force axis is the force loop's).
+  void move(const Twist& v, bool servo = false) {
+    const Twist sent = motion_.advance(v, frame_ * scenario_.servo.control.period, servo);
+    if (motion_.forceLoop() && !result_.trace.empty()) result_.trace.back().velocity = sent;
     ++frame_;
+  }
+
+  // The force loop left tracking (overforce, lost contact, bad reading): the target is abandoned
+  // with its reason, and the probe retracts (traced, one row per frame) until the loop rests.
+  bool forceFault(TargetResult& out) {
+    ForceLoop* force = motion_.forceLoop();
+    if (!force || force->fault().empty()) return false;
+    out.converged = false;
+    out.fault = force->fault();
+    out.reached_pose = motion_.pose();
+    retract();
+    return true;
+  }
+
+  void takeForceStats(TargetResult& out) {
+    const ForceStats stats = motion_.takeStats();
+    out.max_force = stats.max;
+    out.force_mean = stats.mean();
+    out.force_rms_error = stats.rmsError();
+    if (!std::isnan(stats.max))
+      result_.max_force = std::isnan(result_.max_force) ? stats.max : std::max(result_.max_force, stats.max);
+  }
+
+  // Hybrid control starts in contact: along the force axis at the approach speed until the force
+  // reaches the desired value (ForceLoop), one traced row per frame period. False (and the run's
+  // error set) when it ends without contact or with a fault.
+  bool approach() {
+    ForceLoop& force = *motion_.forceLoop();
+    const double period = scenario_.servo.control.period;
+    const long limit = static_cast<long>(std::ceil(force.parameters().approach_distance /
+                                                   force.parameters().approach_speed / period)) +
+                       2;
+    for (long n = 0; force.phase() == ForcePhase::Approach && n <= limit; ++n) forceRow(Phase::Approach, n, "approach");
+    retract();
+    const ForceStats stats = motion_.takeStats();
+    result_.max_force = stats.max;
+    if (force.phase() == ForcePhase::Track) return true;
+    result_.error = "approach: " + (force.fault().empty() ? std::string("no contact") : force.fault());
+    force.stop();
+    forceRow(Phase::Hold, 0, std::string(kFaultPrefix) + result_.error);  // the probe at rest
+    return false;
+  }
+
+  // A frame period of the force loop alone (no image used), traced.
+  void forceRow(Phase phase, long n, const std::string& status) {
+    TraceRow r;
+    r.time = frame_ * scenario_.servo.control.period;
+    r.target = static_cast<int>(result_.targets.size());
+    r.phase = phase;
+    r.iteration = static_cast<int>(n);
+    r.pose = motion_.pose().toVector();
+    r.wrench = motion_.reading(r.time);
+    r.status = status;
+    result_.trace.push_back(r);
+    move(Twist::Zero());
+  }
+
+  // After an overforce the force loop retracts until the contact is released (at most 10 s), then
+  // rests.
+  void retract() {
+    ForceLoop& force = *motion_.forceLoop();
+    if (force.phase() != ForcePhase::Retract) return;
+    const long limit = static_cast<long>(std::ceil(10.0 / scenario_.servo.control.period));
+    for (long n = 0; force.phase() == ForcePhase::Retract && n < limit; ++n)
+      forceRow(Phase::Hold, n, std::string(kFaultPrefix) + force.fault());
+    force.stop();
   }
 
   // Frames until the target is reached and held, unreached or abandoned: the open loop first
@@ -213,13 +287,19 @@ class Loop {
             out.fault = step.reason.starts_with(pipeline::kAbandonedPrefix)
                             ? step.reason.substr(pipeline::kAbandonedPrefix.size())
                             : step.reason;
-          out.reached_pose = pose_;
+          out.reached_pose = motion_.pose();
         }
       }
       if (servoOver(step) || targetDone(step)) break;
-      move(step.command);
+      move(step.command, step.phase == Phase::Servo);
+      if (forceFault(out)) {
+        out.iterations = servo_frames;
+        break;
+      }
     }
+    if (!out.converged && motion_.forceLoop()) motion_.forceLoop()->stop();  // the servo is over: at rest
     move(Twist::Zero());  // the frame that ended the target took its period too
+    takeForceStats(out);
     out.time = out.iterations * scenario_.servo.control.period;
     if (last_interaction.size() > 0) out.constrained_dofs = constrainedDofs(last_interaction);
     out.position_error = positionDistance(out.reached_pose, out.target_pose);
@@ -231,7 +311,7 @@ class Loop {
   Perception& perception_;
   FeatureSet set_;
   pipeline::ServoStateMachine machine_;
-  Pose pose_;
+  ProbeMotion motion_;  ///< the virtual probe, its contact and force loop
   long frame_ = 0;
   Phase phase_ = Phase::None;  ///< of the previous frame, for the per-phase frame index
   int phase_frame_ = 0;
@@ -253,7 +333,7 @@ Perception makeDefaultPerception(const config::Scenario& s) {
   Perception p;
   if (s.world.imaging == config::ImagingMode::Contour) {
     p.sensor = std::make_unique<SlicerSensor>(s.world.phantom, s.world.contour_points, s.world.noise.contour_std,
-                                              s.world.noise.seed);
+                                              s.world.noise.seed, s.world.contact);
   } else if (auto it = imagingFactories().find(s.world.imaging); it != imagingFactories().end()) {
     p.sensor = it->second(s);
   } else {

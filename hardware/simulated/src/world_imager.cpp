@@ -5,6 +5,7 @@
 #include "sonoservo/config/config_error.hpp"
 #include "sonoservo/hardware/simulated/binary_imager.hpp"
 #include "sonoservo/hardware/simulated/bmode_imager.hpp"
+#include "sonoservo/hardware/simulated/coupled_imager.hpp"
 #include "sonoservo/hardware/simulated/volume_imager.hpp"
 #include "sonoservo/imaging/phantom_field.hpp"
 #include "sonoservo/imaging/volume_generators.hpp"
@@ -53,24 +54,8 @@ imaging::Volume loadOrGenerate(const config::VolumeSpec& spec, std::string& desc
   }
 }
 
-}  // namespace
-
-WorldVolume loadWorldVolume(const config::VolumeSpec& spec) {
-  if (!spec.file && !spec.generate) throw ConfigError("volume: give a file, a generate spec, or both");
-  WorldVolume out;
-  imaging::Volume v = loadOrGenerate(spec, out.description);
-  out.kind = spec.kind.value_or(v.content);
-  if (spec.pose) v.setWorldTVolume(*spec.pose * v.worldTVolume());
-  if (spec.window) {
-    if (out.kind != imaging::VolumeContent::Intensity) throw ConfigError("volume.window: only for kind: intensity");
-    out.window_low = spec.window->x();
-    out.window_high = spec.window->y();
-  }
-  out.volume = std::make_shared<const imaging::Volume>(std::move(v));
-  return out;
-}
-
-std::unique_ptr<Imager> makeWorldImager(const config::WorldConfig& world, const std::optional<WorldVolume>& volume) {
+// The imager of the world without the body's acoustic coupling.
+std::unique_ptr<Imager> makeFreeImager(const config::WorldConfig& world, const std::optional<WorldVolume>& volume) {
   const bool binary = world.imaging == config::ImagingMode::Binary;
   const config::ProbeImageSettings& settings = world.probe_image;
   if (!volume) {
@@ -97,6 +82,32 @@ std::unique_ptr<Imager> makeWorldImager(const config::WorldConfig& world, const 
     options.rendering = binary ? VolumeRendering::LabelsBinary : VolumeRendering::LabelsBMode;
   }
   return std::make_unique<VolumeImager>(volume->volume, settings.geometry, options);
+}
+
+}  // namespace
+
+WorldVolume loadWorldVolume(const config::VolumeSpec& spec) {
+  if (!spec.file && !spec.generate) throw ConfigError("volume: give a file, a generate spec, or both");
+  WorldVolume out;
+  imaging::Volume v = loadOrGenerate(spec, out.description);
+  out.kind = spec.kind.value_or(v.content);
+  if (spec.pose) v.setWorldTVolume(*spec.pose * v.worldTVolume());
+  if (spec.window) {
+    if (out.kind != imaging::VolumeContent::Intensity) throw ConfigError("volume.window: only for kind: intensity");
+    out.window_low = spec.window->x();
+    out.window_high = spec.window->y();
+  }
+  out.volume = std::make_shared<const imaging::Volume>(std::move(v));
+  return out;
+}
+
+std::unique_ptr<Imager> makeWorldImager(const config::WorldConfig& world, const std::optional<WorldVolume>& volume) {
+  std::unique_ptr<Imager> imager = makeFreeImager(world, volume);
+  if (!world.contact) return imager;
+  // What is not imaged: no echo (black) in B-mode, no object (the background) in binary images.
+  const unsigned char silent =
+      world.imaging == config::ImagingMode::Binary ? BinaryImagerOptions{}.background_level : 0;
+  return std::make_unique<CoupledImager>(std::move(imager), *world.contact, silent);
 }
 
 std::unique_ptr<Imager> makeWorldImager(const config::WorldConfig& world) {

@@ -10,6 +10,7 @@
 
 #include "sonoservo/core/control_law.hpp"
 #include "sonoservo/core/feature_set.hpp"
+#include "sonoservo/core/force_loop.hpp"
 #include "sonoservo/core/pose.hpp"
 #include "sonoservo/estimation/model_free_normals.hpp"
 #include "sonoservo/imaging/binary_segmentation.hpp"
@@ -63,6 +64,9 @@ struct ServoConfig {
   std::optional<estimation::ModelFreeConfig> estimator;
   ExcitationSettings excitation;
   ControlSettings control;
+  /// `force:`, hybrid force/vision control (METHOD 10.4): the force loop's axis is left out of
+  /// the vision law (control.law.excluded_axis). Unset: vision drives all six components.
+  std::optional<ForceLoopParameters> force;
   SegmentationSettings segmentation;
   Capture capture = Capture::Exact;
   int contour_points = 400;  ///< points per section the servo works with (snake output, resampling)

@@ -52,6 +52,35 @@ struct VolumeSpec {
   std::optional<Eigen::Vector2f> window;       ///< intensity grey window [low, high]
 };
 
+/// `contact:`, the body the probe touches: the skin is a plane, the tissue (elastic, a bed of
+/// springs and dampers under the transducer face) lies on the side opposite its outward normal.
+/// The contact model is hardware::simulated::ContactModel.
+struct ContactSettings {
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();     ///< m, a point of the skin plane (world frame)
+  Eigen::Vector3d normal = -Eigen::Vector3d::UnitY();  ///< outward normal of the skin (world frame), unit
+  double stiffness = 1000.0;                           ///< N/m, force per metre of penetration of the whole face
+  double damping = 0.0;                                ///< N s/m, force per m/s of penetration rate
+  /// m, width of the transducer face (the probe frame's X segment [-w/2, w/2] at y = 0): the
+  /// image width for imaged modes unless given, 0.04 m for exact sections.
+  double face_width = 0.04;
+  /// Throws ConfigError naming the key (contact.normal not a direction, stiffness <= 0, ...).
+  void validate() const;
+};
+
+/// `force_sensor:`, the simulated force/torque sensor between flange and probe (only with
+/// `contact:`). A sample is truth + bias + white Gaussian noise, each axis clamped to its range.
+struct ForceSensorSettings {
+  double rate = 1000.0;              ///< Hz, samples per second (the robot rate)
+  double force_noise = 0.05;         ///< N, standard deviation per force axis
+  double torque_noise = 0.002;       ///< N m, per torque axis
+  Vector6d bias = Vector6d::Zero();  ///< (fx, fy, fz, tx, ty, tz), N and N m, added to every sample
+  double force_range = 100.0;        ///< N, each force axis saturates at +-range
+  double torque_range = 10.0;        ///< N m
+  std::uint64_t seed = 0;            ///< of the noise (sample k's noise depends on seed and k only)
+  /// Throws ConfigError naming the key (negative noise, non-positive range or rate, ...).
+  void validate() const;
+};
+
 struct WorldConfig {
   phantom::Phantom phantom;  ///< the analytic object; empty when a volume is the only truth
   std::optional<VolumeSpec> volume;
@@ -59,7 +88,9 @@ struct WorldConfig {
   ImagingMode imaging = ImagingMode::Contour;
   ProbeImageSettings probe_image;
   NoiseSettings noise;
-  int contour_points = 400;  ///< points per exact section (the slicer)
+  int contour_points = 400;                ///< points per exact section (the slicer)
+  std::optional<ContactSettings> contact;  ///< none: the probe floats in space and always images
+  ForceSensorSettings force_sensor;        ///< used only with contact
 
   bool hasPhantom() const { return !phantom.empty(); }
 };

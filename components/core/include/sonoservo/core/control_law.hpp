@@ -23,6 +23,10 @@ struct ControlLawParameters {
   double max_condition = 1e6;         ///< above this equilibrated sigma_max / sigma_min, L is ill-conditioned
   double max_linear_velocity = 0.1;   ///< m/s; the twist is scaled down uniformly beyond it
   double max_angular_velocity = 1.0;  ///< rad/s
+  /// A twist component (0..5: vx .. wz) another loop drives, or -1 (none). Hybrid force/vision
+  /// control (METHOD 10.4) leaves vy (1) to the force loop: that column of L is dropped, the
+  /// pseudo-inverse is taken over the other five, and the component is 0 in the command.
+  int excluded_axis = -1;
   /// Throws std::invalid_argument naming the bad parameter.
   void validate() const;
 };
@@ -46,11 +50,13 @@ class ControlLaw {
   explicit ControlLaw(ControlLawParameters parameters = {});
   const ControlLawParameters& parameters() const { return parameters_; }
 
-  /// L: k x 6 (3 <= k, full row rank when k <= 6), error: k. Never throws on bad numbers:
-  /// they produce a Fault with a zero twist.
+  /// L: k x 6 (3 <= k, full row rank when k <= 6; with an excluded axis, of the other 5 columns
+  /// when k <= 5), error: k. Never throws on bad numbers: they produce a Fault with a zero twist.
   ControlCommand compute(const Eigen::MatrixXd& L, const Eigen::VectorXd& error) const;
 
  private:
+  ControlCommand solve(const Eigen::MatrixXd& L, const Eigen::VectorXd& error) const;
+  ControlCommand limited(ControlCommand command) const;
   ControlLawParameters parameters_;
 };
 

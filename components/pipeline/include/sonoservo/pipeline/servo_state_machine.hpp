@@ -25,7 +25,8 @@ enum class ServoState : std::uint8_t { Idle = 0, Servoing = 1, Converged = 2, Ho
 std::string_view toString(ServoState state);
 
 /// What a frame was used for (the `phase` column of trace.csv).
-enum class ServoPhase { None, Excitation, Servo, Hold };
+/// Approach: the force loop brings the probe into contact before the first frame (hybrid control).
+enum class ServoPhase { None, Excitation, Servo, Hold, Approach };
 std::string_view toString(ServoPhase phase);
 
 /// A target the servo gave up: the status reason starts with this (a transient bad frame is a

@@ -4,6 +4,7 @@
 // result files and figures are written from it (result_files.hpp, plots.hpp).
 #include <Eigen/Core>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,9 @@ struct TraceRow {
   std::string status;                           ///< control status, or the fault reason
   double normal_error_mean_deg = std::nan("");  ///< estimated vs true normals (model-free runs)
   double normal_error_max_deg = std::nan("");
+  /// (fx, fy, fz, tx, ty, tz), N and N m: the force/torque sensor's sample at the frame (probe
+  /// frame, what the body applies to the probe); runs with contact only.
+  std::optional<Vector6d> wrench;
 };
 
 struct TargetResult {
@@ -49,6 +53,17 @@ struct TargetResult {
   Eigen::VectorXd exact_desired_features;  ///< s* of the exact section (empty without a phantom)
   double final_normal_error_mean_deg = std::nan("");
   double final_normal_error_max_deg = std::nan("");
+  double max_force = std::nan("");  ///< N, largest |f| the force sensor read during the target (contact runs)
+  /// Force control: mean pressing force and RMS of (pressing force - desired) over the servo
+  /// phase's robot-rate samples (N).
+  double force_mean = std::nan("");
+  double force_rms_error = std::nan("");
+};
+
+/// The force loop's reference, for runs under hybrid force/vision control.
+struct ForceReference {
+  int axis = 1;          ///< 0, 1, 2: the probe's x, y, z
+  double desired = 0.0;  ///< N, pressing force along +axis (= -F_axis of the sensor's reading)
 };
 
 struct RunResult {
@@ -57,7 +72,16 @@ struct RunResult {
   std::vector<TargetResult> targets;
   std::vector<TraceRow> trace;
   std::vector<Contour> initial_sections;
-  std::string error;  ///< set when the run could not start (start pose sees nothing, ...)
+  std::string error;                    ///< set when the run could not start (start pose sees nothing, ...)
+  double max_force = std::nan("");      ///< N, largest |f| the force sensor read in the whole run
+  std::optional<ForceReference> force;  ///< set under force control
+
+  /// True when the frames carry force/torque samples (trace.csv has fx .. tz).
+  bool hasWrench() const {
+    for (const auto& r : trace)
+      if (r.wrench) return true;
+    return false;
+  }
 };
 
 }  // namespace sonoservo::results

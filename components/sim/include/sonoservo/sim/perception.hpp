@@ -10,7 +10,9 @@
 #include <vector>
 
 #include "sonoservo/core/contour.hpp"
+#include "sonoservo/config/world_config.hpp"
 #include "sonoservo/core/pose.hpp"
+#include "sonoservo/hardware/simulated/contact_model.hpp"
 #include "sonoservo/phantom/phantom.hpp"
 
 namespace sonoservo::sim {
@@ -57,14 +59,19 @@ class NormalProvider {
 };
 
 /// Exact sections from the phantom (with their exact normals), or with white Gaussian noise on
-/// the points (then without normals).
+/// the points (then without normals). In contact with a body, a section is seen only when the
+/// probe couples and every point lies in the coupled part of the image plane (the tissue under
+/// the touching part of the face, hardware::simulated::CoupledImager's rule).
 class SlicerSensor : public SectionSensor {
  public:
-  SlicerSensor(const phantom::Phantom& phantom, int points, double noise_std, unsigned long seed);
+  SlicerSensor(const phantom::Phantom& phantom, int points, double noise_std, unsigned long seed,
+               const std::optional<config::ContactSettings>& contact = std::nullopt);
   std::vector<Contour> observe(const Pose& world_T_probe) override;
 
  private:
   void addContourNoise(Contour& contour);
+  void checkCoupling(const std::vector<Contour>& sections, const Pose& world_T_probe) const;
+  std::optional<hardware::simulated::ContactModel> contact_;
   const phantom::Phantom& phantom_;
   int points_;
   double noise_std_;

@@ -26,7 +26,8 @@ struct WorldVolume {
 /// key, or the file and its problem (bad header, truncated data, ...).
 WorldVolume loadWorldVolume(const config::VolumeSpec& spec);
 
-/// The imager of `world` (imaging: bmode or binary). `world` must outlive the imager (the phantom
+/// The imager of `world` (imaging: bmode or binary); with `contact:`, it images only where the
+/// probe couples to the body (coupled_imager.hpp). `world` must outlive the imager (the phantom
 /// is referenced, not copied). Throws config::ConfigError for combinations the volume rules out
 /// (binary images of an intensity volume, edge_px on a volume).
 std::unique_ptr<Imager> makeWorldImager(const config::WorldConfig& world, const std::optional<WorldVolume>& volume);

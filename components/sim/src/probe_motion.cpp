@@ -1,0 +1,61 @@
+#include "probe_motion.hpp"
+
+#include <algorithm>
+
+namespace sonoservo::sim {
+
+ProbeMotion::ProbeMotion(const config::Scenario& scenario)
+    : period_(scenario.servo.control.period), pose_(scenario.world.start_pose) {
+  if (scenario.world.contact) {
+    contact_.emplace(*scenario.world.contact);
+    sensor_.emplace(scenario.world.force_sensor);
+    if (scenario.servo.force) force_.emplace(*scenario.servo.force);
+  }
+}
+
+int ProbeMotion::robotSteps() const {
+  return std::max(1, static_cast<int>(std::lround(period_ * sensor_->settings().rate)));
+}
+
+std::optional<Vector6d> ProbeMotion::reading(double time) const {
+  if (!contact_) return std::nullopt;
+  return sensor_->sample(contact_->at(pose_, twist_).wrench, sensor_->sampleIndex(time));
+}
+
+Twist ProbeMotion::advance(const Twist& vision, double time, bool servo) {
+  if (!contact_) {
+    pose_ = applyBodyTwist(pose_, vision, period_);
+    twist_ = vision;
+    return vision;
+  }
+  const int steps = robotSteps();
+  const double dt = period_ / steps;
+  Twist first = vision;
+  for (int i = 0; i < steps; ++i) {
+    const Vector6d sample = *reading(time + i * dt);
+    const double magnitude = sample.head<3>().norm();
+    stats_.max = std::isnan(stats_.max) ? magnitude : std::max(stats_.max, magnitude);
+    Twist twist = vision;
+    if (force_) {
+      const ForceStep step = force_->step(vision, sample, sensor_->saturated(sample), dt);
+      twist = step.twist;
+      if (servo && step.phase == ForcePhase::Track) {
+        stats_.sum += step.force;
+        stats_.sum_squared_error += std::pow(step.force - force_->parameters().desired, 2);
+        ++stats_.count;
+      }
+    }
+    if (i == 0) first = twist;
+    pose_ = applyBodyTwist(pose_, twist, dt);
+    twist_ = twist;
+  }
+  return first;
+}
+
+ForceStats ProbeMotion::takeStats() {
+  ForceStats out = stats_;
+  stats_ = ForceStats{};
+  return out;
+}
+
+}  // namespace sonoservo::sim

@@ -1,0 +1,55 @@
+#pragma once
+// The virtual probe's motion between two frames of the simulated loop. Floating (no `contact:`):
+// one exact step of the frame's twist for the period (METHOD 1.4), as before. In contact: steps at
+// the force sensor's rate (the robot rate), each sampling the sensor under the contact of the probe
+// as it is and, under force control (`force:`), running the force loop: vision's twist with the
+// force axis replaced (METHOD 10.4). Private to the simulator.
+#include <cmath>
+#include <optional>
+
+#include "sonoservo/config/scenario.hpp"
+#include "sonoservo/core/force_loop.hpp"
+#include "sonoservo/hardware/simulated/contact_model.hpp"
+#include "sonoservo/hardware/simulated/force_sensor.hpp"
+
+namespace sonoservo::sim {
+
+/// Robot-rate force samples of a target.
+struct ForceStats {
+  double max = std::nan("");  ///< N, largest |f| read
+  double sum = 0.0, sum_squared_error = 0.0;
+  long count = 0;  ///< samples of the servo phase (pressing force vs desired)
+  double mean() const { return count > 0 ? sum / count : std::nan(""); }
+  double rmsError() const { return count > 0 ? std::sqrt(sum_squared_error / count) : std::nan(""); }
+};
+
+class ProbeMotion {
+ public:
+  explicit ProbeMotion(const config::Scenario& scenario);
+
+  const Pose& pose() const { return pose_; }
+  bool inContactWorld() const { return contact_.has_value(); }
+  /// The force sensor's sample at `time` (s) for the probe as it is now; empty without contact.
+  std::optional<Vector6d> reading(double time) const;
+  /// Moves the probe for one frame period from `time` under the vision twist; returns the twist
+  /// of the first robot step (what the frame sent). `servo`: the samples count in the servo
+  /// phase's force statistics.
+  Twist advance(const Twist& vision, double time, bool servo);
+  /// The force loop (nullptr without `force:`).
+  ForceLoop* forceLoop() { return force_ ? &*force_ : nullptr; }
+  /// Statistics since the last take, then reset.
+  ForceStats takeStats();
+
+ private:
+  int robotSteps() const;
+
+  double period_;
+  Pose pose_;
+  Twist twist_ = Twist::Zero();  ///< the probe's twist over the last robot step
+  std::optional<hardware::simulated::ContactModel> contact_;
+  std::optional<hardware::simulated::SimulatedForceSensor> sensor_;
+  std::optional<ForceLoop> force_;
+  ForceStats stats_;
+};
+
+}  // namespace sonoservo::sim
