@@ -21,9 +21,9 @@ Vector6d pressing(double newtons, int axis = 1) {
 TEST(ControlLawExcludedAxis, VisionSolvesTheOtherFiveAndLeavesTheAxisAtZero) {
   Eigen::MatrixXd L(5, 6);
   L << 1, 0.2, 0.1, 0, 0.3, 0.1,  //
-      0.1, 1, 0, 0.2, 0, 0.4,      //
-      0, 0.3, 0.2, 1, 0.1, 0,      //
-      0.2, 0.1, 1, 0, 0.5, 0.2,    //
+      0.1, 1, 0, 0.2, 0, 0.4,     //
+      0, 0.3, 0.2, 1, 0.1, 0,     //
+      0.2, 0.1, 1, 0, 0.5, 0.2,   //
       0, 0.4, 0.1, 0.3, 1, 0.6;
   Eigen::VectorXd e(5);
   e << 0.01, -0.02, 0.005, 0.003, -0.001;
@@ -37,8 +37,8 @@ TEST(ControlLawExcludedAxis, VisionSolvesTheOtherFiveAndLeavesTheAxisAtZero) {
   Eigen::MatrixXd L5(5, 5);
   L5 << L.col(0), L.col(2), L.col(3), L.col(4), L.col(5);
   const Eigen::VectorXd expected = -0.5 * L5.colPivHouseholderQr().solve(e);
-  const Eigen::VectorXd got = (Eigen::VectorXd(5) << c.velocity[0], c.velocity[2], c.velocity[3], c.velocity[4],
-                               c.velocity[5]).finished();
+  const Eigen::VectorXd got =
+      (Eigen::VectorXd(5) << c.velocity[0], c.velocity[2], c.velocity[3], c.velocity[4], c.velocity[5]).finished();
   EXPECT_LT((got - expected).norm(), 1e-14 * expected.norm());
   // Six features: least squares over five columns, still no fault for the missing sixth column.
   Eigen::MatrixXd L6(6, 6);
@@ -142,12 +142,12 @@ TEST(ForceLoop, PrioritySwitchingPausesVisionWithHysteresis) {
   const Twist vision = Twist::Constant(0.002);
   loop.step(vision, pressing(2.0), false, 1e-3);
   EXPECT_FALSE(loop.step(vision, pressing(2.8), false, 1e-3).vision_paused);  // 0.8 N: inside the band
-  ForceStep s = loop.step(vision, pressing(3.2), false, 1e-3);               // 1.2 N: force first
+  ForceStep s = loop.step(vision, pressing(3.2), false, 1e-3);                // 1.2 N: force first
   EXPECT_TRUE(s.vision_paused);
   EXPECT_EQ(s.twist[0], 0.0);
   EXPECT_LT(s.twist[1], 0.0);
   EXPECT_TRUE(loop.step(vision, pressing(2.5), false, 1e-3).vision_paused);  // 0.5 N: not yet back
-  s = loop.step(vision, pressing(2.2), false, 1e-3);                          // 0.2 N: vision again
+  s = loop.step(vision, pressing(2.2), false, 1e-3);                         // 0.2 N: vision again
   EXPECT_FALSE(s.vision_paused);
   EXPECT_EQ(s.twist[0], vision[0]);
 }

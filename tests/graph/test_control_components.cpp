@@ -398,5 +398,20 @@ TEST(ControlComponents, BadParametersNameTheParameter) {
   EXPECT_THROW(c.load({"servo", "servo2", YAML::Node(), false, {}}), runtime::ParameterError);  // scenario is required
 }
 
+TEST(ControlComponents, ServoRefusesForceControl) {
+  runtime::TransportOptions transport;
+  transport.domain = graphDomain(7);
+  runtime::Container c(runtime::ContainerOptions{"control_force", transport});
+  YAML::Node parameters;
+  parameters["scenario"] = SONOSERVO_SCENARIO_DIR "/ellipsoid_contact_force.yaml";
+  c.load({"servo", "servo", parameters, false, {}});
+  try {
+    c.configureAll();
+    FAIL() << "a force-controlled scenario was accepted";
+  } catch (const runtime::ParameterError& e) {
+    EXPECT_NE(std::string(e.what()).find("not yet in the graph"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace sonoservo::graph_test

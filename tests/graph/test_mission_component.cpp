@@ -49,5 +49,22 @@ TEST(MissionComponent, ReadsItsScenarioWhenConfigured) {
   good.shutdownAll();
 }
 
+// Contact and force control run in `sonoservo sim` only: the graph refuses them by name rather than
+// run a servo whose force axis nothing drives.
+TEST(MissionComponent, RefusesAScenarioInContact) {
+  runtime::Container c(missionContainer("mission_contact"));
+  c.load({"mission",
+          "mission",
+          YAML::Load("{scenario: " SONOSERVO_SCENARIO_DIR "/ellipsoid_contact_force.yaml, capture: scenario}"),
+          false,
+          {}});
+  try {
+    c.configureAll();
+    ADD_FAILURE() << "configured with a contact scenario";
+  } catch (const runtime::ParameterError& e) {
+    EXPECT_NE(std::string(e.what()).find("not yet in the graph"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace sonoservo::launch

@@ -179,7 +179,7 @@ TEST(ForceSensor, ReadsTruthPlusBiasAndNoiseOfTheGivenSpread) {
   }
   for (int i = 0; i < 6; ++i) {
     const double sigma = i < 3 ? settings.force_noise : settings.torque_noise;
-    EXPECT_NEAR(sum[i] / n, 0.0, 4 * sigma / std::sqrt(n)) << "axis " << i;          // unbiased beyond the bias
+    EXPECT_NEAR(sum[i] / n, 0.0, 4 * sigma / std::sqrt(n)) << "axis " << i;       // unbiased beyond the bias
     EXPECT_NEAR(std::sqrt(squares[i] / n), sigma, 0.03 * sigma) << "axis " << i;  // 3 %: ~6 standard errors
   }
   // Reproducible per sample, different between samples.

@@ -67,8 +67,8 @@ TEST(ContactScenario, KeysLoadAndBadOnesNameTheKey) {
   const std::string no_contact = replaced(kContact, "contact:", "contact_off:");
   EXPECT_NE(errorOf(no_contact).find("contact_off"), std::string::npos);
   // A sensor measures a contact: no sensor without a body.
-  const std::string sensor_only = std::string(kContact).substr(0, std::string(kContact).find("contact:")) +
-                                  "force_sensor: {seed: 1}\n";
+  const std::string sensor_only =
+      std::string(kContact).substr(0, std::string(kContact).find("contact:")) + "force_sensor: {seed: 1}\n";
   EXPECT_NE(errorOf(sensor_only).find("force_sensor: only with contact"), std::string::npos);
   // Imaged modes: the face spans the image unless told otherwise.
   const std::string binary = std::string(kContact) + "imaging: binary\nprobe_image: {width: 0.05, depth: 0.08}\n";
@@ -115,8 +115,8 @@ TEST(ContactScenario, LiftingOffTheSkinLosesTheImageAndStopsTheProbe) {
   EXPECT_LT((*r.trace[lost - 1].wrench)[1], 0.0);
   for (std::size_t k = lost; k < r.trace.size(); ++k) {
     const auto& row = r.trace[k];
-    EXPECT_EQ(row.velocity, Twist::Zero()) << "t = " << row.time;       // at rest
-    EXPECT_EQ(row.pose, r.trace[lost].pose) << "t = " << row.time;      // and stays where it lost the image
+    EXPECT_EQ(row.velocity, Twist::Zero()) << "t = " << row.time;   // at rest
+    EXPECT_EQ(row.pose, r.trace[lost].pose) << "t = " << row.time;  // and stays where it lost the image
     if (k > lost) {
       EXPECT_EQ(*row.wrench, *r.trace[lost + 1].wrench) << "t = " << row.time;  // a still probe
     }
@@ -190,8 +190,8 @@ TEST(HybridControl, ForceKeysAreChecked) {
   EXPECT_NE(errorOf(hybrid("desired: 2.0, max: 6.0, priority: {above: 0.5, below: 1.0}")).find("force.priority"),
             std::string::npos);
   // Without a body there is nothing to press on.
-  const std::string no_body = std::string(kContact).substr(0, std::string(kContact).find("contact:")) +
-                              "force: {desired: 2.0, max: 6.0}\n";
+  const std::string no_body =
+      std::string(kContact).substr(0, std::string(kContact).find("contact:")) + "force: {desired: 2.0, max: 6.0}\n";
   EXPECT_NE(errorOf(no_body).find("force: needs contact"), std::string::npos);
 }
 

@@ -23,6 +23,12 @@ if(TARGET sonoservo_estimation_sim)
   target_compile_definitions(test_model_free_unions PRIVATE SONOSERVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
+# A wrong hand-eye estimate: how F1 degrades (docs/results.md, "Hand-eye error").
+if(TARGET sonoservo_estimation_sim)
+  sonoservo_add_gtest(test_hand_eye SOURCES test_hand_eye.cpp LIBS sonoservo_estimation_sim LABELS servo)
+  target_compile_definitions(test_hand_eye PRIVATE SONOSERVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
+
 # Diagnosis tool (not a test): success rates of six-feature model-free runs on random asymmetric
 # unions (issue #3). bin/model_free_union_batch --cases N --seed S --methods model,curved_line
 if(TARGET sonoservo_estimation_sim)

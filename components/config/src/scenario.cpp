@@ -53,6 +53,20 @@ void parseWorld(const YamlFields& f, const std::filesystem::path& directory, Sce
     throw ConfigError("volume: a volume is imaged; use imaging: bmode (intensity or labels) or binary (labels)");
 }
 
+// `hand_eye: {flange_T_probe: [6], error: [6]}`: the truth (world) and the controller's estimate
+// of it, truth * error (servo).
+void parseHandEye(const YAML::Node& node, Scenario& s) {
+  const YamlFields f(node, "hand_eye");
+  f.allowOnly({"flange_T_probe", "error"});
+  const Pose truth = Pose::fromVector(sixVector(f.node("flange_T_probe"), "hand_eye.flange_T_probe"));
+  const Pose error = f.has("error") ? Pose::fromVector(sixVector(f.node("error"), "hand_eye.error")) : Pose();
+  if (!truth.allFinite() || !error.allFinite()) throw ConfigError("hand_eye: poses must be finite");
+  if (error.translation.norm() > 0.1 || rotationToVector(error.rotation).norm() > 0.5)
+    throw ConfigError("hand_eye.error: at most 0.1 m and 0.5 rad (a calibration error, not a different mounting)");
+  s.world.flange_T_probe = truth;
+  s.servo.flange_T_probe = truth * error;
+}
+
 // `contact:` and its sensor, after probe_image (the face spans the image unless said otherwise).
 void parseBody(const YamlFields& f, ScenarioPart part, WorldConfig& w) {
   if (f.has("contact")) w.contact = detail::parseContact(f.node("contact"), w);
@@ -107,9 +121,9 @@ void parseServo(const YamlFields& f, const WorldConfig& world, ScenarioPart part
 Scenario scenarioFromYaml(const YAML::Node& root, const std::string& name, const std::string& directory,
                           ScenarioPart part) {
   const YamlFields f(root, "");
-  f.allowOnly({"phantom", "probe", "targets", "features", "sections", "normals", "estimator", "excitation",
-               "contour_points", "control", "noise", "imaging", "probe_image", "volume", "capture", "contact",
-               "force_sensor", "force", "description"});
+  f.allowOnly({"phantom",    "probe",          "targets",      "features", "sections", "normals",     "estimator",
+               "excitation", "contour_points", "control",      "noise",    "imaging",  "probe_image", "volume",
+               "capture",    "contact",        "force_sensor", "force",    "hand_eye", "description"});
   Scenario s;
   s.name = name;
   s.directory = directory;
@@ -118,6 +132,7 @@ Scenario scenarioFromYaml(const YAML::Node& root, const std::string& name, const
   parseServo(f, s.world, part, s.servo);
   detail::parseProbeImage(optionalNode(f, "probe_image"), s.world, s.servo);
   parseBody(f, part, s.world);
+  if (f.has("hand_eye")) parseHandEye(f.node("hand_eye"), s);
   return s;
 }
 

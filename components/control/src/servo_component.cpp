@@ -37,11 +37,18 @@ using runtime::ComponentOptions;
 using NormalField = msgs::NormalField_;
 
 config::Scenario loadScenario(const std::string& component, const std::string& path) {
+  config::Scenario scenario;
   try {
-    return config::loadScenarioFile(path, config::ScenarioPart::Servo);  // no world needed beside real devices
+    scenario = config::loadScenarioFile(path, config::ScenarioPart::Servo);  // no world needed beside real devices
   } catch (const std::exception& e) {
     throw runtime::ParameterError("component '" + component + "': parameter 'scenario': " + e.what());
   }
+  // The vision law would leave vy to a force loop the graph's robot does not have yet.
+  if (scenario.servo.force)
+    throw runtime::ParameterError(
+        "component '" + component + "': parameter 'scenario': '" + path +
+        "': force: (hybrid force/vision control) runs in `sonoservo sim` only, not yet in the graph");
+  return scenario;
 }
 
 class Servo : public runtime::Component {

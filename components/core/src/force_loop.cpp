@@ -19,7 +19,8 @@ std::string newtons(double value) {
 
 void ForceLoopParameters::validate() const {
   auto positive = [](double value, const char* name) {
-    if (!(std::isfinite(value) && value > 0)) throw std::invalid_argument(std::string("force.") + name + ": must be > 0");
+    if (!(std::isfinite(value) && value > 0))
+      throw std::invalid_argument(std::string("force.") + name + ": must be > 0");
   };
   if (axis < 0 || axis > 2) throw std::invalid_argument("force.axis: must be x, y or z (a translation)");
   positive(desired, "desired");
@@ -68,8 +69,9 @@ ForceStep ForceLoop::step(const Twist& vision, const Vector6d& reading, bool sat
     return out;
   }
   if ((phase_ == ForcePhase::Approach || phase_ == ForcePhase::Track) && (saturated || out.force > p.max))
-    fail(ForcePhase::Retract, saturated ? "force sensor saturated (" + newtons(out.force) + "): retracting"
-                                        : "force " + newtons(out.force) + " above max " + newtons(p.max) + ": retracting");
+    fail(ForcePhase::Retract, saturated
+                                  ? "force sensor saturated (" + newtons(out.force) + "): retracting"
+                                  : "force " + newtons(out.force) + " above max " + newtons(p.max) + ": retracting");
   if (phase_ == ForcePhase::Approach && out.force >= p.desired) phase_ = ForcePhase::Track;
   if (phase_ == ForcePhase::Track && out.force < p.contact_lost_below)
     fail(ForcePhase::Rest, "contact lost (force " + newtons(out.force) + " < " + newtons(p.contact_lost_below) + ")");
@@ -79,7 +81,8 @@ ForceStep ForceLoop::step(const Twist& vision, const Vector6d& reading, bool sat
       out.twist[p.axis] = p.approach_speed;
       approached_ += p.approach_speed * period;
       if (approached_ > p.approach_distance) {
-        fail(ForcePhase::Rest, "no contact force after " + std::to_string(p.approach_distance * 1e3) + " mm of approach");
+        fail(ForcePhase::Rest,
+             "no contact force after " + std::to_string(p.approach_distance * 1e3) + " mm of approach");
         out.twist = Twist::Zero();
       }
       break;

@@ -36,11 +36,21 @@ Eigen::MatrixXd interactionOf(const msgs::ServoFeatures_& m) {
 }
 
 config::Scenario loadScenario(const std::string& component, const std::string& path) {
+  config::Scenario scenario;
   try {
-    return config::loadScenarioFile(path);
+    scenario = config::loadScenarioFile(path);
   } catch (const std::exception& e) {
     throw runtime::ParameterError("component '" + component + "': parameter 'scenario': " + e.what());
   }
+  // Refused rather than run without them: the graph's simulated robot has no body, force sensor,
+  // force loop or hand-eye error yet (vy would never be commanded).
+  const bool hand_eye = scenario.world.flange_T_probe.toVector() != Vector6d::Zero() ||
+                        scenario.servo.flange_T_probe.toVector() != Vector6d::Zero();
+  if (scenario.world.contact || scenario.servo.force || hand_eye)
+    throw runtime::ParameterError(
+        "component '" + component + "': parameter 'scenario': '" + path +
+        "': contact:, force: and hand_eye: run in `sonoservo sim` only (not yet in the graph)");
+  return scenario;
 }
 
 /// `capture: graph`: s* from the image the graph's own probe acquires at the target pose, segmented by

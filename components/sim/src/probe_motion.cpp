@@ -5,7 +5,10 @@
 namespace sonoservo::sim {
 
 ProbeMotion::ProbeMotion(const config::Scenario& scenario)
-    : period_(scenario.servo.control.period), pose_(scenario.world.start_pose) {
+    : period_(scenario.servo.control.period),
+      pose_(scenario.world.start_pose),
+      probe_T_believed_(scenario.world.flange_T_probe.inverse() * scenario.servo.flange_T_probe) {
+  exact_hand_eye_ = probe_T_believed_.toVector() == Vector6d::Zero();
   if (scenario.world.contact) {
     contact_.emplace(*scenario.world.contact);
     sensor_.emplace(scenario.world.force_sensor);
@@ -24,8 +27,8 @@ std::optional<Vector6d> ProbeMotion::reading(double time) const {
 
 Twist ProbeMotion::advance(const Twist& vision, double time, bool servo) {
   if (!contact_) {
-    pose_ = applyBodyTwist(pose_, vision, period_);
-    twist_ = vision;
+    twist_ = trueTwist(vision);
+    pose_ = applyBodyTwist(pose_, twist_, period_);
     return vision;
   }
   const int steps = robotSteps();
@@ -46,8 +49,8 @@ Twist ProbeMotion::advance(const Twist& vision, double time, bool servo) {
       }
     }
     if (i == 0) first = twist;
-    pose_ = applyBodyTwist(pose_, twist, dt);
-    twist_ = twist;
+    twist_ = trueTwist(twist);
+    pose_ = applyBodyTwist(pose_, twist_, dt);
   }
   return first;
 }

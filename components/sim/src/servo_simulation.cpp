@@ -114,12 +114,12 @@ class Loop {
     try {
       Observation obs;
       const Pose& pose = motion_.pose();
-      auto raw = perception_.sensor->observe(pose);
+      auto raw = perception_.sensor->observe(pose);  // the image of the true probe
       if (static_cast<int>(raw.size()) < set_.sections())
         throw SectionLost("only " + std::to_string(raw.size()) + " section(s) visible, " +
                           std::to_string(set_.sections()) + " needed");
       raw.resize(set_.sections());
-      obs.sections = perception_.normals->attach(raw, pose);
+      obs.sections = perception_.normals->attach(raw, motion_.believedPose());  // the controller's odometry
       obs.warming_up = perception_.normals->warmingUp();
       if (perception_.truth) measureNormalError(obs, *perception_.truth, pose);
       return obs;

@@ -37,7 +37,7 @@ ContactState ContactModel::at(const Pose& world_T_probe, const Twist& body_twist
   const double A = k * d0 + c * r0, B = k * g + c * h;
   const auto [x0, x1] = positivePart(state.coupled_from, state.coupled_to, A, B);
   if (!(x1 > x0)) return state;
-  const double force = A * (x1 - x0) + B * (x1 * x1 - x0 * x0) / 2;                  // integral of q
+  const double force = A * (x1 - x0) + B * (x1 * x1 - x0 * x0) / 2;                           // integral of q
   const double moment = A * (x1 * x1 - x0 * x0) / 2 + B * (x1 * x1 * x1 - x0 * x0 * x0) / 3;  // of x q
   const Eigen::Vector3d n_probe = R.transpose() * normal_;
   state.wrench.head<3>() = force * n_probe;

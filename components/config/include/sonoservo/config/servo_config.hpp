@@ -67,6 +67,10 @@ struct ServoConfig {
   /// `force:`, hybrid force/vision control (METHOD 10.4): the force loop's axis is left out of
   /// the vision law (control.law.excluded_axis). Unset: vision drives all six components.
   std::optional<ForceLoopParameters> force;
+  /// The controller's estimate of the flange-to-probe (hand-eye) transform: `hand_eye.flange_T_probe`
+  /// composed with `hand_eye.error` (flange_T_probe * error, the error in the probe frame). Probe
+  /// twists become flange twists through it, and the odometry of the model-free estimators uses it.
+  Pose flange_T_probe;
   SegmentationSettings segmentation;
   Capture capture = Capture::Exact;
   int contour_points = 400;  ///< points per section the servo works with (snake output, resampling)

@@ -88,7 +88,9 @@ struct WorldConfig {
   ImagingMode imaging = ImagingMode::Contour;
   ProbeImageSettings probe_image;
   NoiseSettings noise;
-  int contour_points = 400;                ///< points per exact section (the slicer)
+  int contour_points = 400;  ///< points per exact section (the slicer)
+  /// `hand_eye.flange_T_probe`: the true transform from the robot's flange to the probe frame.
+  Pose flange_T_probe;
   std::optional<ContactSettings> contact;  ///< none: the probe floats in space and always images
   ForceSensorSettings force_sensor;        ///< used only with contact
 

@@ -24,14 +24,14 @@ namespace sonoservo {
 inline namespace core {
 
 struct ForceLoopParameters {
-  int axis = 1;                  ///< 0, 1, 2: vx, vy, vz (the thesis: vy, along the beam)
-  double desired = 2.0;          ///< N, pressing force
-  double gain = 0.01;            ///< (m/s)/N
-  double max = 8.0;              ///< N, above it the servo stops and the probe retracts
-  double max_speed = 0.01;       ///< m/s, bound on |v_axis| while tracking
-  double approach_speed = 0.005; ///< m/s, along +axis at the start
+  int axis = 1;                     ///< 0, 1, 2: vx, vy, vz (the thesis: vy, along the beam)
+  double desired = 2.0;             ///< N, pressing force
+  double gain = 0.01;               ///< (m/s)/N
+  double max = 8.0;                 ///< N, above it the servo stops and the probe retracts
+  double max_speed = 0.01;          ///< m/s, bound on |v_axis| while tracking
+  double approach_speed = 0.005;    ///< m/s, along +axis at the start
   double approach_distance = 0.05;  ///< m, at most this far before "no contact" (Rest)
-  double retract_speed = 0.01;   ///< m/s, along -axis after an overforce
+  double retract_speed = 0.01;      ///< m/s, along -axis after an overforce
   double contact_lost_below = 0.2;  ///< N, f below it while tracking or retracting: contact lost / released
   double priority_above = std::numeric_limits<double>::infinity();  ///< N, |f - desired| pausing vision
   double priority_below = std::numeric_limits<double>::infinity();  ///< N, |f - desired| resuming it
