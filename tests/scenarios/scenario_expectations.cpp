@@ -100,6 +100,20 @@ std::vector<ScenarioExpectation> build() {
     all.push_back(
         {"ellipsoid_contact_force", true, {b}, {}, "321 to 1e-5, force 2.000 N, RMS error 0.0508 N, max 2.18 N"});
   }
+  {
+    // X2 on the B-mode egg volume, run to the 940-frame horizons: final |s - s*| 3.39e-4 and 2.78e-3.
+    TargetBounds first = near(37, 1.15 * 3.39e-4), second = near(4, 1.15 * 2.78e-3);
+    for (TargetBounds* b : {&first, &second}) {
+      b->forceMean = {1.99, 2.01};          // measured 2.0001 / 2.0008 N
+      b->maxForceRmsError = 1.15 * 0.0512;  // measured 0.0504 / 0.0512 N
+      b->maxForce = 1.15 * 2.245;           // measured 2.231 / 2.245 N
+    }
+    all.push_back({"egg_contact_x2_two_targets",
+                   true,
+                   {first, second},
+                   {},
+                   "37 + 4 to 2e-2 (floors 3.4e-4, 2.8e-3 at the horizons), 2 N held, RMS error 0.050 / 0.051 N"});
+  }
   // --- six features on unions (pose recovered) ---
   all.push_back({"union_model_6features",
                  true,

@@ -22,8 +22,8 @@ namespace {
 struct HandEyeCase {
   std::string name;
   double millimetres = 0, degrees = 0;  ///< along / about (1, 1, 1) / sqrt(3), probe frame
-  int iterations = 0;        ///< measured, to |s - s*| < 1e-6
-  double normal_error = 0;   ///< measured mean angle of the estimated normals to the true ones at the end, deg
+  int iterations = 0;                   ///< measured, to |s - s*| < 1e-6
+  double normal_error = 0;  ///< measured mean angle of the estimated normals to the true ones at the end, deg
 };
 
 void PrintTo(const HandEyeCase& c, std::ostream* os) { *os << c.name; }
@@ -67,8 +67,9 @@ INSTANTIATE_TEST_SUITE_P(Errors, HandEye,
                          [](const auto& info) { return info.param.name; });
 
 TEST(HandEyeKeys, AreCheckedAndNameTheKey) {
-  const std::string base = "phantom: {shapes: [{type: sphere, radius: 0.01}]}\nprobe: {start_pose: [0, 0, 0.002, 0, 0, 0]}\n"
-                           "targets: [{pose: [0, 0, 0, 0, 0, 0]}]\nfeatures: [xg, yg, sqrt_a]\n";
+  const std::string base =
+      "phantom: {shapes: [{type: sphere, radius: 0.01}]}\nprobe: {start_pose: [0, 0, 0.002, 0, 0, 0]}\n"
+      "targets: [{pose: [0, 0, 0, 0, 0, 0]}]\nfeatures: [xg, yg, sqrt_a]\n";
   auto error = [&](const std::string& extra) {
     try {
       config::scenarioFromYaml(YAML::Load(base + extra));
@@ -79,13 +80,15 @@ TEST(HandEyeKeys, AreCheckedAndNameTheKey) {
   };
   EXPECT_EQ(error("hand_eye: {flange_T_probe: [0, 0, 0.1, 0, 0, 0]}\n"), "");
   EXPECT_NE(error("hand_eye: {error: [0, 0, 0, 0, 0, 0]}\n").find("hand_eye.flange_T_probe"), std::string::npos);
-  EXPECT_NE(error("hand_eye: {flange_T_probe: [0, 0, 0.1, 0, 0, 0], error: [0.2, 0, 0, 0, 0, 0]}\n").find("hand_eye.error"),
-            std::string::npos);
-  EXPECT_NE(error("hand_eye: {flange_T_probe: [0, 0, 0.1], error: [0, 0, 0, 0, 0, 0]}\n").find("hand_eye.flange_T_probe"),
-            std::string::npos);
+  EXPECT_NE(
+      error("hand_eye: {flange_T_probe: [0, 0, 0.1, 0, 0, 0], error: [0.2, 0, 0, 0, 0, 0]}\n").find("hand_eye.error"),
+      std::string::npos);
+  EXPECT_NE(
+      error("hand_eye: {flange_T_probe: [0, 0, 0.1], error: [0, 0, 0, 0, 0, 0]}\n").find("hand_eye.flange_T_probe"),
+      std::string::npos);
   EXPECT_NE(error("hand_eye: {flange: [0, 0, 0.1, 0, 0, 0]}\n").find("hand_eye.flange"), std::string::npos);
-  const config::Scenario s =
-      config::scenarioFromYaml(YAML::Load(base + "hand_eye: {flange_T_probe: [0, 0, 0.1, 0, 0, 0], error: [0.001, 0, 0, 0, 0, 0]}\n"));
+  const config::Scenario s = config::scenarioFromYaml(
+      YAML::Load(base + "hand_eye: {flange_T_probe: [0, 0, 0.1, 0, 0, 0], error: [0.001, 0, 0, 0, 0, 0]}\n"));
   EXPECT_NEAR(s.world.flange_T_probe.translation.z(), 0.1, 1e-15);
   EXPECT_NEAR((s.world.flange_T_probe.inverse() * s.servo.flange_T_probe).translation.x(), 0.001, 1e-15);
 }
