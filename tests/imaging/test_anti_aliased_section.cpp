@@ -14,20 +14,21 @@ namespace {
 
 using testing::Ellipsoid;
 
-const Ellipsoid kEgg{Eigen::Vector3d(0.012, 0.007, 0.009),
-                     Pose::fromVector(Vector6d((Vector6d() << 0.002, 0.024, 0.0, 0.2, -0.3, 0.5).finished()))};
+const Ellipsoid kAntiAliasedEgg{
+    Eigen::Vector3d(0.012, 0.007, 0.009),
+    Pose::fromVector(Vector6d((Vector6d() << 0.002, 0.024, 0.0, 0.2, -0.3, 0.5).finished()))};
 
 hardware::simulated::BinaryImager probeWithEdges(double edge_px) {
   hardware::simulated::BinaryImagerOptions options;
   options.edge_px = edge_px;
-  return hardware::simulated::BinaryImager(kEgg.field(), ImageGeometry{}, options);
+  return hardware::simulated::BinaryImager(kAntiAliasedEgg.field(), ImageGeometry{}, options);
 }
 
 testing::ContourError segmentationError(hardware::simulated::BinaryImager& probe, const Pose& pose) {
   const auto sections = segmentBinaryImage(probe.image(pose, 0), probe.geometry());
   if (sections.size() != 1) ADD_FAILURE() << sections.size() << " sections";
   return sections.empty() ? testing::ContourError{1.0, 1.0, 1.0}
-                          : testing::compare(sections[0].contour.points, testing::sectionOf(kEgg, pose));
+                          : testing::compare(sections[0].contour.points, testing::sectionOf(kAntiAliasedEgg, pose));
 }
 
 TEST(AntiAliasedSection, SubPixelSegmentationRecoversTheAnalyticSection) {
@@ -57,7 +58,7 @@ TEST(AntiAliasedSection, TheCentroidMovesSmoothlyWithTheProbe) {
     const auto sections = segmentBinaryImage(ramped.image(pose, 0), ramped.geometry());
     ASSERT_EQ(sections.size(), 1U);
     const Eigen::Vector2d measured = polygonCentroid(sections[0].contour.points);
-    worst = std::max(worst, (measured - testing::sectionOf(kEgg, pose).centre).norm());
+    worst = std::max(worst, (measured - testing::sectionOf(kAntiAliasedEgg, pose).centre).norm());
   }
   EXPECT_LT(worst, 0.005 * pixel);
 }
@@ -65,9 +66,9 @@ TEST(AntiAliasedSection, TheCentroidMovesSmoothlyWithTheProbe) {
 TEST(AntiAliasedSection, LevelsFollowTheDistanceToTheBoundary) {
   const ImageGeometry g;
   const Pose pose = testing::probeLookingAt(Eigen::Vector3d(0.002, 0.024, 0.0), 0.024, Eigen::Vector3d::Zero());
-  const cv::Mat image = antiAliasedSection(*kEgg.field(), pose, g, {3.0, {}});
+  const cv::Mat image = antiAliasedSection(*kAntiAliasedEgg.field(), pose, g, {3.0, {}});
   // Pixels deep inside / far outside stay saturated; intermediate levels only on a thin band.
-  const auto truth = testing::sectionOf(kEgg, pose);
+  const auto truth = testing::sectionOf(kAntiAliasedEgg, pose);
   const cv::Point centre(static_cast<int>((truth.centre.x() - g.origin.x()) / g.spacing_x),
                          static_cast<int>((truth.centre.y() - g.origin.y()) / g.spacing_y));
   EXPECT_EQ(image.at<unsigned char>(centre), 255);
@@ -80,11 +81,12 @@ TEST(AntiAliasedSection, LevelsFollowTheDistanceToTheBoundary) {
 
 TEST(AntiAliasedSection, BadOptionsAreRejected) {
   const ImageGeometry g;
-  EXPECT_THROW(antiAliasedSection(*kEgg.field(), Pose::identity(), g, {0.0, {}}), std::invalid_argument);
-  EXPECT_THROW(antiAliasedSection(*kEgg.field(), Pose::identity(), g, {std::nan(""), {}}), std::invalid_argument);
+  EXPECT_THROW(antiAliasedSection(*kAntiAliasedEgg.field(), Pose::identity(), g, {0.0, {}}), std::invalid_argument);
+  EXPECT_THROW(antiAliasedSection(*kAntiAliasedEgg.field(), Pose::identity(), g, {std::nan(""), {}}),
+               std::invalid_argument);
   hardware::simulated::BinaryImagerOptions options;
   options.edge_px = -1.0;
-  EXPECT_THROW(hardware::simulated::BinaryImager(kEgg.field(), g, options), std::invalid_argument);
+  EXPECT_THROW(hardware::simulated::BinaryImager(kAntiAliasedEgg.field(), g, options), std::invalid_argument);
 }
 
 }  // namespace

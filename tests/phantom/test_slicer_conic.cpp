@@ -20,7 +20,6 @@ using testing::randomProbePose;
 using testing::signedAreaOf;
 using testing::worldPoint;
 
-constexpr double kPi = std::numbers::pi;
 /// Arc-length position error allowed, as a fraction of the vertex spacing (the slicer inverts a
 /// chord table of 8 L rays by linear interpolation).
 constexpr double kArcLengthTolerance = 1e-2;
@@ -45,14 +44,14 @@ class ConicArcLength {
   double at(const Eigen::Vector2d& p) const {
     const Eigen::Vector2d d = p - conic_.centre;
     double theta = std::atan2(d.y(), d.x());
-    if (theta < 0.0) theta += 2.0 * kPi;
+    if (theta < 0.0) theta += 2.0 * std::numbers::pi;
     const double index = theta / step();
     const auto k = std::min(static_cast<std::size_t>(index), length_.size() - 2);
     return length_[k] + (index - static_cast<double>(k)) * (length_[k + 1] - length_[k]);
   }
 
  private:
-  double step() const { return 2.0 * kPi / static_cast<double>(length_.size() - 1); }
+  double step() const { return 2.0 * std::numbers::pi / static_cast<double>(length_.size() - 1); }
   double angleOf(int k) const { return step() * k; }
   const ConicSection& conic_;
   std::vector<double> length_;
@@ -138,7 +137,7 @@ TEST(SlicerConic, SphereSectionIsTheCircleOfMethod81) {
   const auto contours = slice(phantom, probe, {.points = 64});
   ASSERT_EQ(contours.size(), 1u);
   for (int i = 0; i < 64; ++i) {
-    const double theta = 2.0 * kPi * i / 64;
+    const double theta = 2.0 * std::numbers::pi * i / 64;
     const Eigen::Vector2d expected = t.head<2>() + circle_radius * Eigen::Vector2d(std::cos(theta), std::sin(theta));
     EXPECT_LT((contours[0].points[i] - expected).norm(), 1e-13);
     // Normal ∝ (x - tx, y - ty, -tz) (METHOD 3.40).
@@ -147,7 +146,8 @@ TEST(SlicerConic, SphereSectionIsTheCircleOfMethod81) {
     EXPECT_LT((contours[0].normals[i] - expected_normal).norm(), 1e-12);
   }
   // Inscribed regular 64-gon: area (L/2) r^2 sin(2π/L).
-  EXPECT_NEAR(signedAreaOf(contours[0].points), 32.0 * circle_radius * circle_radius * std::sin(2 * kPi / 64), 1e-17);
+  EXPECT_NEAR(signedAreaOf(contours[0].points),
+              32.0 * circle_radius * circle_radius * std::sin(2 * std::numbers::pi / 64), 1e-17);
 }
 
 TEST(SlicerConic, CylinderSideSectionIsTheEllipseOfMethod82) {
@@ -164,7 +164,7 @@ TEST(SlicerConic, CylinderSideSectionIsTheEllipseOfMethod82) {
   expectUniformArcLengthOnConic(contours[0], conic, kArcLengthTolerance);
   // a = π a1 a2 / |uz| with u the axis in {Rs} (METHOD 8.2).
   const Eigen::Vector3d axis = probe.rotation.transpose() * cylinder_pose.rotation * Eigen::Vector3d::UnitZ();
-  EXPECT_NEAR(conic.area(), kPi * radius * radius / std::abs(axis.z()), 1e-18);
+  EXPECT_NEAR(conic.area(), std::numbers::pi * radius * radius / std::abs(axis.z()), 1e-18);
   EXPECT_NEAR(signedAreaOf(contours[0].points) / conic.area(), 1.0, 2e-4);
   for (const auto& n : contours[0].normals) EXPECT_NEAR(n.dot(axis), 0.0, 1e-14);  // side normals ⟂ axis
 }
@@ -201,7 +201,8 @@ TEST(SlicerConic, PlaneThroughACapHasAxialNormalsOnTheCapPart) {
 TEST(SlicerConic, CylinderAlongThePlaneGivesARectangle) {
   // Axis along the probe's X, 3 mm off the plane: the section is |x| <= H, |y| <= sqrt(R^2 - d^2).
   const double radius = 0.01, half_length = 0.02, offset = 0.003;
-  const Phantom phantom = singleShape(makeCylinder(radius, half_length, poseOf(0, 0, offset, 0, kPi / 2, 0)));
+  const Phantom phantom =
+      singleShape(makeCylinder(radius, half_length, poseOf(0, 0, offset, 0, std::numbers::pi / 2, 0)));
   const double half_width = std::sqrt(radius * radius - offset * offset);
   const auto contours = slice(phantom, Pose::identity(), {.points = 400});
   ASSERT_EQ(contours.size(), 1u);
@@ -230,7 +231,7 @@ TEST(SlicerConic, CylinderAlongThePlaneGivesARectangle) {
 TEST(SlicerConic, ConicSectionRejectsDegenerateInput) {
   const Eigen::Matrix3d infinite_cylinder = Eigen::Vector3d(1e4, 1e4, 0).asDiagonal();
   // Axis along the probe's X: parallel to the image plane, Q2 is singular.
-  EXPECT_THROW(conicSection(infinite_cylinder, poseOf(0, 0, 0, 0, kPi / 2, 0), Pose::identity()),
+  EXPECT_THROW(conicSection(infinite_cylinder, poseOf(0, 0, 0, 0, std::numbers::pi / 2, 0), Pose::identity()),
                std::invalid_argument);
   const auto cylinder = makeCylinder(0.01, 0.02, Pose::identity());
   EXPECT_THROW(conicSection(*cylinder, Pose::identity()), std::invalid_argument);

@@ -22,8 +22,6 @@ using testing::SurfacePiece;
 using testing::surfacePieceAt;
 using testing::worldPoint;
 
-constexpr double kPi = std::numbers::pi;
-
 /// A cylinder (R = H = 1 cm) cut by a plane tilted 1 rad about X through (0, 0, 8 mm): it leaves
 /// through the top cap along a chord, so the section has two rim corners.
 Phantom shortCylinder() {
@@ -95,7 +93,7 @@ void expectArcLengthSamplesAndCornersInPlace(const Contour& contour, const Eigen
   for (std::size_t j = 0; j < n; ++j) {
     const Eigen::Vector2d& p = contour.points[j];
     const Eigen::Vector2d& q = contour.points[(j + 1) % n];
-    const double step = std::remainder(angle_of(q) - angle_of(p), 2 * kPi);
+    const double step = std::remainder(angle_of(q) - angle_of(p), 2 * std::numbers::pi);
     EXPECT_GE(step, 0.0) << "vertex " << j;  // counter-clockwise about the centre, never back
     if (!near_corner[j] && !near_corner[(j + 1) % n]) {
       EXPECT_NEAR((q - p).norm() / spacing, 1.0, spacing_tolerance) << "edge " << j;
@@ -171,7 +169,7 @@ TEST(SlicerCorners, RectangularSectionIsExact) {
   // |y| <= w. All four corners are exact, so the polygon is the rectangle itself.
   const double radius = 0.01, half_length = 0.02, offset = 0.003;
   Phantom phantom;
-  phantom.add(makeCylinder(radius, half_length, poseOf(0, 0, offset, 0, kPi / 2, 0)));
+  phantom.add(makeCylinder(radius, half_length, poseOf(0, 0, offset, 0, std::numbers::pi / 2, 0)));
   const double half_width = std::sqrt(radius * radius - offset * offset);
   const Contour contour = slice(phantom, Pose::identity(), {.points = 400}).at(0);
   EXPECT_EQ(contour.size(), 400u);

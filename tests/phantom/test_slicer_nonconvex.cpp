@@ -12,8 +12,6 @@ namespace {
 
 using testing::signedAreaOf;
 
-constexpr double kPi = std::numbers::pi;
-
 /// F = |P| / g(φ) - 1 with g(φ) = R (1 + e cos 3φ), φ the azimuth about the shape's Z: a body whose
 /// section by z = 0 is the polar curve r(φ) = g(φ) (star-shaped about the origin, not convex).
 class Clover final : public Shape {
@@ -56,13 +54,13 @@ TEST(SlicerNonConvex, StarShapedCloverIsSampledOnItsSurface) {
     // Polar samples (not the grid fallback): in increasing angle about the centroid, which the
     // three-fold symmetry puts at the origin (to within the L = 400 vs 3 mismatch), P_0 on +X.
     const Eigen::Vector2d& q = contour.points[(i + 1) % contour.size()];
-    EXPECT_GT(std::remainder(std::atan2(q.y(), q.x()) - std::atan2(p.y(), p.x()), 2.0 * kPi), 0.0) << i;
+    EXPECT_GT(std::remainder(std::atan2(q.y(), q.x()) - std::atan2(p.y(), p.x()), 2.0 * std::numbers::pi), 0.0) << i;
     // At uniform arc length: every edge one spacing (the polygon's perimeter / 400).
     EXPECT_NEAR((q - contour.points[i]).norm() / spacing, 1.0, 1e-2) << "edge " << i;
   }
   EXPECT_LT(std::abs(std::atan2(contour.points[0].y(), contour.points[0].x())), 1e-4);
   // ½ ∫ r(φ)^2 dφ = π R^2 (1 + e^2 / 2); the polygon is inscribed, so slightly less.
-  const double exact_area = kPi * radius * radius * (1.0 + lobe * lobe / 2.0);
+  const double exact_area = std::numbers::pi * radius * radius * (1.0 + lobe * lobe / 2.0);
   const double area = signedAreaOf(contour.points);
   EXPECT_GT(area, 0.0);
   EXPECT_NEAR(area / exact_area, 1.0, 1e-3);

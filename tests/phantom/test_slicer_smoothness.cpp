@@ -15,8 +15,6 @@ namespace {
 using testing::poseOf;
 using testing::signedAreaOf;
 
-constexpr double kPi = std::numbers::pi;
-
 Twist axisTwist(int dof, double amount) {
   Twist twist = Twist::Zero();
   twist[dof] = amount;
@@ -34,12 +32,13 @@ TEST(SlicerSmoothness, SphereAreaDerivativeAlongZIsTwoPiTz) {
   const Pose probe = poseOf(0.0, 0.0, 0.0, 0.3, -0.2, 0.1);
   const double tz = probe.inverseTransform(phantom.shapes()[0]->pose().translation).z();
   const int points = 400;
-  const double inscribed = points / (2 * kPi) * std::sin(2 * kPi / points);  // polygon / circle area
+  const double inscribed =
+      points / (2 * std::numbers::pi) * std::sin(2 * std::numbers::pi / points);  // polygon / circle area
   for (double h : {1e-5, 1e-4}) {
     const double forward = sectionArea(phantom, applyBodyTwist(probe, axisTwist(2, h), 1.0), {.points = points});
     const double backward = sectionArea(phantom, applyBodyTwist(probe, axisTwist(2, -h), 1.0), {.points = points});
     // L_a = 2π tz [0, 0, 1, ...] (METHOD 8.1), times the constant inscribed-polygon factor.
-    EXPECT_NEAR((forward - backward) / (2 * h) / (2 * kPi * tz * inscribed), 1.0, 1e-7) << "h = " << h;
+    EXPECT_NEAR((forward - backward) / (2 * h) / (2 * std::numbers::pi * tz * inscribed), 1.0, 1e-7) << "h = " << h;
   }
 }
 

@@ -13,8 +13,6 @@ using testing::poseOf;
 using testing::signedAreaOf;
 using testing::worldPoint;
 
-constexpr double kPi = std::numbers::pi;
-
 TEST(SlicerUnion, NormalSwitchesShapeWhereTheBoundaryDoes) {
   // Two overlapping spheres whose centres lie in the image plane (probe = world).
   const Eigen::Vector3d left(-0.01, 0.0, 0.0), right(0.012, 0.003, 0.0);
@@ -54,7 +52,7 @@ TEST(SlicerUnion, NormalSwitchesShapeWhereTheBoundaryDoes) {
     const double half_angle = std::acos((d * d + r * r - r_other * r_other) / (2 * d * r));
     return r * r * (half_angle - 0.5 * std::sin(2 * half_angle));
   };
-  const double union_area = kPi * (left_radius * left_radius + right_radius * right_radius) -
+  const double union_area = std::numbers::pi * (left_radius * left_radius + right_radius * right_radius) -
                             segment(left_radius, right_radius) - segment(right_radius, left_radius);
   EXPECT_NEAR(signedAreaOf(contour.points) / union_area, 1.0, 5e-4);
 }
@@ -68,7 +66,7 @@ TEST(SlicerUnion, DisjointSectionsComeOrderedByDecreasingArea) {
   ASSERT_EQ(contours.size(), 2u);
   const double big_radius = std::sqrt(0.015 * 0.015 - 0.002 * 0.002);
   const double small_radius = std::sqrt(0.008 * 0.008 - 0.001 * 0.001);
-  const double inscribed = 25.0 * std::sin(2 * kPi / 50);  // area of a regular 50-gon / r^2
+  const double inscribed = 25.0 * std::sin(2 * std::numbers::pi / 50);  // area of a regular 50-gon / r^2
   EXPECT_NEAR(signedAreaOf(contours[0].points), inscribed * big_radius * big_radius, 1e-16);
   EXPECT_NEAR(signedAreaOf(contours[1].points), inscribed * small_radius * small_radius, 1e-16);
   EXPECT_LT((contours[0].points[0] - Eigen::Vector2d(-0.02 + big_radius, 0.01)).norm(), 1e-14);
@@ -79,9 +77,9 @@ TEST(SlicerUnion, DisjointSectionsComeOrderedByDecreasingArea) {
 /// centre sees it as star-shaped and the grid fallback must be used.
 Phantom uShape() {
   Phantom phantom;
-  phantom.add(makeCylinder(0.005, 0.03, poseOf(0, 0, 0, 0, kPi / 2, 0)));            // bar along X
-  phantom.add(makeCylinder(0.005, 0.025, poseOf(-0.025, 0.025, 0, kPi / 2, 0, 0)));  // arms along Y
-  phantom.add(makeCylinder(0.005, 0.025, poseOf(0.025, 0.025, 0, kPi / 2, 0, 0)));
+  phantom.add(makeCylinder(0.005, 0.03, poseOf(0, 0, 0, 0, std::numbers::pi / 2, 0)));            // bar along X
+  phantom.add(makeCylinder(0.005, 0.025, poseOf(-0.025, 0.025, 0, std::numbers::pi / 2, 0, 0)));  // arms along Y
+  phantom.add(makeCylinder(0.005, 0.025, poseOf(0.025, 0.025, 0, std::numbers::pi / 2, 0, 0)));
   return phantom;
 }
 

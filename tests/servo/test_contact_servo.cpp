@@ -30,7 +30,7 @@ contact:
 force_sensor: {force_noise: 0.0, torque_noise: 0.0, seed: 3}
 )";
 
-std::string errorOf(const std::string& yaml) {
+std::string contactErrorOf(const std::string& yaml) {
   try {
     scenarioFromYaml(YAML::Load(yaml));
   } catch (const std::exception& e) {
@@ -53,23 +53,24 @@ TEST(ContactScenario, KeysLoadAndBadOnesNameTheKey) {
   EXPECT_DOUBLE_EQ(s.world.contact->face_width, 0.04);  // exact sections: the default face
   EXPECT_EQ(s.world.force_sensor.seed, 3u);
   EXPECT_DOUBLE_EQ(s.world.force_sensor.rate, 1000.0);
-  EXPECT_NE(errorOf(replaced(kContact, "normal: [0, -2, 0]", "normal: [0, 0, 0]")).find("contact.plane.normal"),
+  EXPECT_NE(contactErrorOf(replaced(kContact, "normal: [0, -2, 0]", "normal: [0, 0, 0]")).find("contact.plane.normal"),
             std::string::npos);
-  EXPECT_NE(errorOf(replaced(kContact, "stiffness: 1000", "stiffness: -1")).find("contact.stiffness"),
+  EXPECT_NE(contactErrorOf(replaced(kContact, "stiffness: 1000", "stiffness: -1")).find("contact.stiffness"),
             std::string::npos);
-  EXPECT_NE(errorOf(replaced(kContact, "stiffness: 1000", "stiffnes: 1000")).find("contact.stiffnes"),
+  EXPECT_NE(contactErrorOf(replaced(kContact, "stiffness: 1000", "stiffnes: 1000")).find("contact.stiffnes"),
             std::string::npos);
-  EXPECT_NE(errorOf(replaced(kContact, "damping: 10", "damping: .nan")).find("contact.damping"), std::string::npos);
-  EXPECT_NE(errorOf(replaced(kContact, "seed: 3", "force_range: 0")).find("force_sensor.force_range"),
+  EXPECT_NE(contactErrorOf(replaced(kContact, "damping: 10", "damping: .nan")).find("contact.damping"),
             std::string::npos);
-  EXPECT_NE(errorOf(replaced(kContact, "point: [0, 0, 0]", "point: [0, 0]")).find("contact.plane.point"),
+  EXPECT_NE(contactErrorOf(replaced(kContact, "seed: 3", "force_range: 0")).find("force_sensor.force_range"),
+            std::string::npos);
+  EXPECT_NE(contactErrorOf(replaced(kContact, "point: [0, 0, 0]", "point: [0, 0]")).find("contact.plane.point"),
             std::string::npos);
   const std::string no_contact = replaced(kContact, "contact:", "contact_off:");
-  EXPECT_NE(errorOf(no_contact).find("contact_off"), std::string::npos);
+  EXPECT_NE(contactErrorOf(no_contact).find("contact_off"), std::string::npos);
   // A sensor measures a contact: no sensor without a body.
   const std::string sensor_only =
       std::string(kContact).substr(0, std::string(kContact).find("contact:")) + "force_sensor: {seed: 1}\n";
-  EXPECT_NE(errorOf(sensor_only).find("force_sensor: only with contact"), std::string::npos);
+  EXPECT_NE(contactErrorOf(sensor_only).find("force_sensor: only with contact"), std::string::npos);
   // Imaged modes: the face spans the image unless told otherwise.
   const std::string binary = std::string(kContact) + "imaging: binary\nprobe_image: {width: 0.05, depth: 0.08}\n";
   EXPECT_DOUBLE_EQ(scenarioFromYaml(YAML::Load(binary)).world.contact->face_width, 0.05);
@@ -183,16 +184,16 @@ TEST(HybridControl, AnOverforceRetractsAndRests) {
 }
 
 TEST(HybridControl, ForceKeysAreChecked) {
-  EXPECT_NE(errorOf(hybrid("desired: 2.0, max: 1.0")).find("force.max"), std::string::npos);
-  EXPECT_NE(errorOf(hybrid("axis: w, desired: 2.0, max: 6.0")).find("force.axis"), std::string::npos);
-  EXPECT_NE(errorOf(hybrid("desired: 2.0")).find("force.max"), std::string::npos);
-  EXPECT_NE(errorOf(hybrid("desired: 2.0, max: 6.0, gain: 0")).find("force.gain"), std::string::npos);
-  EXPECT_NE(errorOf(hybrid("desired: 2.0, max: 6.0, priority: {above: 0.5, below: 1.0}")).find("force.priority"),
+  EXPECT_NE(contactErrorOf(hybrid("desired: 2.0, max: 1.0")).find("force.max"), std::string::npos);
+  EXPECT_NE(contactErrorOf(hybrid("axis: w, desired: 2.0, max: 6.0")).find("force.axis"), std::string::npos);
+  EXPECT_NE(contactErrorOf(hybrid("desired: 2.0")).find("force.max"), std::string::npos);
+  EXPECT_NE(contactErrorOf(hybrid("desired: 2.0, max: 6.0, gain: 0")).find("force.gain"), std::string::npos);
+  EXPECT_NE(contactErrorOf(hybrid("desired: 2.0, max: 6.0, priority: {above: 0.5, below: 1.0}")).find("force.priority"),
             std::string::npos);
   // Without a body there is nothing to press on.
   const std::string no_body =
       std::string(kContact).substr(0, std::string(kContact).find("contact:")) + "force: {desired: 2.0, max: 6.0}\n";
-  EXPECT_NE(errorOf(no_body).find("force: needs contact"), std::string::npos);
+  EXPECT_NE(contactErrorOf(no_body).find("force: needs contact"), std::string::npos);
 }
 
 }  // namespace

@@ -13,7 +13,7 @@ namespace {
 
 const FeatureSet kSixFeatures = FeatureSet::fromNames({"xg", "yg", "alpha", "sqrt_a", "l1", "phi2"});
 
-Pose poseOf(double x, double y, double z, double a, double b, double c) {
+Pose foldPose(double x, double y, double z, double a, double b, double c) {
   return Pose::fromVector(Vector6d((Vector6d() << x, y, z, a, b, c).finished()));
 }
 
@@ -32,28 +32,28 @@ Pose between(const Pose& a, const Pose& b, double t) {
 // Seed 31, case 2: ellipsoid body with an ellipsoidal and a spherical lobe.
 phantom::Phantom case2Phantom() {
   phantom::Phantom p;
-  p.add(phantom::makeEllipsoid({0.00943172, 0.0152583, 0.0339303}, poseOf(0, 0, 0, -0.256152, 0.281222, 0)));
+  p.add(phantom::makeEllipsoid({0.00943172, 0.0152583, 0.0339303}, foldPose(0, 0, 0, -0.256152, 0.281222, 0)));
   p.add(phantom::makeEllipsoid({0.00788894, 0.00547197, 0.0125942},
-                               poseOf(-0.00375773, 0.0101865, -0.00062498, 0.41096, 0.20327, 1.29473)));
-  p.add(phantom::makeSphere(0.00800981, poseOf(0.000291333, -0.0133407, 0.00100961, 0, 0, 0)));
+                               foldPose(-0.00375773, 0.0101865, -0.00062498, 0.41096, 0.20327, 1.29473)));
+  p.add(phantom::makeSphere(0.00800981, foldPose(0.000291333, -0.0133407, 0.00100961, 0, 0, 0)));
   return p;
 }
 
 // Seed 31, case 3: ellipsoid body with two spherical lobes.
 phantom::Phantom case3Phantom() {
   phantom::Phantom p;
-  p.add(phantom::makeEllipsoid({0.0108588, 0.0163338, 0.0331943}, poseOf(0, 0, 0, 0.248968, -0.349617, 0)));
-  p.add(phantom::makeSphere(0.00765345, poseOf(0.000761737, 0.0133169, 0.00206163, 0, 0, 0)));
-  p.add(phantom::makeSphere(0.00823042, poseOf(-0.000930226, -0.0126157, 0.000612174, 0, 0, 0)));
+  p.add(phantom::makeEllipsoid({0.0108588, 0.0163338, 0.0331943}, foldPose(0, 0, 0, 0.248968, -0.349617, 0)));
+  p.add(phantom::makeSphere(0.00765345, foldPose(0.000761737, 0.0133169, 0.00206163, 0, 0, 0)));
+  p.add(phantom::makeSphere(0.00823042, foldPose(-0.000930226, -0.0126157, 0.000612174, 0, 0, 0)));
   return p;
 }
 
 TEST(SixFeatureFolds, TwoPosesOnEitherSideOfAFoldShowTheSameSection) {
   // Target 1 of case 2 and the pose the model-normal loop reached instead (1.05 mm, 0.030 rad away).
   const phantom::Phantom phantom = case2Phantom();
-  const Pose target = poseOf(-0.00143528, 0.00197663, -0.000963275, -0.0618196, -0.0660564, 0.00934807);
-  const Pose reached = poseOf(-0.0011946401417569944, 0.0020469898710986168, 5.500506131237629e-05, -0.0891478872119304,
-                              -0.0679684367919495, -0.0027510496029187564);
+  const Pose target = foldPose(-0.00143528, 0.00197663, -0.000963275, -0.0618196, -0.0660564, 0.00934807);
+  const Pose reached = foldPose(-0.0011946401417569944, 0.0020469898710986168, 5.500506131237629e-05,
+                                -0.0891478872119304, -0.0679684367919495, -0.0027510496029187564);
   ASSERT_GT(positionDistance(target, reached), 1e-3);
   ASSERT_GT(rotationDistance(target, reached), 0.02);
 
@@ -77,8 +77,8 @@ TEST(SixFeatureFolds, TheStallOfCase3IsAFoldOfSmoothFeatures) {
   // A pose where the model-normal loop of case 3 chatters for 2500 frames, and its (normalised)
   // command there: the probe crosses det L = 0 back and forth along this twist.
   const phantom::Phantom phantom = case3Phantom();
-  const Pose stall = poseOf(-0.0025222103950844278, 0.0005620148017142822, 0.003372607833464266, 0.16506779396423482,
-                            0.025091045383520458, 0.032302293657908744);
+  const Pose stall = foldPose(-0.0025222103950844278, 0.0005620148017142822, 0.003372607833464266, 0.16506779396423482,
+                              0.025091045383520458, 0.032302293657908744);
   const Twist direction =
       (Twist() << -0.000298787, 0.000357553, 0.00142065, -0.110328, 0.0243121, -0.0184994).finished();
   constexpr int kPoints = 3200;  // rows against finite differences to O(1/L^2) ~ 1e-3

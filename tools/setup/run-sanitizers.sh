@@ -16,6 +16,11 @@ common=(-G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
         "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1"
         -DSONOSERVO_BUILD_BENCHMARKS=OFF -DSONOSERVO_WERROR=OFF)
 
+# Unity builds (8 sources per compile unit), both trees: the libraries and tests parse Eigen, OpenCV,
+# GoogleTest and the DDS headers once per unit instead of once per file: the ASan tree builds in
+# about 300 s instead of 661-722 s on the 2-core VM. Sources of one
+# target must not define the same name in their anonymous namespaces (the tree would not compile).
+asan_unity=(-DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=8)
 # The CTest labels of those targets' tests: other areas' tests are registered in every tree too.
 asan_labels='^(core|estimation|phantom|imaging|servo|cli|robot|hardware|graph|pipeline|oracle)$'
 asan_targets=(test_core test_estimation test_phantom test_imaging test_servo test_sim_modes
@@ -76,9 +81,9 @@ run_tree() {
 for tree in $which; do
   case $tree in
     asan) run_tree "ASan+UBSan (build-asan)" "${ASAN_BUILD_DIR:-$top/build-asan}" "$asan_labels" "$asan_exclude" \
-            -DSONOSERVO_SANITIZE=address,undefined -DSONOSERVO_WITH_DDS=OFF -- "${asan_targets[@]}" ;;
+            -DSONOSERVO_SANITIZE=address,undefined -DSONOSERVO_WITH_DDS=OFF "${asan_unity[@]}" -- "${asan_targets[@]}" ;;
     tsan) run_tree "TSan (build-tsan)" "${TSAN_BUILD_DIR:-$top/build-tsan}" "$tsan_labels" "$tsan_exclude" \
-            -DSONOSERVO_SANITIZE=thread -- "${tsan_targets[@]}" ;;
+            -DSONOSERVO_SANITIZE=thread "${asan_unity[@]}" -- "${tsan_targets[@]}" ;;
     *) echo "unknown sanitizer tree '$tree' (asan, tsan)" >&2; exit 2 ;;
   esac
 done
