@@ -1,6 +1,8 @@
 #include "sonoservo/hardware/simulated/contact_model.hpp"
 
 #include <algorithm>
+#include <tuple>
+#include <utility>
 
 namespace sonoservo::hardware::simulated {
 namespace {
