@@ -2,7 +2,7 @@
 # Configures and builds the libFuzzer targets (fuzz/, docs/fuzzing.md) into ${FUZZ_BUILD_DIR:-build-fuzz}:
 # clang, ASan + UBSan + libFuzzer coverage on every project library, only the `fuzzers` target
 # and what it links (no tests, benchmarks or CLI). A unity build (8 sources per compile unit, as the
-# ASan tree): 182 s instead of 331 s on the 2-core VM (2026-12-21).
+# ASan tree): 178-182 s instead of 331 s on the 2-core VM (2026-12-21).
 set -euo pipefail
 top=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 build=${FUZZ_BUILD_DIR:-$top/build-fuzz}

@@ -18,7 +18,7 @@ common=(-G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
 
 # Unity builds (8 sources per compile unit), both trees: the libraries and tests parse Eigen, OpenCV,
 # GoogleTest and the DDS headers once per unit instead of once per file: the ASan tree builds in
-# about 300 s instead of 661-722 s on the 2-core VM. Sources of one
+# 281 s instead of 661-722 s on the 2-core VM (fresh clone, 2026-12-21). Sources of one
 # target must not define the same name in their anonymous namespaces (the tree would not compile).
 asan_unity=(-DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=8)
 # The CTest labels of those targets' tests: other areas' tests are registered in every tree too.
