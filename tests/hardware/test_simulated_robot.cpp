@@ -187,5 +187,39 @@ TEST(SimulatedRobot, BadOptionsNameTheProblem) {
   EXPECT_THROW(SimulatedRobot{o}, std::invalid_argument);
 }
 
+// With a body to touch, every read carries the force sensor's sample of the contact: a probe
+// pushed along its Y into a skin it faces reads k x depth back along -Y once it is in.
+TEST(SimulatedRobot, ReadsTheForceSensorInContact) {
+  SimulatedRobotOptions o = fastOptions();
+  o.start_pose = Pose::fromVector(std::array<double, 6>{0.0, -0.001, 0.0, 0.0, 0.0, 0.0});  // 1 mm above
+  config::ContactSettings skin;                                                             // y = 0, body at y > 0
+  skin.stiffness = 1000.0;
+  o.contact = skin;
+  o.force_sensor.force_noise = o.force_sensor.torque_noise = 0.0;
+  Rig rig(o);
+  EXPECT_TRUE(rig.robot.description().has_force_sensor);
+  ASSERT_TRUE(rig.cycle().wrench.has_value());
+  EXPECT_EQ(*rig.robot.reading().wrench, Wrench::Zero());  // not touching yet
+  rig.cycle(twistOf(0, 0.01, 0, 0, 0, 0));                 // 10 mm/s into the body
+  rig.now += 0.3;                                          // 3 mm: 2 mm in
+  const RobotReading& r = rig.cycle();
+  const double depth = r.world_T_probe.translation.y();
+  EXPECT_NEAR(depth, 0.002, 1e-9);
+  EXPECT_NEAR((*r.wrench)[1], -1000.0 * depth, 1e-9);
+  EXPECT_NEAR(r.wrench->head<3>().norm(), 1000.0 * depth, 1e-9);
+  // Without a body: no sensor, no reading.
+  SimulatedRobot free(fastOptions());
+  EXPECT_FALSE(free.description().has_force_sensor);
+  EXPECT_FALSE(free.reading().wrench.has_value());
+  // A bad body is refused by name.
+  o.contact->stiffness = -1.0;
+  try {
+    SimulatedRobot robot(o);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("contact.stiffness"), std::string::npos);
+  }
+}
+
 }  // namespace
 }  // namespace sonoservo::hardware::simulated

@@ -20,6 +20,10 @@ void SimulatedRobotOptions::validate() const {
   if (!start_pose.rotation.isUnitary(1e-9)) throw std::invalid_argument("start_pose rotation is not a rotation");
   if (!flange_T_probe.allFinite() || !flange_T_probe.rotation.isUnitary(1e-9))
     throw std::invalid_argument("flange_T_probe must be a finite rigid transform");
+  if (contact) {  // config::ConfigError is an std::invalid_argument naming the key
+    contact->validate();
+    force_sensor.validate();
+  }
 }
 
 namespace {
@@ -33,6 +37,10 @@ Eigen::Vector3d clampNorm(const Eigen::Vector3d& part, double limit) {
 SimulatedRobot::SimulatedRobot(const SimulatedRobotOptions& options)
     : options_(options), last_stop_time_(std::numeric_limits<double>::quiet_NaN()) {
   options_.validate();
+  if (options_.contact) {
+    contact_.emplace(*options_.contact);
+    sensor_.emplace(options_.force_sensor);
+  }
   onConfigure();
 }
 
@@ -127,6 +135,9 @@ void SimulatedRobot::updateReading() {
   reading_.twist = twist_;
   reading_.at_rest = twist_.isZero(0.0);
   reading_.wrench.reset();
+  if (contact_)  // the sensor's sample of this step (its index counts steps since the start)
+    reading_.wrench = sensor_->sample(contact_->at(reading_.world_T_probe, twist_).wrench,
+                                      sensor_->sampleIndex(static_cast<double>(steps_) * options_.step));
 }
 
 }  // namespace sonoservo::hardware::simulated

@@ -3,9 +3,15 @@
 // internal steps (METHOD 1.4, exact exponential map per step) under velocity and acceleration
 // limits; write() sets the twist it moves toward from then on. The probe sits on the flange through
 // flange_T_probe: commands and readings are probe-frame, the motion is the flange's (identity:
-// the probe frame is the flange). Deterministic for a given sequence of calls; time comes only
+// the probe frame is the flange). With a body to touch, each reading carries the force sensor's
+// sample of the contact wrench at the probe (probe frame). Deterministic for a given sequence of calls; time comes only
 // from the loop that calls read and write (no clock of its own).
+#include <optional>
+
+#include "sonoservo/config/world_config.hpp"
 #include "sonoservo/hardware/robot_driver.hpp"
+#include "sonoservo/hardware/simulated/contact_model.hpp"
+#include "sonoservo/hardware/simulated/force_sensor.hpp"
 
 namespace sonoservo::hardware::simulated {
 
@@ -17,6 +23,10 @@ struct SimulatedRobotOptions {
   double max_angular_velocity = 2.0;        ///< rad/s, norm of (wx, wy, wz)
   double max_linear_acceleration = 10.0;    ///< m/s^2
   double max_angular_acceleration = 100.0;  ///< rad/s^2
+  /// The body the probe touches (contact_model.hpp) and the force/torque sensor that measures it
+  /// (force_sensor.hpp): with a body, every read carries the sensor's sample of the contact wrench.
+  std::optional<config::ContactSettings> contact;
+  config::ForceSensorSettings force_sensor;
   /// Throws std::invalid_argument naming the bad option (non-positive, non-finite pose, ...).
   void validate() const;
 };
@@ -33,7 +43,7 @@ class SimulatedRobot : public RobotDriver {
   /// Integrates to `time`, then moves toward command() (clamped to the velocity limits) if active,
   /// toward rest otherwise.
   Status write(double time, double period) override;
-  RobotDescription description() const override { return {options_.flange_T_probe, false}; }
+  RobotDescription description() const override { return {options_.flange_T_probe, contact_.has_value()}; }
   std::string name() const override { return "simulated"; }
 
   const SimulatedRobotOptions& options() const { return options_; }
@@ -65,6 +75,8 @@ class SimulatedRobot : public RobotDriver {
   Twist target_ = Twist::Zero();  ///< probe body-frame twist it moves toward
   RobotReading reading_;
   double last_stop_time_;
+  std::optional<ContactModel> contact_;
+  std::optional<SimulatedForceSensor> sensor_;
 };
 
 }  // namespace sonoservo::hardware::simulated
