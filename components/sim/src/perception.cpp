@@ -14,13 +14,11 @@ void SlicerSensor::checkCoupling(const std::vector<Contour>& sections, const Pos
   const hardware::simulated::ContactState state = contact_->at(world_T_probe, Twist::Zero());
   if (!state.inContact()) throw SectionLost("no acoustic coupling: the transducer face does not touch the skin");
   for (const auto& c : sections)
-    for (const auto& p : c.points) {
-      const bool coupled = p.x() >= state.coupled_from && p.x() <= state.coupled_to;
-      if (!coupled || !(contact_->depthOf(world_T_probe.transform(Eigen::Vector3d(p.x(), p.y(), 0.0))) > 0.0))
+    for (const auto& p : c.points)
+      if (!contact_->imaged(state, world_T_probe, p))
         throw SectionLost(
             "no acoustic coupling under the whole section: part of it is outside the tissue under "
             "the touching face");
-    }
 }
 
 // White Gaussian noise of the thesis's simulations, applied to the polar radius about the

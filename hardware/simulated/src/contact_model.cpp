@@ -47,4 +47,9 @@ ContactState ContactModel::at(const Pose& world_T_probe, const Twist& body_twist
   return state;
 }
 
+bool ContactModel::imaged(const ContactState& state, const Pose& world_T_probe, const Eigen::Vector2d& p) const {
+  if (!state.inContact() || !(p.x() >= state.coupled_from && p.x() <= state.coupled_to)) return false;
+  return depthOf(world_T_probe.transform(Eigen::Vector3d(p.x(), p.y(), 0.0))) > 0.0;
+}
+
 }  // namespace sonoservo::hardware::simulated

@@ -11,9 +11,7 @@ CoupledImager::CoupledImager(std::unique_ptr<Imager> inner, const config::Contac
 }
 
 bool CoupledImager::imaged(const Pose& world_T_probe, const Eigen::Vector2d& p) const {
-  const ContactState state = contact_.at(world_T_probe, Twist::Zero());
-  if (!(p.x() >= state.coupled_from && p.x() <= state.coupled_to) || !state.inContact()) return false;
-  return contact_.depthOf(world_T_probe.transform(Eigen::Vector3d(p.x(), p.y(), 0.0))) > 0.0;
+  return contact_.imaged(contact_.at(world_T_probe, Twist::Zero()), world_T_probe, p);
 }
 
 cv::Mat CoupledImager::image(const Pose& world_T_probe, std::uint64_t frame_index) {
@@ -21,7 +19,8 @@ cv::Mat CoupledImager::image(const Pose& world_T_probe, std::uint64_t frame_inde
   const ContactState state = contact_.at(world_T_probe, Twist::Zero());
   if (!state.inContact()) return cv::Mat(g.height_px, g.width_px, CV_8UC1, cv::Scalar(silent_level_));
   cv::Mat image = inner_->image(world_T_probe, frame_index);
-  // The depth below the skin is affine in the pixel's (x, y): d = d0 + a x + b y.
+  // ContactModel::imaged per pixel, with the depth below the skin written as affine in the pixel's
+  // (x, y), d = d0 + a x + b y, so that a 640 x 640 frame costs no pose transform per pixel.
   const Eigen::Matrix3d& R = world_T_probe.rotation;
   const Eigen::Vector3d& n = contact_.settings().normal;
   const double d0 = state.penetration, a = -n.dot(R.col(0)), b = -n.dot(R.col(1));

@@ -44,6 +44,10 @@ class ContactModel {
   ContactState at(const Pose& world_T_probe, const Twist& body_twist) const;
   /// m, depth of a world point below the skin (negative: outside the body).
   double depthOf(const Eigen::Vector3d& world_point) const { return -normal_.dot(world_point - point_); }
+  /// Acoustic coupling: true when the image-plane point (probe frame, m) is imaged by a probe at
+  /// world_T_probe in `state` (at(world_T_probe, ...)): its column's element touches the skin and
+  /// the point lies in the tissue.
+  bool imaged(const ContactState& state, const Pose& world_T_probe, const Eigen::Vector2d& point) const;
   const config::ContactSettings& settings() const { return settings_; }
 
  private:
