@@ -1,7 +1,8 @@
 # Default demo: the whole simulated graph in one container (Fast DDS; in-process delivery between
-# the components, DDS on loopback for tools such as `sonoservo topic`).
+# the components, DDS on loopback for tools such as `sonoservo topic`). Its scenario runs in contact
+# on B-mode images, vy under the robot's force loop, as the thesis's experiments do.
 #   build/bin/sonoservo launch bringup/sim.launch.yaml --out out/launch
-scenario: scenarios/ellipsoid_model_l1.yaml
+scenario: scenarios/ellipsoid_contact_bmode.yaml
 domain: 0
 containers:
   - name: sim

@@ -37,7 +37,7 @@ endif()
 # conversions of it.
 if(TARGET sonoservo_graph)
   foreach(message image image_geometry contour normal_field pose_stamped twist_stamped servo_target robot_state
-                  servo_status servo_features)
+                  servo_status servo_features wrench_stamped force_status)
     # The servo's own message conversion (control/src, compiled in: its library is a component).
     sonoservo_add_fuzzer(cdr_${message}
                          SOURCES fuzz_cdr_${message}.cpp ${PROJECT_SOURCE_DIR}/components/control/src/message_conversion.cpp

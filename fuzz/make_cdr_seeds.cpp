@@ -136,6 +136,21 @@ int main(int argc, char** argv) {
     features.cols(6);
     features.interaction_matrix(std::vector<double>(i == 0 ? 18 : 17, -1.0));
     write(root / "cdr_servo_features", i, features);
+
+    gm::WrenchStamped_ wrench;
+    wrench.header().stamp(stamp);
+    wrench.header().frame_id("probe");
+    wrench.wrench(g::toWrenchMsg(sonoservo::Vector6d::Constant(0.5 * (i + 1))));
+    write(root / "cdr_wrench_stamped", i, wrench);
+
+    so::ForceStatus_ force;
+    force.header().stamp(stamp);
+    force.phase(static_cast<std::uint8_t>(1 + 2 * i));
+    force.axis(1);
+    force.force(2.0 + i);
+    force.desired(2.0);
+    if (i == 1) force.fault("force 8.1 N above max 8 N: retracting");
+    write(root / "cdr_force_status", i, force);
   }
   return 0;
 }

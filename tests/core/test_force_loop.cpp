@@ -52,6 +52,42 @@ TEST(ControlLawExcludedAxis, VisionSolvesTheOtherFiveAndLeavesTheAxisAtZero) {
   EXPECT_THROW(ControlLaw{p}, std::invalid_argument);
 }
 
+// A feature only the excluded axis moves (yg under vy force control, seen square-on: its row is
+// (0, -1, 0, 0, 0, 0)) is the force loop's: its row and error are left out, the other rows are
+// solved as if it were absent. Kept, L over five columns would be rank-deficient (a fault here, large
+// rotations from the force loop's motion of yg nearby).
+TEST(ControlLawExcludedAxis, FeaturesOnlyTheExcludedAxisMovesAreLeftToTheOtherLoop) {
+  Eigen::MatrixXd L(5, 6);
+  L << -1, 0, -0.047, -0.002, 0, 0.043,  // xg
+      0, -1, 0, 0, 0, 0,                 // yg: vy only
+      0, 0, 0, 0.056, 0, -1,             // alpha
+      0, 0, 0.2, 0, 0.0007, 0,           // sqrt_a
+      0, 0, 0, 0.3, 0.04, 0;             // l1
+  Eigen::VectorXd e(5);
+  e << 0.001, 5e-6, 0.002, -1e-4, 2e-4;
+  ControlLawParameters p;
+  p.excluded_axis = 1;
+  const ControlCommand c = ControlLaw(p).compute(L, e);
+  ASSERT_EQ(c.status, ControlStatus::Ok) << c.reason;
+  Eigen::MatrixXd without(4, 6);
+  without << L.row(0), L.row(2), L.row(3), L.row(4);
+  const Eigen::VectorXd e4 = (Eigen::VectorXd(4) << e[0], e[2], e[3], e[4]).finished();
+  const ControlCommand expected = ControlLaw(p).compute(without, e4);
+  ASSERT_EQ(expected.status, ControlStatus::Ok) << expected.reason;
+  EXPECT_LT((c.velocity - expected.velocity).norm(), 1e-15);
+  // Just above the ratio the row stays (and the system is square again).
+  L(1, 2) = 0.011;
+  const ControlCommand kept = ControlLaw(p).compute(L, e);
+  ASSERT_EQ(kept.status, ControlStatus::Ok) << kept.reason;
+  EXPECT_GT((kept.velocity - expected.velocity).norm(), 1e-6);
+  // Only the excluded axis's features: nothing for vision to do.
+  const ControlCommand none = ControlLaw(p).compute(L.row(1).cwiseProduct(Eigen::RowVectorXd::Unit(6, 1)), e.head(1));
+  EXPECT_EQ(none.status, ControlStatus::Fault);
+  EXPECT_NE(none.reason.find("no feature left to vision"), std::string::npos) << none.reason;
+  p.excluded_row_ratio = 1.0;
+  EXPECT_THROW(ControlLaw{p}, std::invalid_argument);
+}
+
 TEST(ForceLoop, ApproachesThenTracksTheDesiredForce) {
   ForceLoopParameters p;
   p.desired = 2.0;

@@ -237,5 +237,17 @@ inline so::RobotState_ makeSample(int seed) {
   m.wrench(makeSample<gm::Wrench_>(seed + 4));
   return m;
 }
+template <>
+inline so::ForceStatus_ makeSample(int seed) {
+  so::ForceStatus_ m;
+  m.header(makeSample<stdm::Header_>(seed));
+  m.phase(sonoservo_msgs::msg::ForceStatus_Constants::PHASE_RETRACT);
+  m.axis(1);
+  m.force(6.25 + seed);
+  m.desired(2.0);
+  m.vision_paused(true);
+  m.fault("force 6.25 N above max 6 N: retracting");
+  return m;
+}
 
 }  // namespace sonoservo::test

@@ -13,7 +13,7 @@ endif()
 if(TARGET sonoservo_launch_components)
   # DDS domain offset 67 (graphDomain(17)).
   sonoservo_add_gtest(test_mission_component SOURCES test_mission_component.cpp
-                      LIBS sonoservo_launch_components LABELS "graph;dds")
+                      LIBS sonoservo_launch_components sonoservo_graph LABELS "graph;dds")
   target_compile_definitions(test_mission_component PRIVATE ${graph_defs})
   target_link_options(test_mission_component PRIVATE "LINKER:--no-as-needed")
 endif()
@@ -30,6 +30,15 @@ if(TARGET sonoservo AND TARGET sonoservo_launch_components AND TARGET sonoservo_
                       LABELS "graph;dds;e2e")
   target_compile_definitions(test_graph_e2e PRIVATE ${graph_defs} SONOSERVO_EXECUTABLE="$<TARGET_FILE:sonoservo>")
   add_dependencies(test_graph_e2e sonoservo)
+endif()
+
+# Contact and force control end to end (bringup/scenarios/ellipsoid_contact_force.yaml and a fault).
+if(TARGET sonoservo AND TARGET sonoservo_launch_components AND TARGET sonoservo_perception_components
+   AND TARGET sonoservo_robot_component)
+  sonoservo_add_gtest(test_graph_contact SOURCES test_graph_contact.cpp LIBS sonoservo_runtime sonoservo_core nlohmann_json::nlohmann_json
+                      LABELS "graph;dds;e2e")
+  target_compile_definitions(test_graph_contact PRIVATE ${graph_defs} SONOSERVO_EXECUTABLE="$<TARGET_FILE:sonoservo>")
+  add_dependencies(test_graph_contact sonoservo)
 endif()
 
 # Fault injection end to end: image loss, late poses, a stalled stage, killed and respawned containers.

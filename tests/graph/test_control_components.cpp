@@ -398,19 +398,18 @@ TEST(ControlComponents, BadParametersNameTheParameter) {
   EXPECT_THROW(c.load({"servo", "servo2", YAML::Node(), false, {}}), runtime::ParameterError);  // scenario is required
 }
 
-TEST(ControlComponents, ServoRefusesForceControl) {
+// Under force control the servo's law leaves the force axis out (METHOD 10.4): the graph's servo
+// configures with such a scenario (the robot's force loop drives that axis).
+TEST(ControlComponents, ServoConfiguresUnderForceControl) {
   runtime::TransportOptions transport;
   transport.domain = graphDomain(7);
   runtime::Container c(runtime::ContainerOptions{"control_force", transport});
   YAML::Node parameters;
   parameters["scenario"] = SONOSERVO_SCENARIO_DIR "/ellipsoid_contact_force.yaml";
-  c.load({"servo", "servo", parameters, false, {}});
-  try {
-    c.configureAll();
-    FAIL() << "a force-controlled scenario was accepted";
-  } catch (const runtime::ParameterError& e) {
-    EXPECT_NE(std::string(e.what()).find("not yet in the graph"), std::string::npos) << e.what();
-  }
+  auto& servo = c.load({"servo", "servo", parameters, false, {}});
+  EXPECT_NO_THROW(c.configureAll());
+  EXPECT_EQ(servo.state(), runtime::LifecycleState::Inactive);
+  c.shutdownAll();
 }
 
 }  // namespace

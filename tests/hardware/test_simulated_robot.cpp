@@ -221,5 +221,50 @@ TEST(SimulatedRobot, ReadsTheForceSensorInContact) {
   }
 }
 
+// A hand-eye error (METHOD 5.5 / the thesis's X-experiments): the driver moves the flange through
+// its estimate and reports the believed probe, which follows exp(xi t) exactly; the true probe
+// follows the same flange motion through the true transform: exp(Ad(true^-1 est) xi t).
+TEST(SimulatedRobot, HandEyeErrorMovesTheTrueProbeDifferently) {
+  SimulatedRobotOptions o = fastOptions();
+  o.flange_T_probe = Pose::fromVector(std::array<double, 6>{0.0, 0.0, 0.15, 0.0, 0.0, 0.0});
+  const Pose error = Pose::fromVector(std::array<double, 6>{0.005, 0.0, 0.0, 0.0, 0.0, 3.0 * M_PI / 180});
+  o.flange_T_probe_estimate = o.flange_T_probe * error;
+  Rig rig(o);
+  const Pose true_start = rig.robot.truePose();
+  EXPECT_LT(positionDistance(true_start, o.start_pose), 1e-15) << "start_pose is where the probe really is";
+  const Pose believed_start = rig.robot.reading().world_T_probe;
+  EXPECT_LT(positionDistance(believed_start, o.start_pose * error), 1e-12);
+  EXPECT_EQ(rig.robot.description().flange_T_probe.toVector(), o.flange_T_probe_estimate->toVector());
+  const Twist xi = twistOf(0.0, 0.0, 0.0, 0.0, 0.0, 0.5);  // about the believed probe's z
+  rig.cycle(xi);
+  rig.now += 0.5;
+  const RobotReading& r = rig.cycle();
+  const Pose believed = applyBodyTwist(believed_start, xi, 0.5);
+  EXPECT_LT(positionDistance(r.world_T_probe, believed), 1e-12);
+  EXPECT_LT(rotationDistance(r.world_T_probe, believed), 1e-12);
+  const Pose truth = applyBodyTwist(true_start, transformBodyTwist(error, xi), 0.5);
+  EXPECT_LT(positionDistance(rig.robot.truePose(), truth), 1e-12);
+  EXPECT_LT(rotationDistance(rig.robot.truePose(), truth), 1e-12);
+  // 5 mm off the rotation axis: the true probe moves by 2 * 5 mm * sin(0.25 / 2) ~ 1.25 mm.
+  EXPECT_NEAR(positionDistance(rig.robot.truePose(), true_start), 2 * 0.005 * std::sin(0.125), 1e-9);
+  o.flange_T_probe_estimate->translation.x() = std::nan("");
+  EXPECT_THROW(SimulatedRobot{o}, std::invalid_argument);
+}
+
+// A scenario read at configure time replaces the body, sensor and hand-eye transforms.
+TEST(SimulatedRobot, SetWorldTakesEffectAtConfigure) {
+  SimulatedRobot robot(fastOptions());
+  ASSERT_FALSE(robot.description().has_force_sensor);
+  config::ContactSettings skin;
+  robot.setWorld(skin, config::ForceSensorSettings{}, Pose{}, std::nullopt);
+  EXPECT_TRUE(robot.description().has_force_sensor);
+  ASSERT_TRUE(robot.configure().ok());
+  ASSERT_TRUE(robot.read(1.0, 0.0).ok());
+  EXPECT_TRUE(robot.reading().wrench.has_value());
+  skin.stiffness = 0.0;
+  EXPECT_THROW(robot.setWorld(skin, config::ForceSensorSettings{}, Pose{}, std::nullopt), std::invalid_argument);
+  EXPECT_TRUE(robot.description().has_force_sensor) << "a refused world leaves the robot as it was";
+}
+
 }  // namespace
 }  // namespace sonoservo::hardware::simulated

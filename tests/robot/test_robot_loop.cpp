@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 
 #include "sonoservo/hardware/simulated/simulated_robot.hpp"
 
@@ -103,10 +104,13 @@ TEST(RobotLoop, InactiveRobotRefusesMotionAndForgetsOldCommands) {
 class FlakyRobot : public hardware::RobotDriver {
  public:
   bool fail_read = false, fail_write = false;
+  bool sensor = false;                     ///< description().has_force_sensor
+  std::optional<hardware::Wrench> wrench;  ///< what each read measures
   int errors = 0;
   hardware::Status read(double time, double) override {
     if (fail_read) return hardware::Status::failure("connection lost");
     reading_.time = time;
+    reading_.wrench = wrench;
     return {};
   }
   const hardware::RobotReading& reading() const override { return reading_; }
@@ -115,7 +119,7 @@ class FlakyRobot : public hardware::RobotDriver {
     sent = command();
     return {};
   }
-  hardware::RobotDescription description() const override { return {}; }
+  hardware::RobotDescription description() const override { return {Pose{}, sensor}; }
   std::string name() const override { return "flaky"; }
   Twist sent = Twist::Zero();
 
@@ -154,6 +158,146 @@ TEST(RobotLoop, DriverFailureFaultsTheLoopUntilConfiguredAgain) {
   robot.fail_read = true;
   EXPECT_EQ(loop.cycle(1.008, 0.002).mode, RobotMode::Fault);
   EXPECT_NE(loop.state().fault.find("connection lost"), std::string::npos);
+}
+
+// Hybrid force/vision control between read and write (METHOD 10.4): a probe 2 mm above a skin of
+// 1000 N/m at the origin (normal -Y, tissue at +Y) approaches along +Y, then holds 2 N (2 mm deep)
+// while the vision's vx passes and its vy is replaced by the force law.
+struct ContactRig {
+  static SimulatedRobotOptions robot() {
+    SimulatedRobotOptions o;
+    o.start_pose.translation = Eigen::Vector3d(0, -0.002, 0);
+    o.contact.emplace();
+    o.force_sensor.force_noise = 0.0;
+    o.force_sensor.torque_noise = 0.0;
+    return o;
+  }
+  static RobotLoopSettings settings() {
+    RobotLoopSettings s;
+    s.force.emplace();  // 2 N, gain 0.01 (m/s)/N, max 8 N, approach 5 mm/s
+    return s;
+  }
+  explicit ContactRig(SimulatedRobotOptions o = robot(), RobotLoopSettings s = settings())
+      : loop(std::make_unique<SimulatedRobot>(o), s) {
+    EXPECT_TRUE(loop.configure().ok());
+    EXPECT_TRUE(loop.activate().ok());
+  }
+  const RobotLoopState& tick(const Twist& vision) {
+    now += period;
+    loop.submit(vision, now);
+    return loop.cycle(now, period);
+  }
+  RobotLoop loop;
+  double now = 10.0, period = 0.001;
+};
+
+TEST(RobotLoop, ForceControlApproachesThenHoldsTheDesiredForce) {
+  ContactRig rig;
+  Twist vision = Twist::Zero();
+  vision(0) = 0.002;  // lateral, from vision
+  vision(1) = 0.05;   // the force axis: ignored
+  int approach_cycles = 0;
+  while (rig.tick(vision).force->phase == ForcePhase::Approach && approach_cycles < 5000) ++approach_cycles;
+  // 2 mm of air and 2 mm into the tissue at 5 mm/s: 0.8 s (damping 0 here).
+  EXPECT_NEAR(approach_cycles * rig.period, 0.8, 0.01);
+  EXPECT_EQ(rig.loop.state().force->phase, ForcePhase::Track);
+  for (int i = 0; i < 3000; ++i) rig.tick(vision);
+  const RobotLoopState& s = rig.loop.state();
+  EXPECT_NEAR(s.force->force, 2.0, 1e-3);
+  EXPECT_NEAR(-(*s.reading.wrench)(1), 2.0, 1e-3) << "the sensor's fy presses back";
+  EXPECT_NEAR(s.reading.world_T_probe.translation.y(), 0.002, 2e-6);
+  EXPECT_DOUBLE_EQ(s.commanded(0), 0.002) << "vision's vx passes";
+  EXPECT_NEAR(s.commanded(1), 0.0, 1e-5) << "vy is the force law's, not vision's 0.05";
+  EXPECT_TRUE(s.force_fault.empty());
+}
+
+// A skin tilted 45 degrees about z (tissue towards +x and +y): vision's vx of 5 cm/s drives the face
+// into it faster than the force loop's bounded vy (1 cm/s) can back off, the force passes max.
+TEST(RobotLoop, ForceControlRetractsAboveMaxThenRests) {
+  SimulatedRobotOptions o = ContactRig::robot();
+  o.start_pose = Pose{};
+  o.contact->normal = Eigen::Vector3d(-1, -1, 0).normalized();
+  o.contact->point = Eigen::Vector3d(0.002, 0.002, 0) / std::sqrt(2.0);  // 2 mm from the probe origin
+  RobotLoopSettings settings = ContactRig::settings();
+  settings.force->max = 2.5;
+  ContactRig rig(o, settings);
+  for (int i = 0; i < 5000 && rig.tick(Twist::Zero()).force->phase == ForcePhase::Approach; ++i) {
+  }
+  ASSERT_EQ(rig.loop.state().force->phase, ForcePhase::Track);
+  Twist push = Twist::Zero();
+  push(0) = 0.05;
+  for (int i = 0; i < 3000 && rig.loop.state().force->phase == ForcePhase::Track; ++i) rig.tick(push);
+  ASSERT_EQ(rig.loop.state().force->phase, ForcePhase::Retract);
+  EXPECT_NE(rig.loop.state().force_fault.find("above max"), std::string::npos) << rig.loop.state().force_fault;
+  EXPECT_LT(rig.loop.state().commanded(1), 0.0) << "along -Y";
+  EXPECT_EQ(rig.loop.state().commanded(0), 0.0) << "vision no longer moves the probe";
+  for (int i = 0; i < 5000 && rig.loop.state().force->phase == ForcePhase::Retract; ++i) rig.tick(push);
+  EXPECT_EQ(rig.loop.state().force->phase, ForcePhase::Rest);
+  for (int i = 0; i < 30; ++i) rig.tick(push);
+  EXPECT_TRUE(rig.loop.state().commanded.isZero(0.0));
+  EXPECT_TRUE(rig.loop.state().reading.at_rest) << "at rest within 30 ms of the release";
+}
+
+// A stale command stream under force control: rest whatever the phase (not the force law), and
+// tracking resumes with the stream.
+TEST(RobotLoop, ForceControlStopsOnAStaleCommandAndResumes) {
+  ContactRig rig;
+  while (rig.tick(Twist::Zero()).force->phase == ForcePhase::Approach) {
+  }
+  for (int i = 0; i < 100; ++i) {
+    rig.now += rig.period;
+    rig.loop.cycle(rig.now, rig.period);
+  }
+  EXPECT_EQ(rig.loop.state().mode, RobotMode::WatchdogStop);
+  EXPECT_TRUE(rig.loop.state().commanded.isZero(0.0));
+  EXPECT_TRUE(rig.loop.state().reading.at_rest);
+  EXPECT_EQ(rig.loop.state().force->phase, ForcePhase::Track);
+  rig.tick(Twist::Zero());
+  EXPECT_EQ(rig.loop.state().mode, RobotMode::Active);
+}
+
+TEST(RobotLoop, ForceControlNeedsAForceSensor) {
+  RobotLoop loop(std::make_unique<SimulatedRobot>(SimulatedRobotOptions{}), ContactRig::settings());
+  const hardware::Status s = loop.configure();
+  EXPECT_FALSE(s.ok());
+  EXPECT_NE(s.error.find("force/torque sensor"), std::string::npos) << s.error;
+  RobotLoopSettings bad = ContactRig::settings();
+  bad.force->gain = -1;
+  EXPECT_THROW(loop.setForceControl(bad.force), std::invalid_argument);
+}
+
+// A NaN reading (a broken sensor) ends force control at rest, with the reason; a reading that
+// goes missing faults the robot.
+TEST(RobotLoop, ForceControlRestsOnANonFiniteOrMissingReading) {
+  auto owned = std::make_unique<FlakyRobot>();
+  FlakyRobot& robot = *owned;
+  robot.sensor = true;
+  robot.wrench = hardware::Wrench::Zero();
+  RobotLoop loop(std::move(owned), ContactRig::settings());
+  ASSERT_TRUE(loop.configure().ok());
+  ASSERT_TRUE(loop.activate().ok());
+  loop.submit(Twist::Zero(), 1.0);
+  loop.cycle(1.0, 0.001);
+  EXPECT_GT(robot.sent(1), 0.0) << "approaching";
+  (*robot.wrench)(1) = std::nan("");
+  loop.submit(Twist::Zero(), 1.001);
+  const RobotLoopState& s = loop.cycle(1.001, 0.001);
+  EXPECT_EQ(s.force->phase, ForcePhase::Rest);
+  EXPECT_NE(s.force_fault.find("not finite"), std::string::npos) << s.force_fault;
+  EXPECT_TRUE(robot.sent.isZero(0.0));
+  robot.wrench.reset();
+  loop.submit(Twist::Zero(), 1.002);
+  EXPECT_EQ(loop.cycle(1.002, 0.001).mode, RobotMode::Fault);
+  EXPECT_NE(loop.state().fault.find("no force/torque reading"), std::string::npos) << loop.state().fault;
+}
+
+TEST(RobotLoop, ForceControlRetractsWhenTheSensorSaturates) {
+  SimulatedRobotOptions o = ContactRig::robot();
+  o.contact->stiffness = 1e7;  // 2 mm of air, then a stiff body: the approach saturates the sensor
+  o.force_sensor.force_range = 5.0;
+  ContactRig rig(o);
+  for (int i = 0; i < 2000 && rig.loop.state().force_fault.empty(); ++i) rig.tick(Twist::Zero());
+  EXPECT_NE(rig.loop.state().force_fault.find("saturated"), std::string::npos) << rig.loop.state().force_fault;
 }
 
 TEST(RobotLoop, BadSettingsAndNullDriverAreRefused) {

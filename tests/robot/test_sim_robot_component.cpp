@@ -176,6 +176,55 @@ TEST_P(SimRobotComponent, SimRobotRejectsNonFiniteAndStaleCommands) {
   EXPECT_GT(positionDistance(rig.lastPose(), kStart), 0.005);
 }
 
+// A scenario in contact (ellipsoid_contact_force.yaml: 2 mm above a 1000 N/m skin, 2 N desired,
+// sensor noise 0.05 N): on a zero command stream the robot approaches, then its force loop holds
+// 2 N; robot/wrench and robot/force_status say so; the stream stops: at rest within 100 ms.
+TEST_P(SimRobotComponent, SimRobotInContactRunsTheForceLoop) {
+  RobotRig rig(GetParam(), 0,
+               "{state_rate: 1000.0, scenario: " SONOSERVO_SCENARIOS_DIR "/ellipsoid_contact_force.yaml}");
+  Collector<gm::WrenchStamped_> wrenches(*rig.peer, "rt/robot/wrench", runtime::qos::robotState());
+  Collector<so::ForceStatus_> force(*rig.peer, "rt/robot/force_status", runtime::qos::robotState());
+  rig.container.configureAll();
+  rig.container.activateAll();
+  ASSERT_TRUE(waitUntil([&] { return rig.connected() && wrenches.size() > 10 && force.size() > 10; }));
+  namespace c = sonoservo_msgs::msg::ForceStatus_Constants;
+  EXPECT_EQ(force.entries().back().sample.phase(), c::PHASE_APPROACH) << "no approach before a command stream";
+  rig.commands.start(2000us, [&] { return command(Twist::Zero()); });
+  // 2 mm of air and 2 mm of tissue at 5 mm/s (damping slows the last part): ~0.9 s.
+  ASSERT_TRUE(waitUntil([&] { return force.entries().back().sample.phase() == c::PHASE_TRACK; }, 5s))
+      << "phase " << int(force.entries().back().sample.phase());
+  std::this_thread::sleep_for(1500ms);
+  const std::size_t from = wrenches.size();
+  std::this_thread::sleep_for(500ms);
+  const auto samples = wrenches.entries();
+  double sum = 0, sum_squared = 0;
+  for (std::size_t i = from; i < samples.size(); ++i) {
+    const double f = -graph::fromWrenchMsg(samples[i].sample.wrench())(1);
+    sum += f;
+    sum_squared += (f - 2.0) * (f - 2.0);
+  }
+  const double n = static_cast<double>(samples.size() - from);
+  ASSERT_GT(n, 200) << "robot/wrench should come at ~1 kHz";
+  std::printf("sim_robot in contact: %.0f wrench samples in 0.5 s, mean %.4f N, rms error %.4f N\n", n, sum / n,
+              std::sqrt(sum_squared / n));
+  EXPECT_NEAR(sum / n, 2.0, 0.02);
+  EXPECT_LT(std::sqrt(sum_squared / n), 0.1);
+  const auto& status = force.entries().back().sample;
+  EXPECT_EQ(status.axis(), 1);
+  EXPECT_DOUBLE_EQ(status.desired(), 2.0);
+  EXPECT_TRUE(status.fault().empty()) << status.fault();
+  EXPECT_EQ(samples.back().sample.header().frame_id(), "probe");
+  EXPECT_NEAR(-rig.states.entries().back().sample.wrench().force().y(), 2.0, 0.3) << "robot/state carries it too";
+  rig.commands.stop();
+  std::this_thread::sleep_for(300ms);
+  EXPECT_EQ(rig.lastMode(), sonoservo_msgs::msg::RobotState_Constants::MODE_WATCHDOG_STOP);
+  const auto after = rig.poses.entries();
+  ASSERT_GT(after.size(), 100u);
+  const Pose last = poseOf(after.back().sample);
+  for (std::size_t i = after.size() - 100; i < after.size(); ++i)
+    EXPECT_EQ(positionDistance(poseOf(after[i].sample), last), 0.0) << "still moving 200 ms after the stream stopped";
+}
+
 TEST_P(SimRobotComponent, SimRobotParameters) {
   {
     RobotRig rig(GetParam(), 3, "{scenario: " SONOSERVO_SCENARIOS_DIR "/ellipsoid_model_l1.yaml}");

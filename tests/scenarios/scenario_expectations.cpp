@@ -93,26 +93,34 @@ std::vector<ScenarioExpectation> build() {
                  "502 + 537 with 250 still frames between"});
   // --- in contact, vy under force control (METHOD 10.4) ---
   {
-    TargetBounds b = near(321, 1e-5);
-    b.forceMean = {1.99, 2.01};          // measured 1.9995 N
+    TargetBounds b = near(288, 1e-5);
+    b.forceMean = {1.99, 2.01};          // measured 1.9998 N
     b.maxForceRmsError = 1.15 * 0.0508;  // measured 0.0508 N: the sensor's 0.05 N of noise
-    b.maxForce = 1.15 * 2.178;           // measured 2.178 N
+    b.maxForce = 1.15 * 2.180;           // measured 2.180 N
     all.push_back(
-        {"ellipsoid_contact_force", true, {b}, {}, "321 to 1e-5, force 2.000 N, RMS error 0.0508 N, max 2.18 N"});
+        {"ellipsoid_contact_force", true, {b}, {}, "288 to 1e-5, force 2.000 N, RMS error 0.0508 N, max 2.18 N"});
   }
   {
-    // X2 on the B-mode egg volume, run to the 940-frame horizons: final |s - s*| 3.39e-4 and 2.78e-3.
-    TargetBounds first = near(37, 1.15 * 3.39e-4), second = near(4, 1.15 * 2.78e-3);
+    // X2 on the B-mode egg volume, run to the 940-frame horizons: final |s - s*| 8.48e-4 and 2.00e-3.
+    TargetBounds first = near(36, 1.15 * 8.48e-4), second = near(3, 1.15 * 2.00e-3);
     for (TargetBounds* b : {&first, &second}) {
-      b->forceMean = {1.99, 2.01};          // measured 2.0001 / 2.0008 N
-      b->maxForceRmsError = 1.15 * 0.0512;  // measured 0.0504 / 0.0512 N
-      b->maxForce = 1.15 * 2.245;           // measured 2.231 / 2.245 N
+      b->forceMean = {1.99, 2.01};          // measured 2.0001 / 2.0003 N
+      b->maxForceRmsError = 1.15 * 0.0507;  // measured 0.0504 / 0.0507 N
+      b->maxForce = 1.15 * 2.231;           // measured 2.231 / 2.231 N
     }
     all.push_back({"egg_contact_x2_two_targets",
                    true,
                    {first, second},
                    {},
-                   "37 + 4 to 2e-2 (floors 3.4e-4, 2.8e-3 at the horizons), 2 N held, RMS error 0.050 / 0.051 N"});
+                   "36 + 3 to 2e-2 (floors 8.5e-4, 2.0e-3 at the horizons), 2 N held, RMS error 0.050 / 0.051 N"});
+  }
+  {
+    // The demo: B1 on B-mode images in contact (the snake in the loop), to 1e-3.
+    TargetBounds b = near(46, 1e-3);
+    b.forceMean = {1.985, 2.0};          // measured 1.9917 N (the probe moves: damping)
+    b.maxForceRmsError = 1.15 * 0.0534;  // measured 0.0534 N
+    b.maxForce = 1.15 * 2.157;           // measured 2.157 N
+    all.push_back({"ellipsoid_contact_bmode", true, {b}, {}, "46 to 1e-3 on B-mode in contact, 2 N, RMS 0.053 N"});
   }
   // --- six features on unions (pose recovered) ---
   all.push_back({"union_model_6features",

@@ -53,7 +53,9 @@ std::string selfExecutable() {
 double defaultTimeout(const config::Scenario& s) {
   double frames = s.servo.excitation.iterations;
   for (const auto& t : s.targets) frames += s.servo.control.max_iterations + t.hold_iterations;
-  return 20.0 + 1.5 * frames * s.servo.control.period;  // start-up (discovery) + the frame budget in real time
+  // Under force control the robot first approaches the body: at most approach_distance at approach_speed.
+  const double approach = s.servo.force ? s.servo.force->approach_distance / s.servo.force->approach_speed : 0.0;
+  return 20.0 + approach + 1.5 * frames * s.servo.control.period;  // start-up (discovery) + the frame budget
 }
 
 /// The running graph: child processes or in-process containers, stopped in a safe order.
@@ -102,6 +104,15 @@ class Graph {
                 << c.entry->respawn_max << "), pid " << c.process.pid() << "\n";
     }
     return "";
+  }
+
+  /// A container holding the robot is still up.
+  bool robotRunning() {
+    for (auto& c : children_)
+      if (c.entry->has("sim_robot") && c.process.running()) return true;
+    for (auto& c : containers_)
+      if (c.container && c.entry->has("sim_robot")) return true;
+    return false;
   }
 
   void stopRank(int rank) {
@@ -158,9 +169,11 @@ int runLaunch(const LaunchOptions& o) {
   network.peers = o.peers;
   auto missionContainer = startContainer(missionEntry, file.domain, network);
   auto& mission = dynamic_cast<launch::MissionComponent&>(missionContainer->component("mission"));
-  const double timeout =
-      o.timeout > 0 ? o.timeout
-                    : file.mission.timeout.value_or(defaultTimeout(config::loadScenarioFile(file.scenario.string())));
+  const config::Scenario scenario = config::loadScenarioFile(file.scenario.string());
+  const double timeout = o.timeout > 0 ? o.timeout : file.mission.timeout.value_or(defaultTimeout(scenario));
+  // Under force control the robot's force loop holds the contact to the end: never still before
+  // the control container stops (then the watchdog brings it to rest).
+  const bool pressing = scenario.servo.force.has_value();
 
   Graph graph(file, o);
   graph.start();
@@ -183,12 +196,12 @@ int runLaunch(const LaunchOptions& o) {
 
   // Robot at rest first: on success the servo already commands zero; otherwise stopping the
   // control container stops the commands and the robot's watchdog brings it to rest.
-  if (failure.empty()) {
+  if (failure.empty() && !pressing) {
     const auto until = Clock::now() + 2s;
     while (!mission.robotAtRest(0.1) && Clock::now() < until) std::this_thread::sleep_for(10ms);
   }
   graph.stopRank(0);
-  {
+  if (graph.robotRunning()) {  // else it stopped with the control container (one process), at rest
     const auto until = Clock::now() + 2s;
     while (!mission.robotAtRest(0.1) && Clock::now() < until) std::this_thread::sleep_for(10ms);
     if (!mission.robotAtRest(0.1)) std::cerr << "sonoservo launch: warning: the robot's pose did not settle\n";

@@ -43,11 +43,6 @@ config::Scenario loadScenario(const std::string& component, const std::string& p
   } catch (const std::exception& e) {
     throw runtime::ParameterError("component '" + component + "': parameter 'scenario': " + e.what());
   }
-  // The vision law would leave vy to a force loop the graph's robot does not have yet.
-  if (scenario.servo.force)
-    throw runtime::ParameterError(
-        "component '" + component + "': parameter 'scenario': '" + path +
-        "': force: (hybrid force/vision control) runs in `sonoservo sim` only, not yet in the graph");
   return scenario;
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 namespace sonoservo {
 inline namespace core {
@@ -15,6 +16,8 @@ void ControlLawParameters::validate() const {
   if (!(max_angular_velocity > 0.0)) throw std::invalid_argument("control.max_angular_velocity must be positive");
   if (excluded_axis < -1 || excluded_axis > 5)
     throw std::invalid_argument("control law: excluded_axis must be -1 .. 5");
+  if (!(excluded_row_ratio >= 0.0 && excluded_row_ratio < 1.0))
+    throw std::invalid_argument("control law: excluded_row_ratio must be in [0, 1)");
 }
 
 std::string_view toString(ControlStatus status) {
@@ -60,10 +63,23 @@ ControlCommand ControlLaw::compute(const Eigen::MatrixXd& L, const Eigen::Vector
   const int excluded = parameters_.excluded_axis;
   if (excluded < 0) return limited(solve(L, error));
   // The columns vision drives (all but the excluded one), solved alone; the excluded component is 0.
-  Eigen::MatrixXd reduced(L.rows(), 5);
-  for (int c = 0, k = 0; c < 6; ++c)
-    if (c != excluded) reduced.col(k++) = L.col(c);
-  ControlCommand out = solve(reduced, error);
+  // Rows that (almost) only the excluded axis moves are the other loop's (excluded_row_ratio).
+  std::vector<Eigen::Index> rows;
+  for (Eigen::Index r = 0; r < L.rows(); ++r) {
+    double rest = 0.0;
+    for (int c = 0; c < 6; ++c)
+      if (c != excluded) rest += L(r, c) * L(r, c);
+    if (std::sqrt(rest) >= parameters_.excluded_row_ratio * std::abs(L(r, excluded))) rows.push_back(r);
+  }
+  if (rows.empty()) return holdStill("no feature left to vision: every row is the excluded axis's");
+  Eigen::MatrixXd reduced(static_cast<Eigen::Index>(rows.size()), 5);
+  Eigen::VectorXd reduced_error(static_cast<Eigen::Index>(rows.size()));
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    reduced_error[static_cast<Eigen::Index>(i)] = error[rows[i]];
+    for (int c = 0, k = 0; c < 6; ++c)
+      if (c != excluded) reduced(static_cast<Eigen::Index>(i), k++) = L(rows[i], c);
+  }
+  ControlCommand out = solve(reduced, reduced_error);
   if (out.status == ControlStatus::Fault) return out;
   const Eigen::VectorXd five = out.velocity.head(5);
   for (int c = 0, k = 0; c < 6; ++c) out.velocity[c] = c == excluded ? 0.0 : five[k++];

@@ -105,6 +105,23 @@ Twist fromTwistMsg(const gm::Twist_& msg) {
   return t;
 }
 
+gm::Wrench_ toWrenchMsg(const Vector6d& wrench) {
+  gm::Wrench_ msg;
+  msg.force().x(wrench(0));
+  msg.force().y(wrench(1));
+  msg.force().z(wrench(2));
+  msg.torque().x(wrench(3));
+  msg.torque().y(wrench(4));
+  msg.torque().z(wrench(5));
+  return msg;
+}
+
+Vector6d fromWrenchMsg(const gm::Wrench_& msg) {
+  Vector6d w;
+  w << msg.force().x(), msg.force().y(), msg.force().z(), msg.torque().x(), msg.torque().y(), msg.torque().z();
+  return w;
+}
+
 std::vector<Eigen::Vector2d> fromPointMsgs(const std::vector<so::Point2_>& points) {
   std::vector<Eigen::Vector2d> out;
   out.reserve(points.size());

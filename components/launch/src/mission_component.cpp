@@ -42,14 +42,6 @@ config::Scenario loadScenario(const std::string& component, const std::string& p
   } catch (const std::exception& e) {
     throw runtime::ParameterError("component '" + component + "': parameter 'scenario': " + e.what());
   }
-  // Refused rather than run without them: the graph's simulated robot has no body, force sensor,
-  // force loop or hand-eye error yet (vy would never be commanded).
-  const bool hand_eye = scenario.world.flange_T_probe.toVector() != Vector6d::Zero() ||
-                        scenario.servo.flange_T_probe.toVector() != Vector6d::Zero();
-  if (scenario.world.contact || scenario.servo.force || hand_eye)
-    throw runtime::ParameterError(
-        "component '" + component + "': parameter 'scenario': '" + path +
-        "': contact:, force: and hand_eye: run in `sonoservo sim` only (not yet in the graph)");
   return scenario;
 }
 
@@ -98,10 +90,32 @@ struct MissionComponent::Impl {
   runtime::Subscription<msgs::ServoFeatures_> features;
   runtime::Subscription<geometry::TwistStamped_> commands;
   runtime::Subscription<geometry::PoseStamped_> poses;
+  runtime::Subscription<geometry::WrenchStamped_> wrenches;
+  runtime::Subscription<msgs::ForceStatus_> force_status;
   runtime::TimerHandle timer;
+  bool in_contact = false;  ///< under force control: the robot's force loop has tracked (approach over)
+
+  /// Under force control the servo starts in contact: no target before the approach is over.
+  bool readyForTargets() const { return !recorder->scenario().servo.force || in_contact; }
+
+  void onForceStatus(const msgs::ForceStatus_& m) {  // with the mutex held
+    namespace c = sonoservo_msgs::msg::ForceStatus_Constants;
+    if (!recorder || !recorder->scenario().servo.force) return;
+    if (m.phase() == c::PHASE_TRACK && !in_contact) {
+      in_contact = true;
+      recorder->onTracking(seconds(m.header().stamp()));
+      sendCurrentTarget();
+    }
+    // The force loop retracts or rests with a reason: the servo cannot go on (the robot is at rest).
+    if ((m.phase() == c::PHASE_RETRACT || m.phase() == c::PHASE_REST) && !m.fault().empty() &&
+        outcome == MissionAction::None) {
+      recorder->abort("force loop: " + m.fault());
+      outcome = MissionAction::Failed;
+    }
+  }
 
   void sendCurrentTarget() {  // with the mutex held
-    if (!recorder) return;
+    if (!recorder || !readyForTargets()) return;
     const int index = recorder->currentTarget();
     if (index < 0 || index == sent) return;
     msgs::ServoTarget_ t;
@@ -173,6 +187,18 @@ MissionComponent::MissionComponent(const runtime::ComponentOptions& options)
         std::lock_guard lock(impl->mutex);
         if (impl->recorder) impl->recorder->onPose(PoseSample{seconds(m->header().stamp()), pose});
       });
+  impl->wrenches = ctx.createSubscription<geometry::WrenchStamped_>(
+      "robot/wrench", runtime::qos::robotState(), [impl](const std::shared_ptr<const geometry::WrenchStamped_>& m) {
+        const Vector6d w = graph::fromWrenchMsg(m->wrench());
+        if (!w.allFinite()) return;  // a saturated or broken sensor: the robot's force loop reacts, not the trace
+        std::lock_guard lock(impl->mutex);
+        if (impl->recorder) impl->recorder->onWrench(WrenchSample{seconds(m->header().stamp()), w});
+      });
+  impl->force_status = ctx.createSubscription<msgs::ForceStatus_>(
+      "robot/force_status", runtime::qos::robotState(), [impl](const std::shared_ptr<const msgs::ForceStatus_>& m) {
+        std::lock_guard lock(impl->mutex);
+        impl->onForceStatus(*m);
+      });
   // The first target once active (publishers open after onActivate); latched, so a servo that
   // starts later still gets it.
   impl->timer = ctx.createTimer(std::chrono::milliseconds(50), [impl] {
@@ -199,6 +225,7 @@ void MissionComponent::onConfigure() {
   impl_->recorder = std::move(recorder);
   impl_->sent = -1;
   impl_->outcome = MissionAction::None;
+  impl_->in_contact = false;
 }
 
 void MissionComponent::onCleanup() {

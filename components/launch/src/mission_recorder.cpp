@@ -1,12 +1,15 @@
 #include "sonoservo/launch/mission_recorder.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "sonoservo/core/pose_observability.hpp"
 #include "sonoservo/phantom/slicer.hpp"
 #include "sonoservo/hardware/simulated/world_imager.hpp"
 #include "sonoservo/pipeline/scenario_target.hpp"
+#include "sonoservo/results/force_stats.hpp"
 
 namespace sonoservo::launch {
 namespace {
@@ -88,6 +91,8 @@ void MissionRecorder::onFeatures(const FeatureSample& sample) {
 
 void MissionRecorder::onCommand(const CommandSample& sample) { commands_.push_back(sample); }
 void MissionRecorder::onPose(const PoseSample& sample) { poses_.push_back(sample); }
+void MissionRecorder::onWrench(const WrenchSample& sample) { wrenches_.push_back(sample); }
+void MissionRecorder::onTracking(double stamp) { tracking_from_ = std::min(tracking_from_, stamp); }
 
 MissionAction MissionRecorder::onStatus(const StatusSample& status) {
   status_ = status;
@@ -145,7 +150,34 @@ void MissionRecorder::closeTarget(bool converged, int iterations, const std::str
   r.rotation_error = rotationDistance(r.reached_pose, r.target_pose);
   r.reached_sections = exactSections(scenario_, r.reached_pose);
   if (static_cast<int>(r.reached_sections.size()) > set_.sections()) r.reached_sections.resize(set_.sections());
+  addForceFigures(r);
   results_.push_back(std::move(r));
+}
+
+// As `sonoservo sim` counts them: max_force over the target's samples (from its first frame to
+// now), force_mean and force_rms_error over its servo phase (the frames of Phase::Servo) once the
+// force loop tracks.
+void MissionRecorder::addForceFigures(results::TargetResult& r) const {
+  if (wrenches_.empty()) return;
+  double first = std::numeric_limits<double>::infinity(), servo_first = first, servo_last = -first;
+  for (const Row& row : rows_) {
+    if (row.sample.target_id != current_) continue;
+    first = std::min(first, row.sample.stamp);
+    if (row.phase != results::Phase::Servo) continue;
+    servo_first = std::min(servo_first, row.sample.stamp);
+    servo_last = std::max(servo_last, row.sample.stamp);
+  }
+  const auto& force = scenario_.servo.force;
+  results::ForceStats stats;
+  for (const WrenchSample& w : wrenches_) {
+    if (w.stamp < first) continue;
+    stats.addMagnitude(w.wrench.head<3>().norm());
+    if (force && w.stamp >= std::max(servo_first, tracking_from_) && w.stamp <= servo_last)
+      stats.addTracking(-w.wrench[force->axis], force->desired);
+  }
+  r.max_force = stats.max;
+  r.force_mean = stats.mean();
+  r.force_rms_error = stats.rmsError();
 }
 
 std::optional<Pose> MissionRecorder::latestPose() const {
@@ -189,6 +221,11 @@ results::RunResult MissionRecorder::result() const {
     r.error = row.sample.error;
     r.status = row.status;
     r.pose = poseAt(row.sample.stamp).toVector();
+    if (!wrenches_.empty()) {  // the last sample not after the frame
+      auto it = std::upper_bound(wrenches_.begin(), wrenches_.end(), row.sample.stamp,
+                                 [](double t, const WrenchSample& w) { return t < w.stamp; });
+      r.wrench = (it == wrenches_.begin() ? it : std::prev(it))->wrench;
+    }
     for (auto it = commands_.rbegin(); it != commands_.rend(); ++it)
       if (std::abs(it->stamp - row.sample.stamp) < 1e-6) {
         r.velocity = it->twist;
@@ -196,6 +233,11 @@ results::RunResult MissionRecorder::result() const {
       }
     out.trace.push_back(std::move(r));
   }
+  for (const WrenchSample& w : wrenches_) {
+    const double magnitude = w.wrench.head<3>().norm();
+    out.max_force = std::isnan(out.max_force) ? magnitude : std::max(out.max_force, magnitude);
+  }
+  if (const auto& force = scenario_.servo.force) out.force = results::ForceReference{force->axis, force->desired};
   out.ok = !results_.empty() && static_cast<int>(results_.size()) == targetCount() &&
            std::all_of(results_.begin(), results_.end(), [](const results::TargetResult& t) { return t.converged; });
   out.error = error_;

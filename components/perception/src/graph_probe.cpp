@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "sonoservo/hardware/simulated/binary_imager.hpp"
+#include "sonoservo/hardware/simulated/coupled_imager.hpp"
 #include "sonoservo/hardware/simulated/world_imager.hpp"
 #include "sonoservo/imaging/anti_aliased_section.hpp"
 #include "sonoservo/imaging/phantom_field.hpp"
@@ -41,7 +42,11 @@ std::unique_ptr<hardware::simulated::Imager> makeGraphImager(const config::Scena
     // The scenario means exact contours: edges ramped so that segmentation recovers them to ~0.01 px.
     hardware::simulated::BinaryImagerOptions options;
     options.edge_px = imaging::EdgeRampOptions{}.edge_px;
-    return std::make_unique<hardware::simulated::BinaryImager>(field, geometryFittingTheSections(s), options);
+    auto imager = std::make_unique<hardware::simulated::BinaryImager>(field, geometryFittingTheSections(s), options);
+    if (!s.world.contact) return imager;
+    // In contact only the coupled part of the image shows the object (as in `sonoservo sim`).
+    return std::make_unique<hardware::simulated::CoupledImager>(std::move(imager), *s.world.contact,
+                                                                options.background_level);
   }
   return hardware::simulated::makeWorldImager(s.world);
 }

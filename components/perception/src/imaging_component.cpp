@@ -29,7 +29,10 @@ ImagingComponent::ImagingComponent(const runtime::ComponentOptions& options)
                                                               runtime::PublishWhen::Always)),
       probe_pose_(context().createSubscription<gm::PoseStamped_>(
           "robot/probe_pose", runtime::qos::robotState(),
-          [this](const std::shared_ptr<const gm::PoseStamped_>& pose) { onProbePose(*pose); })) {}
+          [this](const std::shared_ptr<const gm::PoseStamped_>& pose) { onProbePose(*pose); })),
+      true_pose_(context().createSubscription<gm::PoseStamped_>(
+          "sim/probe_pose", runtime::qos::robotState(),
+          [this](const std::shared_ptr<const gm::PoseStamped_>& pose) { latest_true_pose_ = *pose; })) {}
 
 ImagingComponent::~ImagingComponent() = default;
 
@@ -38,6 +41,7 @@ std::string ImagingComponent::probeName() const { return probe_ ? probe_->name()
 void ImagingComponent::onConfigure() {
   scenario_ = loadScenarioParameter(name(), scenario_path_,
                                     config::ScenarioPart::Whole);  // kept: the imager points to its phantom
+  image_at_truth_ = scenario_->world.flange_T_probe.toVector() != scenario_->servo.flange_T_probe.toVector();
   try {
     probe_ = std::make_unique<hardware::simulated::SimulatedProbe>(makeGraphImager(*scenario_),
                                                                    [this] { return latestPose(); });
@@ -100,11 +104,16 @@ void ImagingComponent::onCleanup() {
 void ImagingComponent::onProbePose(const gm::PoseStamped_& pose) { latest_pose_ = pose; }
 
 hardware::simulated::PoseLookup ImagingComponent::latestPose() const {
-  if (!latest_pose_) return {std::nullopt, "no probe pose yet on robot/probe_pose"};
-  if (const auto problem = graph::stampProblem(latest_pose_->header().stamp(), pose_timeout_, max_future_stamp_))
+  return image_at_truth_ ? lookup(latest_true_pose_, "sim/probe_pose") : lookup(latest_pose_, "robot/probe_pose");
+}
+
+hardware::simulated::PoseLookup ImagingComponent::lookup(const std::optional<gm::PoseStamped_>& sample,
+                                                         const char* topic) const {
+  if (!sample) return {std::nullopt, std::string("no probe pose yet on ") + topic};
+  if (const auto problem = graph::stampProblem(sample->header().stamp(), pose_timeout_, max_future_stamp_))
     return {std::nullopt, *problem};
   try {
-    return {graph::fromPoseMsg(latest_pose_->pose()), {}};
+    return {graph::fromPoseMsg(sample->pose()), {}};
   } catch (const std::invalid_argument& e) {
     return {std::nullopt, std::string("bad probe pose: ") + e.what()};
   }
@@ -148,11 +157,14 @@ void ImagingComponent::publish(const hardware::ProbeFrame& frame) {
   for (int row = 0; row < pixels.rows; ++row)
     std::memcpy(image->data().data() + static_cast<std::size_t>(row) * pixels.cols, pixels.ptr(row),
                 static_cast<std::size_t>(pixels.cols));
-  if (frame.world_T_probe) {
+  // Imaged at the truth: the frame's pose is what the robot reports at that moment.
+  const std::optional<Pose> reported =
+      image_at_truth_ ? lookup(latest_pose_, "robot/probe_pose").world_T_probe : frame.world_T_probe;
+  if (reported) {
     gm::PoseStamped_ pose;
     pose.header().stamp(stamp);
     pose.header().frame_id("world");
-    pose.pose(graph::toPoseMsg(*frame.world_T_probe));
+    pose.pose(graph::toPoseMsg(*reported));
     pose_.publish(pose);
   }
   image_.publish(std::shared_ptr<const sm::Image_>(std::move(image)));

@@ -1,6 +1,7 @@
 #include "sonoservo/robot/robot_driver_component.hpp"
 
 #include <chrono>
+#include <cmath>
 
 #include "sonoservo/graph/message_conversions.hpp"
 
@@ -25,6 +26,17 @@ uint8_t modeConstant(RobotMode mode) {
   return MODE_FAULT;
 }
 
+std::uint8_t forcePhaseConstant(ForcePhase phase) {
+  namespace c = sonoservo_msgs::msg::ForceStatus_Constants;
+  switch (phase) {
+    case ForcePhase::Approach: return c::PHASE_APPROACH;
+    case ForcePhase::Track: return c::PHASE_TRACK;
+    case ForcePhase::Retract: return c::PHASE_RETRACT;
+    case ForcePhase::Rest: return c::PHASE_REST;
+  }
+  return c::PHASE_REST;
+}
+
 /// The loop's clock: seconds on std::chrono::steady_clock.
 double steadySeconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -46,6 +58,10 @@ RobotDriverComponent::RobotDriverComponent(const runtime::ComponentOptions& opti
                                                         runtime::PublishWhen::Always)),
       probe_pose_(context().createPublisher<gm::PoseStamped_>("robot/probe_pose", runtime::qos::robotState(),
                                                               runtime::PublishWhen::Always)),
+      wrench_(context().createPublisher<gm::WrenchStamped_>("robot/wrench", runtime::qos::robotState(),
+                                                            runtime::PublishWhen::Always)),
+      force_status_(context().createPublisher<so::ForceStatus_>("robot/force_status", runtime::qos::robotState(),
+                                                                runtime::PublishWhen::Always)),
       command_(context().createSubscription<gm::TwistStamped_>(
           "robot/cmd_twist", runtime::qos::command(settings_.command_rate),
           [this](const std::shared_ptr<const gm::TwistStamped_>& c) { onCommand(*c); },
@@ -63,6 +79,7 @@ void RobotDriverComponent::require(const hardware::Status& status, const char* t
 void RobotDriverComponent::onConfigure() {
   require(loop_.configure(), "configure");
   last_cycle_ = 0.0;
+  force_fault_.clear();
   const auto period = std::chrono::nanoseconds(static_cast<std::int64_t>(1e9 / settings_.state_rate));
   // The executor's own timer, not context().createTimer(): the loop runs while inactive too (an
   // inactive robot is brought to rest and its state published).
@@ -72,7 +89,9 @@ void RobotDriverComponent::onConfigure() {
 
 void RobotDriverComponent::onActivate() {
   require(loop_.activate(), "activate");
-  logger().info(loop_.driver().name() + " robot enabled: following robot/cmd_twist");
+  force_fault_.clear();
+  logger().info(loop_.driver().name() + " robot enabled: following robot/cmd_twist" +
+                (loop_.settings().force ? " under force control (approach first)" : ""));
 }
 
 void RobotDriverComponent::onDeactivate() {
@@ -128,6 +147,10 @@ void RobotDriverComponent::controlCycle() {
     ++faults_;
     logger().error(s.fault + ": robot at rest until configured again");
   }
+  if (s.force_fault != force_fault_) {
+    force_fault_ = s.force_fault;
+    if (!force_fault_.empty()) logger().error("force loop: " + force_fault_);
+  }
   publishState(s);
 }
 
@@ -141,12 +164,38 @@ void RobotDriverComponent::publishState(const RobotLoopState& s) {
   state.probe_twist(graph::toTwistMsg(s.reading.twist));
   state.commanded_twist(graph::toTwistMsg(s.commanded));
   state.last_command_stamp(last_command_stamp_);
+  if (s.reading.wrench) state.wrench(graph::toWrenchMsg(*s.reading.wrench));
   state_.publish(state);
   gm::PoseStamped_ pose;
   pose.header() = state.header();
   pose.pose(state.probe_pose());
   probe_pose_.publish(pose);
+  publishForce(s, stamp);
+  afterCycle(stamp);
   ++states_;
+}
+
+void RobotDriverComponent::publishForce(const RobotLoopState& s, const builtin_interfaces::msg::dds_::Time_& stamp) {
+  if (s.reading.wrench) {
+    gm::WrenchStamped_ wrench;
+    wrench.header().stamp(stamp);
+    wrench.header().frame_id("probe");
+    wrench.wrench(graph::toWrenchMsg(*s.reading.wrench));
+    wrench_.publish(wrench);
+  }
+  const auto& force = loop_.settings().force;
+  if (!force) return;
+  so::ForceStatus_ status;
+  status.header().stamp(stamp);
+  // "probe#<cycle>", as images carry their frame sequence: a reader tells a lost sample from a late cycle.
+  status.header().frame_id(graph::frameIdWithSequence(static_cast<std::uint32_t>(states_.load())));
+  status.phase(forcePhaseConstant(s.force ? s.force->phase : ForcePhase::Approach));
+  status.axis(static_cast<std::uint8_t>(force->axis));
+  status.force(s.force ? s.force->force : std::nan(""));
+  status.desired(force->desired);
+  status.vision_paused(s.force && s.force->vision_paused);
+  status.fault(s.force_fault);
+  force_status_.publish(status);
 }
 
 }  // namespace sonoservo::robot

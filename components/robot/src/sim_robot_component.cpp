@@ -1,10 +1,12 @@
-// `sim_robot`: the robot component over the simulated robot, configured from parameters (and the
-// scenario's probe.start_pose, read at configure).
+// `sim_robot`: the robot component over the simulated robot, configured from parameters and, read
+// at configure, the scenario's world: probe.start_pose, the body (contact:) and its force sensor
+// (force_sensor:), the hand-eye transform and its error (hand_eye:), and the force loop (force:).
 #include <sonoservo/runtime/component_registry.hpp>
 
 #include <cmath>
 #include <filesystem>
 
+#include "sonoservo/graph/message_conversions.hpp"
 #include "sonoservo/hardware/simulated/simulated_robot.hpp"
 #include "sonoservo/robot/robot_driver_component.hpp"
 #include "sonoservo/config/scenario.hpp"
@@ -14,20 +16,24 @@ namespace sonoservo::robot {
 struct SimRobotParameters {
   RobotComponentSettings settings;
   hardware::simulated::SimulatedRobotOptions robot;
-  std::string scenario;  ///< where the start pose comes from at configure (empty: start_pose or identity)
+  std::string scenario;            ///< the world read at configure (empty: none)
+  std::optional<Pose> start_pose;  ///< given: replaces the scenario's
+  bool flange_given = false;       ///< parameter flange_T_probe set (then the scenario may not set hand_eye)
 };
 
 namespace {
 
-Pose startPoseFromScenario(const std::string& component, const std::string& path) {
+config::Scenario scenarioFile(const std::string& component, const std::string& path) {
   const std::string where = "component '" + component + "': parameter 'scenario': ";
   if (!std::filesystem::exists(path)) throw runtime::ParameterError(where + "no such file '" + path + "'");
   try {
-    return config::loadScenarioFile(path).world.start_pose;
+    return config::loadScenarioFile(path);
   } catch (const std::exception& e) {
     throw runtime::ParameterError(where + "'" + path + "': " + e.what());
   }
 }
+
+bool isIdentity(const Pose& pose) { return pose.toVector() == Vector6d::Zero(); }
 
 SimRobotParameters declareParameters(const runtime::ComponentOptions& options) {
   auto& p = options.parameters;
@@ -46,12 +52,13 @@ SimRobotParameters declareParameters(const runtime::ComponentOptions& options) {
         throw runtime::ParameterError("component '" + options.name + "': parameter '" + key + "': must be finite");
     return Pose::fromVector(Vector6d(Eigen::Map<const Vector6d>(v.data())));
   };
-  const std::optional<Pose> start = pose_parameter("start_pose");
-  if (const std::optional<Pose> hand_eye = pose_parameter("flange_T_probe")) out.robot.flange_T_probe = *hand_eye;
-  if (start)
-    out.robot.start_pose = *start;
-  else
-    out.scenario = scenario;
+  out.start_pose = pose_parameter("start_pose");
+  if (const std::optional<Pose> hand_eye = pose_parameter("flange_T_probe")) {
+    out.robot.flange_T_probe = *hand_eye;
+    out.flange_given = true;
+  }
+  if (out.start_pose) out.robot.start_pose = *out.start_pose;
+  out.scenario = scenario;
   out.settings.command_rate = p.declare<double>("command_rate", 500.0, runtime::check::inRange(1.0, 10000.0));
   out.settings.state_rate = p.declare<double>("state_rate", 500.0, runtime::check::inRange(1.0, 10000.0));
   out.settings.command_timeout = p.declare<double>("command_timeout", out.settings.command_timeout, positive);
@@ -76,14 +83,38 @@ SimRobotComponent::SimRobotComponent(const runtime::ComponentOptions& options)
 
 SimRobotComponent::SimRobotComponent(const runtime::ComponentOptions& options, const SimRobotParameters& p)
     : RobotDriverComponent(options, {p.settings, std::make_unique<hardware::simulated::SimulatedRobot>(p.robot)}),
-      scenario_path_(p.scenario) {}
+      scenario_path_(p.scenario),
+      start_pose_given_(p.start_pose.has_value()),
+      flange_given_(p.flange_given),
+      true_pose_(context().createPublisher<geometry_msgs::msg::dds_::PoseStamped_>(
+          "sim/probe_pose", runtime::qos::robotState(), runtime::PublishWhen::Always)) {}
 
+void SimRobotComponent::afterCycle(const builtin_interfaces::msg::dds_::Time_& stamp) {
+  const auto& robot = dynamic_cast<const hardware::simulated::SimulatedRobot&>(loop().driver());
+  if (!robot.options().flange_T_probe_estimate) return;
+  geometry_msgs::msg::dds_::PoseStamped_ pose;
+  pose.header().stamp(stamp);
+  pose.header().frame_id("world");
+  pose.pose(graph::toPoseMsg(robot.truePose()));
+  true_pose_.publish(pose);
+}
+
+// The world of the scenario: where the probe starts, the body it touches and the sensor that
+// measures it, the true hand-eye transform and the controller's estimate of it, the force loop.
 void SimRobotComponent::onConfigure() {
   if (!scenario_path_.empty()) {
     auto& robot = dynamic_cast<hardware::simulated::SimulatedRobot&>(driver());
-    const Pose start = startPoseFromScenario(name(), scenario_path_);  // a ParameterError naming the file
+    const config::Scenario s = scenarioFile(name(), scenario_path_);  // a ParameterError naming the file
+    const bool hand_eye = !isIdentity(s.world.flange_T_probe) || !isIdentity(s.servo.flange_T_probe);
+    if (hand_eye && flange_given_)
+      throw runtime::ParameterError("component '" + name() +
+                                    "': parameter 'flange_T_probe' and the scenario's hand_eye: both set");
     try {
-      robot.setStartPose(start);
+      if (!start_pose_given_) robot.setStartPose(s.world.start_pose);
+      const Pose flange = hand_eye ? s.world.flange_T_probe : robot.options().flange_T_probe;
+      robot.setWorld(s.world.contact, s.world.force_sensor, flange,
+                     hand_eye ? std::optional<Pose>(s.servo.flange_T_probe) : std::nullopt);
+      loop().setForceControl(s.servo.force);
     } catch (const std::invalid_argument& e) {
       throw runtime::ParameterError("component '" + name() + "': parameter 'scenario': " + e.what());
     }

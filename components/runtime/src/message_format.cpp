@@ -186,6 +186,15 @@ void body(E& e, const so::RobotState_& m) {
   sub(e, "last_command_stamp", m.last_command_stamp());
   sub(e, "wrench", m.wrench());
 }
+void body(E& e, const so::ForceStatus_& m) {
+  sub(e, "header", m.header());
+  field(e, "phase", m.phase());
+  field(e, "axis", m.axis());
+  field(e, "force", m.force());
+  field(e, "desired", m.desired());
+  field(e, "vision_paused", m.vision_paused());
+  field(e, "fault", m.fault());
+}
 
 template <class M>
 void sub(E& e, const char* key, const M& m) {

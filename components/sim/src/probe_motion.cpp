@@ -36,17 +36,12 @@ Twist ProbeMotion::advance(const Twist& vision, double time, bool servo) {
   Twist first = vision;
   for (int i = 0; i < steps; ++i) {
     const Vector6d sample = *reading(time + i * dt);
-    const double magnitude = sample.head<3>().norm();
-    stats_.max = std::isnan(stats_.max) ? magnitude : std::max(stats_.max, magnitude);
+    stats_.addMagnitude(sample.head<3>().norm());
     Twist twist = vision;
     if (force_) {
       const ForceStep step = force_->step(vision, sample, sensor_->saturated(sample), dt);
       twist = step.twist;
-      if (servo && step.phase == ForcePhase::Track) {
-        stats_.sum += step.force;
-        stats_.sum_squared_error += std::pow(step.force - force_->parameters().desired, 2);
-        ++stats_.count;
-      }
+      if (servo && step.phase == ForcePhase::Track) stats_.addTracking(step.force, force_->parameters().desired);
     }
     if (i == 0) first = twist;
     twist_ = trueTwist(twist);

@@ -14,17 +14,11 @@
 #include "sonoservo/core/force_loop.hpp"
 #include "sonoservo/hardware/simulated/contact_model.hpp"
 #include "sonoservo/hardware/simulated/force_sensor.hpp"
+#include "sonoservo/results/force_stats.hpp"
 
 namespace sonoservo::sim {
 
-/// Robot-rate force samples of a target.
-struct ForceStats {
-  double max = std::nan("");  ///< N, largest |f| read
-  double sum = 0.0, sum_squared_error = 0.0;
-  long count = 0;  ///< samples of the servo phase (pressing force vs desired)
-  double mean() const { return count > 0 ? sum / count : std::nan(""); }
-  double rmsError() const { return count > 0 ? std::sqrt(sum_squared_error / count) : std::nan(""); }
-};
+using results::ForceStats;
 
 class ProbeMotion {
  public:

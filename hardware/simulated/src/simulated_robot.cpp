@@ -20,6 +20,9 @@ void SimulatedRobotOptions::validate() const {
   if (!start_pose.rotation.isUnitary(1e-9)) throw std::invalid_argument("start_pose rotation is not a rotation");
   if (!flange_T_probe.allFinite() || !flange_T_probe.rotation.isUnitary(1e-9))
     throw std::invalid_argument("flange_T_probe must be a finite rigid transform");
+  if (flange_T_probe_estimate &&
+      (!flange_T_probe_estimate->allFinite() || !flange_T_probe_estimate->rotation.isUnitary(1e-9)))
+    throw std::invalid_argument("flange_T_probe_estimate must be a finite rigid transform");
   if (contact) {  // config::ConfigError is an std::invalid_argument naming the key
     contact->validate();
     force_sensor.validate();
@@ -35,13 +38,31 @@ Eigen::Vector3d clampNorm(const Eigen::Vector3d& part, double limit) {
 }  // namespace
 
 SimulatedRobot::SimulatedRobot(const SimulatedRobotOptions& options)
-    : options_(options), last_stop_time_(std::numeric_limits<double>::quiet_NaN()) {
-  options_.validate();
+    : last_stop_time_(std::numeric_limits<double>::quiet_NaN()) {
+  applyOptions(options);
+  onConfigure();
+}
+
+void SimulatedRobot::applyOptions(const SimulatedRobotOptions& options) {
+  options.validate();
+  options_ = options;
+  contact_.reset();
+  sensor_.reset();
   if (options_.contact) {
     contact_.emplace(*options_.contact);
     sensor_.emplace(options_.force_sensor);
   }
-  onConfigure();
+}
+
+void SimulatedRobot::setWorld(const std::optional<config::ContactSettings>& contact,
+                              const config::ForceSensorSettings& sensor, const Pose& flange_T_probe,
+                              const std::optional<Pose>& flange_T_probe_estimate) {
+  SimulatedRobotOptions options = options_;
+  options.contact = contact;
+  options.force_sensor = sensor;
+  options.flange_T_probe = flange_T_probe;
+  options.flange_T_probe_estimate = flange_T_probe_estimate;
+  applyOptions(options);
 }
 
 void SimulatedRobot::setStartPose(const Pose& world_T_probe) {
@@ -124,20 +145,27 @@ void SimulatedRobot::stepOnce() {
   twist_.head<3>() += clampNorm(change.head<3>(), options_.max_linear_acceleration * dt);
   twist_.tail<3>() += clampNorm(change.tail<3>(), options_.max_angular_acceleration * dt);
   ++steps_;
-  if (!twist_.isZero(0.0))
-    world_T_flange_ = applyBodyTwist(world_T_flange_, transformBodyTwist(options_.flange_T_probe, twist_), dt);
+  if (!twist_.isZero(0.0))  // the twist is the believed probe's: the driver moves the flange by its estimate
+    world_T_flange_ = applyBodyTwist(world_T_flange_, transformBodyTwist(believed(), twist_), dt);
   else if (was_moving)
     last_stop_time_ = simulatedTime();
 }
 
+// The reported pose and twist are the believed probe's (what a real driver computes from its
+// kinematics and its hand-eye estimate); the body is touched by the true probe.
 void SimulatedRobot::updateReading() {
-  reading_.world_T_probe = world_T_flange_ * options_.flange_T_probe;
+  const Pose believed_probe = believed();
+  reading_.world_T_probe = world_T_flange_ * believed_probe;
   reading_.twist = twist_;
   reading_.at_rest = twist_.isZero(0.0);
   reading_.wrench.reset();
-  if (contact_)  // the sensor's sample of this step (its index counts steps since the start)
-    reading_.wrench = sensor_->sample(contact_->at(reading_.world_T_probe, twist_).wrench,
-                                      sensor_->sampleIndex(static_cast<double>(steps_) * options_.step));
+  reading_.wrench_saturated = false;
+  if (!contact_) return;
+  const Twist true_twist = transformBodyTwist(options_.flange_T_probe.inverse() * believed_probe, twist_);
+  // The sensor's sample of this step (its index counts steps since the start).
+  reading_.wrench = sensor_->sample(contact_->at(truePose(), true_twist).wrench,
+                                    sensor_->sampleIndex(static_cast<double>(steps_) * options_.step));
+  reading_.wrench_saturated = sensor_->saturated(*reading_.wrench);
 }
 
 }  // namespace sonoservo::hardware::simulated

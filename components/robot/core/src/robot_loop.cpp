@@ -18,6 +18,7 @@ std::string robotModeName(RobotMode mode) {
 void RobotLoopSettings::validate() const {
   if (!(std::isfinite(command_timeout) && command_timeout > 0))
     throw std::invalid_argument("command_timeout must be a finite number > 0");
+  if (force) force->validate();
 }
 
 RobotLoop::RobotLoop(std::unique_ptr<hardware::RobotDriver> driver, RobotLoopSettings settings)
@@ -27,18 +28,31 @@ RobotLoop::RobotLoop(std::unique_ptr<hardware::RobotDriver> driver, RobotLoopSet
   state_.reading = driver_->reading();
 }
 
+void RobotLoop::setForceControl(const std::optional<ForceLoopParameters>& force) {
+  RobotLoopSettings settings = settings_;
+  settings.force = force;
+  settings.validate();
+  settings_ = settings;
+}
+
 hardware::Status RobotLoop::configure() {
+  if (settings_.force && !driver_->description().has_force_sensor)
+    return hardware::Status::failure("force control needs a robot with a force/torque sensor");
   const hardware::Status s = driver_->configure();
   if (s.ok()) {
     state_ = {};
     state_.reading = driver_->reading();
+    force_.reset();
+    if (settings_.force) force_.emplace(*settings_.force);
   }
   return s;
 }
 
+// A new activation starts a new contact: the approach again (the probe may have been moved away).
 hardware::Status RobotLoop::activate() {
   has_command_ = false;
   command_ = Twist::Zero();
+  if (settings_.force) force_.emplace(*settings_.force);
   return driver_->activate();
 }
 
@@ -88,8 +102,10 @@ const RobotLoopState& RobotLoop::cycle(double time, double period) {
     return state_;
   }
   state_.reading = driver_->reading();
-  const Twist command = shape(time);
-  driver_->setCommand(command);  // finite by construction (submit refuses the rest)
+  Twist command = shape(time);
+  if (force_) command = forceStep(command, period);
+  if (state_.mode == RobotMode::Fault) return state_;  // forceStep found no reading
+  driver_->setCommand(command);                        // finite by construction (submit refuses the rest)
   if (const hardware::Status w = driver_->write(time, period); !w.ok()) {
     fault("write failed: " + w.error);
     return state_;
@@ -97,6 +113,23 @@ const RobotLoopState& RobotLoop::cycle(double time, double period) {
   state_.commanded = command;
   state_.fault.clear();
   return state_;
+}
+
+// The force loop between read and write: it steps only on a fresh command (anything else is rest,
+// its phase kept). Without a reading there is no force law: a driver fault.
+Twist RobotLoop::forceStep(const Twist& vision, double period) {
+  if (state_.mode != RobotMode::Active || !has_command_ || !(std::isfinite(period) && period > 0)) {
+    if (state_.force) state_.force->twist = Twist::Zero();
+    return Twist::Zero();
+  }
+  const hardware::RobotReading& r = state_.reading;
+  if (!r.wrench) {
+    fault("no force/torque reading under force control");
+    return Twist::Zero();
+  }
+  state_.force = force_->step(vision, *r.wrench, r.wrench_saturated, period);
+  state_.force_fault = force_->fault();
+  return state_.force->twist;
 }
 
 void RobotLoop::fault(const std::string& why) {

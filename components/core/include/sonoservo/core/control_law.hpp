@@ -27,6 +27,12 @@ struct ControlLawParameters {
   /// control (METHOD 10.4) leaves vy (1) to the force loop: that column of L is dropped, the
   /// pseudo-inverse is taken over the other five, and the component is 0 in the command.
   int excluded_axis = -1;
+  /// With an excluded axis, a feature whose row over the other five columns is shorter than this
+  /// fraction of its excluded entry is the other loop's (yg under vy force control: at a section
+  /// seen square-on its row is (0, -1, 0, 0, 0, 0)): its row is left out of the solve. Kept, it
+  /// makes L rank-deficient near such poses and the pseudo-inverse turns the force loop's motion
+  /// of that feature into large rotations.
+  double excluded_row_ratio = 0.01;
   /// Throws std::invalid_argument naming the bad parameter.
   void validate() const;
 };

@@ -51,6 +51,10 @@ Pose fromPoseMsg(const gm::Pose_& pose);
 gm::Twist_ toTwistMsg(const Twist& twist);
 Twist fromTwistMsg(const gm::Twist_& twist);
 
+/// Wrench_ (force, torque) <-> (fx, fy, fz, tx, ty, tz), N and N m. No checks, as for twists.
+gm::Wrench_ toWrenchMsg(const Vector6d& wrench);
+Vector6d fromWrenchMsg(const gm::Wrench_& wrench);
+
 /// Contour_ points <-> core points (m, probe frame).
 std::vector<Eigen::Vector2d> fromPointMsgs(const std::vector<so::Point2_>& points);
 std::vector<so::Point2_> toPointMsgs(const std::vector<Eigen::Vector2d>& points);

@@ -2,9 +2,10 @@
 // The launcher's mission and recorder, DDS-free: computes each target's s* (the same capture as the
 // simulated loop), decides when to send the next target (after the servo reports the current one
 // converged and held), records what the graph publishes (servo features and status, commands,
-// probe poses) and assembles the same results::RunResult that `sonoservo sim` writes, so both runs
-// produce summary.json, trace.csv and plots in one format.
+// probe poses, force/torque samples) and assembles the same results::RunResult that `sonoservo sim` writes, so both
+// runs produce summary.json, trace.csv and plots in one format.
 #include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -36,6 +37,10 @@ struct PoseSample {
   double stamp = 0;
   Pose pose;
 };
+struct WrenchSample {
+  double stamp = 0;
+  Vector6d wrench = Vector6d::Zero();  ///< (fx, fy, fz, tx, ty, tz), N and N m, probe frame
+};
 struct CommandSample {
   double stamp = 0;  ///< the stamp of the frame the command was computed on
   Twist twist = Twist::Zero();
@@ -66,6 +71,11 @@ class MissionRecorder {
   void onFeatures(const FeatureSample& sample);
   void onCommand(const CommandSample& sample);
   void onPose(const PoseSample& sample);
+  /// A force/torque sample (robot/wrench): the trace's fx .. tz and the force figures.
+  void onWrench(const WrenchSample& sample);
+  /// Under force control: the robot's force loop tracks since `stamp` (its approach is over); the
+  /// force figures count from then (a frame acquired before may reach the servo after it).
+  void onTracking(double stamp);
   /// SendTarget: currentTarget() moved on; Done: all targets reached; Failed: a target abandoned.
   MissionAction onStatus(const StatusSample& status);
   /// Ends the mission early (timeout, Ctrl-C, a container died): the current target is not reached.
@@ -86,6 +96,7 @@ class MissionRecorder {
   };
   void closeTarget(bool converged, int iterations, const std::string& fault);
   Pose poseAt(double stamp) const;
+  void addForceFigures(results::TargetResult& r) const;
 
   config::Scenario scenario_;
   FeatureSet set_;
@@ -95,6 +106,8 @@ class MissionRecorder {
   std::vector<Row> rows_;
   std::vector<CommandSample> commands_;
   std::vector<PoseSample> poses_;
+  std::vector<WrenchSample> wrenches_;
+  double tracking_from_ = std::numeric_limits<double>::infinity();
   std::vector<results::TargetResult> results_;
   std::optional<StatusSample> status_;
   std::vector<int> rows_per_target_;

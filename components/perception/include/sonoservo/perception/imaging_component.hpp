@@ -3,11 +3,14 @@
 // The driver is the simulated probe of the scenario (hardware/simulated: the scenario's imager
 // fed with the latest robot/probe_pose sample); when no pose is newer than `pose_timeout` the
 // driver has no frame (counted as stale). A frame that knows its pose publishes it on probe/pose.
+// A scenario with a hand-eye error (hand_eye: error) images where the probe really is, the
+// simulator's sim/probe_pose, and publishes on probe/pose what the robot reports (robot/probe_pose):
+// the rest of the graph sees the robot's belief, as with a real robot and scanner.
 //
 // Publishes  probe/image (sensor_msgs Image mono8, qos::image(); header.stamp = acquisition time,
 //            header.frame_id = "probe#<frame sequence>"), probe/pose (PoseStamped, world frame,
 //            qos::stream(), the image's exact stamp), probe/geometry (ImageGeometry, qos::latched()).
-// Subscribes robot/probe_pose (PoseStamped, qos::robotState()).
+// Subscribes robot/probe_pose and sim/probe_pose (PoseStamped, qos::robotState()).
 #include <sonoservo/runtime/component.hpp>
 #include <sonoservo/runtime/messages.hpp>
 
@@ -52,6 +55,8 @@ class ImagingComponent : public runtime::Component {
   void publish(const hardware::ProbeFrame& frame);
   void publishGeometry();
   hardware::simulated::PoseLookup latestPose() const;  ///< the simulated probe's pose source
+  hardware::simulated::PoseLookup lookup(const std::optional<geometry_msgs::msg::dds_::PoseStamped_>& sample,
+                                         const char* topic) const;
 
   std::string scenario_path_;
   double rate_;
@@ -60,6 +65,8 @@ class ImagingComponent : public runtime::Component {
   std::shared_ptr<const config::Scenario> scenario_;
   std::unique_ptr<hardware::ProbeDriver> probe_;
   std::optional<geometry_msgs::msg::dds_::PoseStamped_> latest_pose_;
+  std::optional<geometry_msgs::msg::dds_::PoseStamped_> latest_true_pose_;
+  bool image_at_truth_ = false;  ///< the scenario has a hand-eye error: image at sim/probe_pose
   bool reporting_stale_ = false;
   bool frame_queued_ = false;  ///< a frame task is waiting on the executor
   std::atomic<std::uint64_t> frames_published_{0}, stale_frames_{0}, failed_frames_{0};
@@ -68,6 +75,7 @@ class ImagingComponent : public runtime::Component {
   runtime::Publisher<geometry_msgs::msg::dds_::PoseStamped_> pose_;
   runtime::Publisher<sonoservo_msgs::msg::dds_::ImageGeometry_> geometry_;
   runtime::Subscription<geometry_msgs::msg::dds_::PoseStamped_> probe_pose_;
+  runtime::Subscription<geometry_msgs::msg::dds_::PoseStamped_> true_pose_;
 };
 
 }  // namespace sonoservo::perception

@@ -7,11 +7,14 @@
 // Publishes  robot/state (RobotState) and robot/probe_pose (PoseStamped, world frame), both
 //            qos::robotState(), once per control period (state_rate), in every lifecycle state
 //            once configured (PublishWhen::Always): inactive = MODE_INACTIVE, motion refused.
+//            With a force/torque sensor also robot/wrench (WrenchStamped, probe frame), and
+//            under force control robot/force_status (ForceStatus), same QoS and rate.
 // One fixed-rate loop at state_rate runs the RobotLoop's read -> shape -> write; a command waits
 // for the next period. A command whose stamp is older than command_timeout (or in the future by
 // more), or with a non-finite field, is rejected and counted. The stop when commands cease comes
 // from the loop's watchdog (command_timeout); DDS deadline misses are only counted (diagnostics).
 // A failed read or write faults the robot (MODE_FAULT, at rest) until it is configured again.
+// Force control (RobotLoop): the force loop runs inside the control period, between read and write.
 #include <sonoservo/runtime/component.hpp>
 #include <sonoservo/runtime/messages.hpp>
 
@@ -54,11 +57,15 @@ class RobotDriverComponent : public runtime::Component {
   void onCleanup() override;
   void onShutdown() override;
   hardware::RobotDriver& driver() { return loop_.driver(); }
+  RobotLoop& loop() { return loop_; }
+  /// After each control period's messages, with the same stamp (a simulator's ground truth).
+  virtual void afterCycle(const builtin_interfaces::msg::dds_::Time_& /*stamp*/) {}
 
  private:
   void onCommand(const geometry_msgs::msg::dds_::TwistStamped_& command);
   void controlCycle();  ///< one period: loop cycle, then the state
   void publishState(const RobotLoopState& s);
+  void publishForce(const RobotLoopState& s, const builtin_interfaces::msg::dds_::Time_& stamp);
   void stopStateTimer();
   void require(const hardware::Status& status, const char* transition);
 
@@ -71,12 +78,17 @@ class RobotDriverComponent : public runtime::Component {
       faults_{0};
   runtime::Publisher<sonoservo_msgs::msg::dds_::RobotState_> state_;
   runtime::Publisher<geometry_msgs::msg::dds_::PoseStamped_> probe_pose_;
+  runtime::Publisher<geometry_msgs::msg::dds_::WrenchStamped_> wrench_;
+  runtime::Publisher<sonoservo_msgs::msg::dds_::ForceStatus_> force_status_;
+  std::string force_fault_;  ///< the force fault last logged
   runtime::Subscription<geometry_msgs::msg::dds_::TwistStamped_> command_;
 };
 
 /// `sim_robot`: RobotDriverComponent over hardware::SimulatedRobot, parameters: scenario (its
-/// probe.start_pose) or start_pose, flange_T_probe, command_rate, state_rate, command_timeout,
-/// max_linear_velocity, max_angular_velocity, max_linear_acceleration, max_angular_acceleration.
+/// probe.start_pose, contact:, force_sensor:, hand_eye: and force:, read at configure),
+/// start_pose (replaces the scenario's), flange_T_probe (not with a scenario's hand_eye:),
+/// command_rate, state_rate, command_timeout, max_linear_velocity, max_angular_velocity,
+/// max_linear_acceleration, max_angular_acceleration.
 struct SimRobotParameters;
 
 class SimRobotComponent : public RobotDriverComponent {
@@ -84,12 +96,18 @@ class SimRobotComponent : public RobotDriverComponent {
   explicit SimRobotComponent(const runtime::ComponentOptions& options);
 
  protected:
-  /// Reads the scenario's probe.start_pose (unless start_pose is given), then configures the robot.
+  /// Reads the scenario's world (start pose unless start_pose is given), then configures the robot.
   void onConfigure() override;
+  /// With a hand-eye error, the probe's true pose on sim/probe_pose (where the simulated scanner
+  /// images; robot/probe_pose is what the robot reports through its estimate).
+  void afterCycle(const builtin_interfaces::msg::dds_::Time_& stamp) override;
 
  private:
   SimRobotComponent(const runtime::ComponentOptions& options, const SimRobotParameters& parameters);
-  std::string scenario_path_;  ///< empty: no scenario, or start_pose given
+  std::string scenario_path_;  ///< empty: no scenario
+  bool start_pose_given_ = false;
+  bool flange_given_ = false;
+  runtime::Publisher<geometry_msgs::msg::dds_::PoseStamped_> true_pose_;
 };
 
 }  // namespace sonoservo::robot

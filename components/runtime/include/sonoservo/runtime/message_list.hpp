@@ -27,4 +27,5 @@
   X(sonoservo_msgs, ServoTarget_, kMaxPayloadBytes)   \
   X(sonoservo_msgs, ServoFeatures_, kMaxPayloadBytes) \
   X(sonoservo_msgs, ServoStatus_, kMaxPayloadBytes)   \
-  X(sonoservo_msgs, RobotState_, kMaxPayloadBytes)
+  X(sonoservo_msgs, RobotState_, kMaxPayloadBytes)    \
+  X(sonoservo_msgs, ForceStatus_, kMaxPayloadBytes)

@@ -19,16 +19,17 @@ using Wrench = Vector6d;
 
 /// What read() measured.
 struct RobotReading {
-  double time = 0.0;             ///< s, the loop's clock at the read
-  Pose world_T_probe;            ///< probe frame in the world (world_T_flange * flange_T_probe)
-  Twist twist = Twist::Zero();   ///< probe body-frame twist (m/s, rad/s)
-  std::optional<Wrench> wrench;  ///< force/torque sensor, probe frame; empty: no sensor
-  bool at_rest = true;           ///< twist exactly zero
+  double time = 0.0;              ///< s, the loop's clock at the read
+  Pose world_T_probe;             ///< probe frame in the world (world_T_flange * flange_T_probe)
+  Twist twist = Twist::Zero();    ///< probe body-frame twist (m/s, rad/s)
+  std::optional<Wrench> wrench;   ///< force/torque sensor, probe frame; empty: no sensor
+  bool wrench_saturated = false;  ///< the sensor clipped an axis of `wrench` (it is not the force)
+  bool at_rest = true;            ///< twist exactly zero
 };
 
 /// What the loop may know of the driver's configuration.
 struct RobotDescription {
-  Pose flange_T_probe;  ///< hand-eye transform the driver uses (identity: probe at the flange)
+  Pose flange_T_probe;  ///< hand-eye transform the driver uses (its estimate; identity: probe at the flange)
   bool has_force_sensor = false;
 };
 

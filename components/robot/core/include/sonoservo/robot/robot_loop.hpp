@@ -7,8 +7,10 @@
 // (Device::fail brings it to rest) and the loop reports Fault until it is configured again.
 // Times are seconds on one monotonic clock, the caller's.
 #include <memory>
+#include <optional>
 #include <string>
 
+#include "sonoservo/core/force_loop.hpp"
 #include "sonoservo/hardware/robot_driver.hpp"
 
 namespace sonoservo::robot {
@@ -23,6 +25,8 @@ std::string robotModeName(RobotMode mode);
 
 struct RobotLoopSettings {
   double command_timeout = 0.02;  ///< s without a command before the watchdog stops the robot
+  /// Hybrid force/vision control on one probe axis (needs a driver with a force/torque sensor).
+  std::optional<ForceLoopParameters> force;
   /// Throws std::invalid_argument naming the bad setting.
   void validate() const;
 };
@@ -33,6 +37,8 @@ struct RobotLoopState {
   RobotMode mode = RobotMode::Disabled;
   Twist commanded = Twist::Zero();  ///< twist written this cycle (zero unless moving on a fresh command)
   std::string fault;                ///< the driver's error, in Fault
+  std::optional<ForceStep> force;   ///< the force loop's last step (empty: no force control)
+  std::string force_fault;          ///< why the force loop left approach/tracking (empty: none)
 };
 
 class RobotLoop {
@@ -58,9 +64,14 @@ class RobotLoop {
   const hardware::RobotDriver& driver() const { return *driver_; }
   /// For the concrete component's configuration before configure() (e.g. a start pose).
   hardware::RobotDriver& driver() { return *driver_; }
+  /// Force control from the next configure on (a scenario read at configure time). Throws
+  /// std::invalid_argument for bad parameters.
+  void setForceControl(const std::optional<ForceLoopParameters>& force);
+  const RobotLoopSettings& settings() const { return settings_; }
 
  private:
   Twist shape(double time);
+  Twist forceStep(const Twist& vision, double period);
   void fault(const std::string& why);
 
   std::unique_ptr<hardware::RobotDriver> driver_;
@@ -69,6 +80,7 @@ class RobotLoop {
   bool has_command_ = false;
   double command_time_ = 0.0;
   RobotLoopState state_;
+  std::optional<ForceLoop> force_;  ///< a fresh one (Approach) at every configure and activate
 };
 
 }  // namespace sonoservo::robot
