@@ -22,7 +22,7 @@ mkdir -p "$RESULTS"
 # Single-threaded computations: pinned to one core.
 pinned=(bench_core bench_visp_moments bench_slicer bench_estimation bench_imaging)
 # Several processes / threads (DDS ping-pong, whole graphs): not pinned.
-free=(bench_dds_transport bench_graph_latency)
+free=(bench_dds_transport bench_graph_latency bench_force_loop)
 selected=("$@")
 [ ${#selected[@]} -gt 0 ] || selected=("${pinned[@]}" "${free[@]}")
 
@@ -47,6 +47,9 @@ for name in "${selected[@]}"; do
       echo "== $name (load average $(cut -d' ' -f1-3 /proc/loadavg))"
       # shellcheck disable=SC2086
       "$BUILD/bin/$name" --jitter-frames 600 ${GRAPH_ARGS:-} --json "$RESULTS/$name.json" ;;
+    bench_force_loop)
+      echo "== $name (load average $(cut -d' ' -f1-3 /proc/loadavg))"
+      "$BUILD/bin/$name" --seconds 60 --json "$RESULTS/$name.json" ;;
     *) echo "run-benchmarks: unknown benchmark $name" >&2; exit 2 ;;
   esac
 done

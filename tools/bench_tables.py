@@ -208,6 +208,18 @@ def table_graph_streams():
     return "\n".join(lines) + "\n"
 
 
+def table_force_loop():
+    f = load("bench_force_loop")
+    lines = ["| robot rate | periods | lost | mean period ms | σ of the period ms | p99 \\|period − T\\| ms | max \\|period − T\\| ms | force RMS error N |",
+             "|---|---|---|---|---|---|---|---|"]
+    for r in f["runs"]:
+        lines.append(f"| {r['rate_hz']:.0f} Hz | {group(r['periods'])} | {r['lost']} | {fmt(r['mean_period_ms'], 4)} | "
+                     f"{fmt(r['period_sd_ms'])} | {fmt(r['p99_deviation_ms'])} | {fmt(r['max_deviation_ms'])} | "
+                     f"{fmt(r['force_rms_error_n'])} |")
+    return ("\n".join(lines) + f"\n\nSource: `bench/results/bench_force_loop.json` ({f['vendor']}, {f['seconds']:g} s per rate, "
+            f"ended {f['date']}, load average at the end {f['loadavg_at_end']}).\n")
+
+
 def group(n):
     """1234567 -> '1 234 567' (the docs' thousands separator)."""
     return f"{n:,}".replace(",", " ")
@@ -242,6 +254,7 @@ TABLES = {
     "graph_raw": table_graph_raw,
     "graph_target": table_graph_target,
     "graph_streams": table_graph_streams,
+    "force_loop": table_force_loop,
     "fuzz": table_fuzz,
 }
 

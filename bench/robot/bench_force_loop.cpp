@@ -217,7 +217,8 @@ int main(int argc, char** argv) {
   app.add_option("--seconds", o.seconds, "measured window per rate, s")->check(CLI::Range(0.5, 3600.0));
   app.add_option("--vendor", o.vendor, "fastdds or cyclonedds");
   app.add_option("--domain", o.domain, "DDS domain")->check(CLI::Range(0, 232));
-  app.add_option("--scenario", o.scenario, "a scenario with contact:, force_sensor: and force:")->check(CLI::ExistingFile);
+  app.add_option("--scenario", o.scenario, "a scenario with contact:, force_sensor: and force:")
+      ->check(CLI::ExistingFile);
   app.add_option("--json", o.json, "write the figures to this file");
   CLI11_PARSE(app, argc, argv);
   try {

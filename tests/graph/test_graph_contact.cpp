@@ -1,7 +1,9 @@
 // Contact and force control through the graph, as a user runs it (`sonoservo launch`): the robot
 // approaches the body, its force loop holds the desired force while vision servoes the other five
 // components, the mission records robot/wrench into the same results as `sonoservo sim`; a force
-// loop that gives up ends the run failed with its reason and the robot at rest.
+// loop that gives up ends the run failed with its reason and the robot at rest. And the hand-eye
+// error of the same issue: the simulated robot moves and reports through a wrong estimate, the
+// model-free run still converges.
 #include "graph_process_support.hpp"
 #include "graph_test_support.hpp"
 
@@ -77,10 +79,10 @@ TEST(GraphContact, ForceControlledRunThroughTheMixedGraph) {
 // Measured (docs/user-guide.md): 59 frames to 1e-3, force 1.99 N, RMS error 0.053 N, max 2.16 N.
 TEST(GraphContact, TheDemoRunsInContactOnBmodeImages) {
   const fs::path dir = tempDir("demo");
-  ASSERT_EQ(run({"launch", kBringup + "/sim.launch.yaml", "--domain", std::to_string(graphDomain(22)), "--out",
-                 dir.string()},
-                dir / "log.txt"),
-            0)
+  ASSERT_EQ(
+      run({"launch", kBringup + "/sim.launch.yaml", "--domain", std::to_string(graphDomain(22)), "--out", dir.string()},
+          dir / "log.txt"),
+      0)
       << slurp(dir / "log.txt");
   const auto s = summary(dir);
   ASSERT_TRUE(s["ok"].get<bool>()) << s.dump(2);
@@ -112,6 +114,28 @@ TEST(GraphContact, ApproachWithoutContactFailsWithTheReason) {
   const std::string fault = s["targets"][0]["fault"].get<std::string>();
   EXPECT_NE(fault.find("force loop: no contact force after 10"), std::string::npos) << fault;
   EXPECT_NE(slurp(dir / "log.txt").find("no contact force"), std::string::npos) << slurp(dir / "log.txt");
+}
+
+// F1 (curved-line normals) with a hand-eye error of 5 mm and 3 degrees (the issue's acceptance):
+// the robot moves its flange and reports the probe through the wrong estimate, the scanner images
+// the true probe (sim/probe_pose). Measured: `sonoservo sim` 594 frames to 1e-6; the graph 508 in
+// one run, in another still at 1.4e-5 (decaying) after 780 frames (2026-12-22): its timing varies
+// from run to run, so the scenario allows 1500 frames.
+TEST(GraphContact, ModelFreeConvergesWithAHandEyeError) {
+  const fs::path dir = tempDir("hand_eye");
+  const std::string scenario = std::string(SONOSERVO_TEST_SCENARIO_DIR) + "/ellipsoid_curved_line_hand_eye.yaml";
+  ASSERT_EQ(run({"launch", kBringup + "/sim_mixed.launch.yaml", "--scenario", scenario, "--domain",
+                 std::to_string(graphDomain(23)), "--out", dir.string(), "--no-plots"},
+                dir / "log.txt"),
+            0)
+      << slurp(dir / "log.txt");
+  const auto s = summary(dir);
+  ASSERT_TRUE(s["ok"].get<bool>()) << s.dump(2);
+  const auto& t = s["targets"][0];
+  std::cerr << "hand-eye error through the graph: " << t["iterations"] << " frames (sim 594), |s - s*| "
+            << t["feature_error_norm"] << "\n";
+  EXPECT_LE(t["feature_error_norm"].get<double>(), 1e-6);
+  EXPECT_TRUE(t["converged"].get<bool>());
 }
 
 }  // namespace

@@ -291,6 +291,38 @@ TEST(RobotLoop, ForceControlRestsOnANonFiniteOrMissingReading) {
   EXPECT_NE(loop.state().fault.find("no force/torque reading"), std::string::npos) << loop.state().fault;
 }
 
+// A lost contact (the body moved away, the probe slipped): the force loop rests in that period,
+// nothing is written but rest (the safety budget is 100 ms; here it is one period).
+TEST(RobotLoop, ForceControlRestsInThePeriodTheContactIsLost) {
+  auto owned = std::make_unique<FlakyRobot>();
+  FlakyRobot& robot = *owned;
+  robot.sensor = true;
+  robot.wrench = hardware::Wrench::Zero();
+  (*robot.wrench)(1) = -2.0;  // pressing 2 N: tracking at once
+  RobotLoop loop(std::move(owned), ContactRig::settings());
+  ASSERT_TRUE(loop.configure().ok());
+  ASSERT_TRUE(loop.activate().ok());
+  Twist vision = Twist::Zero();
+  vision(0) = 0.01;
+  double t = 1.0;
+  for (int i = 0; i < 10; ++i, t += 0.001) {
+    loop.submit(vision, t);
+    loop.cycle(t, 0.001);
+  }
+  ASSERT_EQ(loop.state().force->phase, ForcePhase::Track);
+  EXPECT_DOUBLE_EQ(robot.sent(0), 0.01);
+  (*robot.wrench)(1) = -0.05;
+  loop.submit(vision, t);
+  const RobotLoopState& s = loop.cycle(t, 0.001);
+  EXPECT_EQ(s.force->phase, ForcePhase::Rest);
+  EXPECT_NE(s.force_fault.find("contact lost"), std::string::npos) << s.force_fault;
+  EXPECT_TRUE(robot.sent.isZero(0.0)) << "rest written in the same period";
+  (*robot.wrench)(1) = -2.0;  // contact again: rest stays (a new approach needs a new activation)
+  loop.submit(vision, t + 0.001);
+  loop.cycle(t + 0.001, 0.001);
+  EXPECT_TRUE(robot.sent.isZero(0.0));
+}
+
 TEST(RobotLoop, ForceControlRetractsWhenTheSensorSaturates) {
   SimulatedRobotOptions o = ContactRig::robot();
   o.contact->stiffness = 1e7;  // 2 mm of air, then a stiff body: the approach saturates the sensor
