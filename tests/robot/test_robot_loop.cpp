@@ -106,11 +106,13 @@ class FlakyRobot : public hardware::RobotDriver {
   bool fail_read = false, fail_write = false;
   bool sensor = false;                     ///< description().has_force_sensor
   std::optional<hardware::Wrench> wrench;  ///< what each read measures
+  bool sensor_stalled = false;             ///< the wrench keeps the time of its last fresh sample
   int errors = 0;
   hardware::Status read(double time, double) override {
     if (fail_read) return hardware::Status::failure("connection lost");
     reading_.time = time;
     reading_.wrench = wrench;
+    if (!sensor_stalled) reading_.wrench_time = time;
     return {};
   }
   const hardware::RobotReading& reading() const override { return reading_; }
@@ -320,6 +322,40 @@ TEST(RobotLoop, ForceControlRestsInThePeriodTheContactIsLost) {
   (*robot.wrench)(1) = -2.0;  // contact again: rest stays (a new approach needs a new activation)
   loop.submit(vision, t + 0.001);
   loop.cycle(t + 0.001, 0.001);
+  EXPECT_TRUE(robot.sent.isZero(0.0));
+}
+
+// A force/torque stream that stalls (the driver keeps its last sample): once the sample is older
+// than max_wrench_age (10 ms), force control ends at rest with the reason.
+TEST(RobotLoop, ForceControlRestsOnAStaleReading) {
+  auto owned = std::make_unique<FlakyRobot>();
+  FlakyRobot& robot = *owned;
+  robot.sensor = true;
+  robot.wrench = hardware::Wrench::Zero();
+  (*robot.wrench)(1) = -2.0;
+  RobotLoop loop(std::move(owned), ContactRig::settings());
+  ASSERT_TRUE(loop.configure().ok());
+  ASSERT_TRUE(loop.activate().ok());
+  Twist vision = Twist::Zero();
+  vision(0) = 0.01;
+  double t = 1.0;
+  for (int i = 0; i < 5; ++i, t += 0.002) {
+    loop.submit(vision, t);
+    loop.cycle(t, 0.002);
+  }
+  ASSERT_EQ(loop.state().force->phase, ForcePhase::Track);
+  robot.sensor_stalled = true;
+  int moving = 0;
+  for (int i = 0; i < 10; ++i, t += 0.002) {
+    loop.submit(vision, t);
+    if (!loop.cycle(t, 0.002).commanded.isZero(0.0)) ++moving;
+  }
+  // 10 ms of a stalled stream: 4 or 5 periods of 2 ms (the age reaches exactly 10 ms at the fifth,
+  // where rounding decides), then rest.
+  EXPECT_GE(moving, 4);
+  EXPECT_LE(moving, 5);
+  EXPECT_EQ(loop.state().force->phase, ForcePhase::Rest);
+  EXPECT_NE(loop.state().force_fault.find("stale force reading"), std::string::npos) << loop.state().force_fault;
   EXPECT_TRUE(robot.sent.isZero(0.0));
 }
 

@@ -104,6 +104,7 @@ Status SimulatedRobot::read(double time, double /*period*/) {
   advanceTo(time);
   updateReading();
   reading_.time = time;
+  if (reading_.wrench) reading_.wrench_time = time;  // sampled in this read
   return {};
 }
 

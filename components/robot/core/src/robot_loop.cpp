@@ -19,6 +19,8 @@ void RobotLoopSettings::validate() const {
   if (!(std::isfinite(command_timeout) && command_timeout > 0))
     throw std::invalid_argument("command_timeout must be a finite number > 0");
   if (force) force->validate();
+  if (!(std::isfinite(max_wrench_age) && max_wrench_age > 0))
+    throw std::invalid_argument("max_wrench_age must be a finite number > 0");
 }
 
 RobotLoop::RobotLoop(std::unique_ptr<hardware::RobotDriver> driver, RobotLoopSettings settings)
@@ -103,7 +105,7 @@ const RobotLoopState& RobotLoop::cycle(double time, double period) {
   }
   state_.reading = driver_->reading();
   Twist command = shape(time);
-  if (force_) command = forceStep(command, period);
+  if (force_) command = forceStep(command, time, period);
   if (state_.mode == RobotMode::Fault) return state_;  // forceStep found no reading
   driver_->setCommand(command);                        // finite by construction (submit refuses the rest)
   if (const hardware::Status w = driver_->write(time, period); !w.ok()) {
@@ -117,7 +119,7 @@ const RobotLoopState& RobotLoop::cycle(double time, double period) {
 
 // The force loop between read and write: it steps only on a fresh command (anything else is rest,
 // its phase kept). Without a reading there is no force law: a driver fault.
-Twist RobotLoop::forceStep(const Twist& vision, double period) {
+Twist RobotLoop::forceStep(const Twist& vision, double time, double period) {
   if (state_.mode != RobotMode::Active || !has_command_ || !(std::isfinite(period) && period > 0)) {
     if (state_.force) state_.force->twist = Twist::Zero();
     return Twist::Zero();
@@ -127,6 +129,8 @@ Twist RobotLoop::forceStep(const Twist& vision, double period) {
     fault("no force/torque reading under force control");
     return Twist::Zero();
   }
+  if (const double age = time - r.wrench_time; age > settings_.max_wrench_age)  // NaN: not stamped, not checked
+    force_->abort("stale force reading (" + std::to_string(static_cast<int>(std::lround(age * 1e3))) + " ms old)");
   state_.force = force_->step(vision, *r.wrench, r.wrench_saturated, period);
   state_.force_fault = force_->fault();
   return state_.force->twist;

@@ -61,6 +61,9 @@ class ForceLoop {
   ForceStep step(const Twist& vision, const Vector6d& reading, bool saturated, double period);
   /// To rest from now on (the servo is over); keeps any fault.
   void stop();
+  /// To rest from now on with `reason` as the fault (a check outside the loop failed: a stale
+  /// reading); keeps an earlier fault.
+  void abort(std::string reason) { fail(ForcePhase::Rest, std::move(reason)); }
 
   ForcePhase phase() const { return phase_; }
   /// Why the loop left Approach/Track for Retract or Rest (empty while all is well).

@@ -6,6 +6,7 @@
 //
 // Commands and readings are in the probe frame {Rs}: the driver holds the flange-to-probe
 // (hand-eye) transform of its configuration and converts to and from its flange.
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -24,7 +25,10 @@ struct RobotReading {
   Twist twist = Twist::Zero();    ///< probe body-frame twist (m/s, rad/s)
   std::optional<Wrench> wrench;   ///< force/torque sensor, probe frame; empty: no sensor
   bool wrench_saturated = false;  ///< the sensor clipped an axis of `wrench` (it is not the force)
-  bool at_rest = true;            ///< twist exactly zero
+  /// s, the loop's clock when `wrench` was sampled (NaN: the driver does not say); a driver whose
+  /// sensor stream stalls keeps the old sample and its time.
+  double wrench_time = std::numeric_limits<double>::quiet_NaN();
+  bool at_rest = true;  ///< twist exactly zero
 };
 
 /// What the loop may know of the driver's configuration.

@@ -27,6 +27,9 @@ struct RobotLoopSettings {
   double command_timeout = 0.02;  ///< s without a command before the watchdog stops the robot
   /// Hybrid force/vision control on one probe axis (needs a driver with a force/torque sensor).
   std::optional<ForceLoopParameters> force;
+  /// s, under force control: a reading whose wrench_time is older than this ends force control at
+  /// rest ("stale force reading"); 10 ms = 5 periods at 500 Hz.
+  double max_wrench_age = 0.01;
   /// Throws std::invalid_argument naming the bad setting.
   void validate() const;
 };
@@ -71,7 +74,7 @@ class RobotLoop {
 
  private:
   Twist shape(double time);
-  Twist forceStep(const Twist& vision, double period);
+  Twist forceStep(const Twist& vision, double time, double period);
   void fault(const std::string& why);
 
   std::unique_ptr<hardware::RobotDriver> driver_;
