@@ -7,6 +7,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <sstream>
 
 #include "sonoservo/graph/message_conversions.hpp"
 #include "sonoservo/robot/robot_driver_component.hpp"
@@ -223,6 +225,58 @@ TEST_P(SimRobotComponent, SimRobotInContactRunsTheForceLoop) {
   const Pose last = poseOf(after.back().sample);
   for (std::size_t i = after.size() - 100; i < after.size(); ++i)
     EXPECT_EQ(positionDistance(poseOf(after[i].sample), last), 0.0) << "still moving 200 ms after the stream stopped";
+}
+
+// Contact lost: a skin tilted 45 degrees (tissue towards +x and +y); once the force loop tracks,
+// the command moves the probe along -x at 5 cm/s, away from the skin faster than the force loop's
+// bounded vy (1 cm/s) can follow. The force loop rests ("contact lost") and robot/state shows the
+// probe at rest within 100 ms of the first robot/force_status that says so (stamps of one clock).
+TEST_P(SimRobotComponent, SimRobotAtRestWithin100msOfALostContact) {
+  const std::string scenario = testing::TempDir() + "/tilted_skin_" + vendorLabel(GetParam()) + ".yaml";
+  {
+    std::ifstream in(SONOSERVO_SCENARIOS_DIR "/ellipsoid_contact_force.yaml");
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string yaml = text.str();
+    yaml = yaml.substr(0, yaml.find("contact:"));
+    yaml +=
+        "contact:\n  plane: {point: [0.0014142136, 0.0014142136, 0], normal: [-1, -1, 0]}\n  stiffness: 1000\n"
+        "force_sensor: {rate: 1000, force_noise: 0.05, seed: 3}\nforce: {axis: y, desired: 2.0, max: 6.0}\n";
+    std::ofstream(scenario) << yaml;
+  }
+  RobotRig rig(GetParam(), 1, "{start_pose: [0, 0, 0, 0, 0, 0], scenario: '" + scenario + "'}");
+  Collector<so::ForceStatus_> force(*rig.peer, "rt/robot/force_status", runtime::qos::robotState());
+  rig.container.configureAll();
+  rig.container.activateAll();
+  ASSERT_TRUE(waitUntil([&] { return rig.connected() && force.size() > 10; }));
+  namespace c = sonoservo_msgs::msg::ForceStatus_Constants;
+  std::atomic<bool> away{false};
+  rig.commands.start(2000us, [&] { return command(away ? twistOf(-0.05, 0) : Twist::Zero()); });
+  ASSERT_TRUE(waitUntil([&] { return force.entries().back().sample.phase() == c::PHASE_TRACK; }, 5s));
+  away = true;
+  ASSERT_TRUE(waitUntil([&] { return force.entries().back().sample.phase() == c::PHASE_REST; }, 5s));
+  std::this_thread::sleep_for(300ms);
+  rig.commands.stop();
+  double lost_at = NAN;
+  for (const auto& e : force.entries())
+    if (e.sample.phase() == c::PHASE_REST) {
+      EXPECT_NE(e.sample.fault().find("contact lost"), std::string::npos) << e.sample.fault();
+      lost_at = graph::stampNanoseconds(e.sample.header().stamp()) * 1e-9;
+      break;
+    }
+  ASSERT_FALSE(std::isnan(lost_at));
+  double rest_at = NAN;
+  for (const auto& e : rig.states.entries()) {
+    const double t = graph::stampNanoseconds(e.sample.header().stamp()) * 1e-9;
+    if (t >= lost_at && graph::fromTwistMsg(e.sample.probe_twist()).isZero(0.0)) {
+      rest_at = t;
+      break;
+    }
+  }
+  ASSERT_FALSE(std::isnan(rest_at)) << "never at rest after the contact was lost";
+  std::printf("sim_robot: at rest %.1f ms after the force loop reported the lost contact\n", (rest_at - lost_at) * 1e3);
+  EXPECT_LT(rest_at - lost_at, 0.1);
+  EXPECT_EQ(rig.lastMode(), sonoservo_msgs::msg::RobotState_Constants::MODE_ACTIVE) << "not a driver fault";
 }
 
 TEST_P(SimRobotComponent, SimRobotParameters) {
