@@ -130,7 +130,7 @@ Twist RobotLoop::forceStep(const Twist& vision, double time, double period) {
     return Twist::Zero();
   }
   if (const double age = time - r.wrench_time; age > settings_.max_wrench_age)  // NaN: not stamped, not checked
-    force_->abort("stale force reading (" + std::to_string(static_cast<int>(std::lround(age * 1e3))) + " ms old)");
+    force_->abort("stale force reading (" + std::to_string(std::lround(age * 1e3)) + " ms old)");
   state_.force = force_->step(vision, *r.wrench, r.wrench_saturated, period);
   state_.force_fault = force_->fault();
   return state_.force->twist;
