@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -37,6 +38,16 @@ inline fs::path freshDir(const std::string& name) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
+}
+
+/// Runs `executable ARGS` (each argument quoted) with its output into `log`; its exit status, 128 +
+/// the signal when it was killed.
+inline int runLogged(const std::string& executable, const std::vector<std::string>& args, const fs::path& log) {
+  std::string command = executable;
+  for (const auto& a : args) command += " '" + a + "'";
+  command += " > '" + log.string() + "' 2>&1";
+  const int raw = std::system(command.c_str());
+  return WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
 }
 
 /// The container child of `launcher` named `name` (its command line says `container ... --name NAME`), or -1.

@@ -24,20 +24,9 @@ namespace fs = std::filesystem;
 const std::string kExe = SONOSERVO_EXECUTABLE;
 const std::string kBringup = SONOSERVO_BRINGUP_DIR;
 
-fs::path tempDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("sonoservo_contact_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path tempDir(const std::string& name) { return freshDir("contact_" + name); }
 
-int run(const std::vector<std::string>& args, const fs::path& log) {
-  std::string command = kExe;
-  for (const auto& a : args) command += " '" + a + "'";
-  command += " > '" + log.string() + "' 2>&1";
-  const int raw = std::system(command.c_str());
-  return WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
-}
+int run(const std::vector<std::string>& args, const fs::path& log) { return runLogged(kExe, args, log); }
 
 nlohmann::json summary(const fs::path& dir) { return nlohmann::json::parse(std::ifstream(dir / "summary.json")); }
 

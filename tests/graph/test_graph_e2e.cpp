@@ -50,13 +50,7 @@ fs::path tempDir(const std::string& name) {
 }
 
 /// Runs the executable; returns its exit status, its output in `log`.
-int run(const std::vector<std::string>& args, const fs::path& log) {
-  std::string command = kExe;
-  for (const auto& a : args) command += " '" + a + "'";
-  command += " > '" + log.string() + "' 2>&1";
-  const int raw = std::system(command.c_str());
-  return WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
-}
+int run(const std::vector<std::string>& args, const fs::path& log) { return runLogged(kExe, args, log); }
 
 nlohmann::json summary(const fs::path& dir) { return nlohmann::json::parse(std::ifstream(dir / "summary.json")); }
 
