@@ -83,6 +83,7 @@ SimRobotComponent::SimRobotComponent(const runtime::ComponentOptions& options)
 
 SimRobotComponent::SimRobotComponent(const runtime::ComponentOptions& options, const SimRobotParameters& p)
     : RobotDriverComponent(options, {p.settings, std::make_unique<hardware::simulated::SimulatedRobot>(p.robot)}),
+      robot_(&dynamic_cast<hardware::simulated::SimulatedRobot&>(driver())),
       scenario_path_(p.scenario),
       start_pose_given_(p.start_pose.has_value()),
       flange_given_(p.flange_given),
@@ -90,12 +91,11 @@ SimRobotComponent::SimRobotComponent(const runtime::ComponentOptions& options, c
           "sim/probe_pose", runtime::qos::robotState(), runtime::PublishWhen::Always)) {}
 
 void SimRobotComponent::afterCycle(const builtin_interfaces::msg::dds_::Time_& stamp) {
-  const auto& robot = dynamic_cast<const hardware::simulated::SimulatedRobot&>(loop().driver());
-  if (!robot.options().flange_T_probe_estimate) return;
+  if (!robot_->options().flange_T_probe_estimate) return;
   geometry_msgs::msg::dds_::PoseStamped_ pose;
   pose.header().stamp(stamp);
   pose.header().frame_id("world");
-  pose.pose(graph::toPoseMsg(robot.truePose()));
+  pose.pose(graph::toPoseMsg(robot_->truePose()));
   true_pose_.publish(pose);
 }
 
@@ -103,7 +103,7 @@ void SimRobotComponent::afterCycle(const builtin_interfaces::msg::dds_::Time_& s
 // measures it, the true hand-eye transform and the controller's estimate of it, the force loop.
 void SimRobotComponent::onConfigure() {
   if (!scenario_path_.empty()) {
-    auto& robot = dynamic_cast<hardware::simulated::SimulatedRobot&>(driver());
+    hardware::simulated::SimulatedRobot& robot = *robot_;
     const config::Scenario s = scenarioFile(name(), scenario_path_);  // a ParameterError naming the file
     const bool hand_eye = !isIdentity(s.world.flange_T_probe) || !isIdentity(s.servo.flange_T_probe);
     if (hand_eye && flange_given_)

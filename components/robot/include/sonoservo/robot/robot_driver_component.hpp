@@ -90,6 +90,11 @@ class RobotDriverComponent : public runtime::Component {
 /// command_rate, state_rate, command_timeout, max_linear_velocity, max_angular_velocity,
 /// max_linear_acceleration, max_angular_acceleration.
 struct SimRobotParameters;
+}  // namespace sonoservo::robot
+namespace sonoservo::hardware::simulated {
+class SimulatedRobot;
+}
+namespace sonoservo::robot {
 
 class SimRobotComponent : public RobotDriverComponent {
  public:
@@ -104,7 +109,8 @@ class SimRobotComponent : public RobotDriverComponent {
 
  private:
   SimRobotComponent(const runtime::ComponentOptions& options, const SimRobotParameters& parameters);
-  std::string scenario_path_;  ///< empty: no scenario
+  hardware::simulated::SimulatedRobot* robot_;  ///< the driver, typed once (not cast per cycle)
+  std::string scenario_path_;                   ///< empty: no scenario
   bool start_pose_given_ = false;
   bool flange_given_ = false;
   runtime::Publisher<geometry_msgs::msg::dds_::PoseStamped_> true_pose_;
