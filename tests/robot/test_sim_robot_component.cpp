@@ -275,7 +275,9 @@ TEST_P(SimRobotComponent, SimRobotAtRestWithin100msOfALostContact) {
   }
   ASSERT_FALSE(std::isnan(rest_at)) << "never at rest after the contact was lost";
   std::printf("sim_robot: at rest %.1f ms after the force loop reported the lost contact\n", (rest_at - lost_at) * 1e3);
-  EXPECT_LT(rest_at - lost_at, 0.1);
+  // Measured 5.8 ms (5 ms of deceleration from 5 cm/s, one period): both stamps are the robot's own
+  // cycles, so delivery does not enter; 20 ms leaves room for late cycles on a loaded machine.
+  EXPECT_LT(rest_at - lost_at, 0.02);
   EXPECT_EQ(rig.lastMode(), sonoservo_msgs::msg::RobotState_Constants::MODE_ACTIVE) << "not a driver fault";
 }
 
