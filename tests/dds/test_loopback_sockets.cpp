@@ -73,7 +73,10 @@ TEST(LoopbackProfile, CycloneBindsNothingElseOutsideLoopback) {
     else
       EXPECT_EQ(address, "0100007F");
   }
-  EXPECT_LE(anyAddress, 2) << "Cyclone opened more wildcard sockets than its two unicast receive sockets";
+  // Cyclone 0.10 binds its unicast receive sockets to the wildcard address: two for the graph's
+  // domain and, on the first Cyclone writer of a process, one for the runtime's private domain of
+  // the sertype lookup (cyclone_sertype_probe.hpp: no peers, no multicast, it sends nothing).
+  EXPECT_LE(anyAddress, 3) << "Cyclone opened more wildcard sockets than its 2 + 1 unicast receive sockets";
 }
 
 }  // namespace

@@ -8,6 +8,9 @@
 #include <gtest/gtest.h>
 #include <cstdlib>
 #include <fstream>
+#include <future>
+#include <set>
+#include <thread>
 #include <yaml-cpp/yaml.h>
 
 namespace sonoservo::test {
@@ -149,6 +152,28 @@ TEST_P(TopicListing, ListsTheGraphsTopicsWithTypesAndCounts) {
 
 INSTANTIATE_TEST_SUITE_P(VendorPairs, TopicListing, ::testing::ValuesIn(kVendorPairs),
                          [](const auto& info) { return pairName(info.param); });
+
+// A tool that listens while a Cyclone graph starts sees the graph's topics and nothing else: the
+// runtime's sertype lookup (cyclone_sertype_probe.hpp) must not announce any endpoint on the
+// graph's domain. The Fast DDS listener records every endpoint it ever discovers, also one that is
+// deleted a millisecond later (the lookup's endpoints were, until they moved to a private domain).
+TEST(TopicListingAtStartUp, ShowsNothingButTheGraphWhileACycloneGraphStarts) {
+  const int domain = testDomain(39);
+  runtime::TransportOptions tool;
+  tool.vendor = runtime::Vendor::FastDds;
+  tool.domain = domain;
+  tool.participantName = "topic_list";
+  auto listing = std::async(std::launch::async, [&] { return runtime::discoverTopics(tool, 5000ms); });
+  std::this_thread::sleep_for(1500ms);  // the tool's participant is up before the graph's
+  auto graph = transportFor(runtime::Vendor::CycloneDds, domain, "graph");
+  auto image = graph->createWriter("rt/probe/image", runtime::messageType<Image>(), runtime::qos::image());
+  auto twist = graph->createWriter("rt/servo/cmd_twist", runtime::messageType<Twist>(), runtime::qos::command());
+  auto command = graph->createReader("rt/robot/cmd_twist", runtime::messageType<Twist>(), runtime::qos::command(),
+                                     [](void*, const runtime::SampleMeta&) {});
+  std::set<std::string> names;
+  for (const auto& t : listing.get()) names.insert(t.name);
+  EXPECT_EQ(names, (std::set<std::string>{"rt/probe/image", "rt/robot/cmd_twist", "rt/servo/cmd_twist"}));
+}
 
 TEST(TopicTools, MeasuresTheRateOfALiveStream) {
   const int domain = testDomain(29);

@@ -255,10 +255,10 @@ dds_entity_t CycloneTransport::topicFor(const std::string& topic, const MessageT
   return created;
 }
 
-ddsi_sertype* CycloneTransport::sertypeFor(const MessageType& type) {
+ddsi_sertype* CycloneTransport::sertypeFor(const std::string& topic, const MessageType& type) {
   std::lock_guard lock(mutex_);
   auto& sertype = sertypes_[type.ddsTypeName];
-  if (!sertype) sertype = probeCycloneSertype(participant_, cycloneDescriptor(type.ddsTypeName));
+  if (!sertype) sertype = probeCycloneSertype(participant_, topic, cycloneDescriptor(type.ddsTypeName));
   return sertype;
 }
 
@@ -267,7 +267,7 @@ std::unique_ptr<RawWriter> CycloneTransport::createWriter(const std::string& top
   validateTopicName(topic);
   qos.validate();
   const dds_entity_t topicHandle = topicFor(topic, type);
-  return std::make_unique<CycloneWriter>(participant_, topicHandle, sertypeFor(type), type, qos,
+  return std::make_unique<CycloneWriter>(participant_, topicHandle, sertypeFor(topic, type), type, qos,
                                          EventSink{topic, false, std::move(onEvent)});
 }
 

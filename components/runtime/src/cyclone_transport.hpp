@@ -29,7 +29,8 @@ class CycloneTransport final : public Transport {
 
  private:
   dds_entity_t topicFor(const std::string& topic, const MessageType& type);
-  ddsi_sertype* sertypeFor(const MessageType& type);
+  /// `topic` already created by topicFor() with this type (the sertype is interned on its domain).
+  ddsi_sertype* sertypeFor(const std::string& topic, const MessageType& type);
 
   int domain_;
   dds_entity_t participant_ = 0;

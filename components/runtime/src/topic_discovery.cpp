@@ -21,12 +21,9 @@ namespace sonoservo::runtime {
 
 namespace {
 
-constexpr std::string_view kProbePrefix = "sonoservo_sertype_probe_";
-
 class TopicTable {
  public:
   void add(const std::string& topic, const std::string& type, bool writer) {
-    if (topic.rfind(kProbePrefix, 0) == 0) return;  // our Cyclone sertype probes, not part of the graph
     std::lock_guard lock(mutex_);
     auto& entry = topics_[topic];
     entry.name = topic;
