@@ -9,5 +9,6 @@ if(TARGET sonoservo_perception_components AND TARGET sonoservo_control_component
   # Registrations live in the SHARED component libraries: keep them even though nothing is referenced.
   target_link_options(bench_graph_latency PRIVATE "LINKER:--no-as-needed")
   target_compile_definitions(bench_graph_latency PRIVATE
-    SONOSERVO_DEFAULT_SCENARIO="${PROJECT_SOURCE_DIR}/bringup/scenarios/ellipsoid_model_l1.yaml")
+    SONOSERVO_DEFAULT_SCENARIO="${PROJECT_SOURCE_DIR}/bringup/scenarios/ellipsoid_model_l1.yaml"
+    SONOSERVO_BRINGUP_DIR="${PROJECT_SOURCE_DIR}/bringup")
 endif()

@@ -1,10 +1,11 @@
 // End-to-end latency of the servo graph: from the acquisition stamp of an image to the arrival of
-// the robot command computed from it, with the real components (imaging, segmentation,
-// estimation, servo, command_streamer, sim_robot) in separate processes, for Fast DDS, Cyclone DDS
-// and a mixed graph; the same pipeline in one process (in-process delivery, no DDS: the
-// pipeline's compute time); the raw one-way DDS latency of the payloads that cross processes
-// (image, normal field, twist; ping-pong with a child process, RTT / 2) in the same run; and the
-// inter-arrival jitter of the 500 Hz and 1 kHz command streams.
+// the robot command computed from it, with the real components (imaging, segmentation, estimation,
+// servo, command_streamer, sim_robot) laid out as the shipped launch files lay them out
+// (bringup/sim.launch.yaml: one container; bringup/sim_mixed.launch.yaml: perception, control and
+// robot containers as separate processes, on each vendor, as shipped and swapped); the raw one-way
+// DDS latency of the payloads that cross processes (image, normal field, twist; ping-pong with a
+// child process, RTT / 2) in the same run; and the inter-arrival jitter of the 500 Hz and 1 kHz
+// command streams.
 //
 // How a command is tied to its image: the servo stamps servo/cmd_twist with the image's acquisition
 // stamp; the streamer (acceleration limits set out of reach here) holds that value, so the first
@@ -12,8 +13,10 @@
 // previous one are skipped (cannot be told apart). Both topics are read by an observer in this
 // process, a DDS reader like the robot driver's, on the same host clock (system_clock).
 //
-//   bench_graph_latency [--frames N] [--jitter-frames N] [--configs LIST] [--json FILE] ... (--help; CLI11)
+//   bench_graph_latency [--graph FILE[:MODE]]... [--configs LIST] [--frames N] [--jitter-frames N] [--json FILE]
+//                       ... (--help; CLI11)
 #include <sonoservo/launch/child_process.hpp>
+#include <sonoservo/launch/launch_file.hpp>
 #include <sonoservo/runtime/component_registry.hpp>
 #include <sonoservo/runtime/container.hpp>
 #include <sonoservo/runtime/messages.hpp>
@@ -78,45 +81,113 @@ Percentiles percentiles(std::vector<double> v) {
   return p;
 }
 
-// ---- graph layout -------------------------------------------------------------------------
+// ---- graph layout: the shipped launch files ------------------------------------------------
 
 struct ContainerPlan {
   std::string name;
   Vendor vendor;
   std::vector<ComponentSpec> components;
+  bool has(const std::string& type) const {
+    return std::any_of(components.begin(), components.end(), [&](const ComponentSpec& c) { return c.type == type; });
+  }
 };
 
-struct GraphConfig {
-  std::string label;
-  Vendor probe, perception, control, robot, observer;
-  bool singleProcess = false;
-};
-
-YAML::Node params(const std::string& scenario) {
-  YAML::Node p;
-  p["scenario"] = scenario;
-  return p;
+/// Which vendors a launch file's containers run on: as written, all on one vendor, or each flipped.
+enum class VendorMode { Shipped, AllFastDds, AllCyclone, Swapped };
+const char* modeName(VendorMode m) {
+  switch (m) {
+    case VendorMode::Shipped: return "shipped";
+    case VendorMode::AllFastDds: return "fastdds";
+    case VendorMode::AllCyclone: return "cyclonedds";
+    case VendorMode::Swapped: return "swapped";
+  }
+  return "?";
+}
+VendorMode parseMode(const std::string& text) {
+  for (auto m : {VendorMode::Shipped, VendorMode::AllFastDds, VendorMode::AllCyclone, VendorMode::Swapped})
+    if (text == modeName(m)) return m;
+  throw std::invalid_argument("vendor mode '" + text + "': expected shipped, fastdds, cyclonedds or swapped");
+}
+Vendor applyMode(Vendor shipped, VendorMode mode) {
+  switch (mode) {
+    case VendorMode::Shipped: return shipped;
+    case VendorMode::AllFastDds: return Vendor::FastDds;
+    case VendorMode::AllCyclone: return Vendor::CycloneDds;
+    case VendorMode::Swapped: return shipped == Vendor::FastDds ? Vendor::CycloneDds : Vendor::FastDds;
+  }
+  return shipped;
 }
 
-std::vector<ContainerPlan> plan(const GraphConfig& config, const std::string& scenario, double commandRate) {
-  ComponentSpec imaging{"imaging", "imaging", params(scenario), false};
-  ComponentSpec segmentation{"segmentation", "segmentation", params(scenario), false};
-  ComponentSpec estimation{"estimation", "estimation", params(scenario), false};
-  ComponentSpec servo{"servo", "servo", params(scenario), false};
-  YAML::Node streamerParams;
-  streamerParams["rate"] = commandRate;
-  // Out of reach, so the stream carries each servo command unchanged from its first tick on.
-  streamerParams["max_linear_acceleration"] = 1e9;
-  streamerParams["max_angular_acceleration"] = 1e9;
-  ComponentSpec streamer{"command_streamer", "command_streamer", streamerParams, true};
-  YAML::Node robotParams = params(scenario);
-  robotParams["command_rate"] = commandRate;
-  ComponentSpec robot{"sim_robot", "sim_robot", robotParams, true};
-  if (config.singleProcess) return {{"all", config.robot, {robot, imaging, segmentation, estimation, servo, streamer}}};
-  return {{"robot", config.robot, {robot}},
-          {"probe", config.probe, {imaging}},
-          {"perception", config.perception, {segmentation, estimation}},
-          {"control", config.control, {servo, streamer}}};
+/// One measured graph: a launch file (`--graph FILE[:MODE]`) run with a vendor mode.
+struct GraphConfig {
+  std::string launchFile;
+  VendorMode mode = VendorMode::Shipped;
+  /// "sim_mixed.launch.yaml: perception fast, control cyclone, robot fast" (containers in file order).
+  std::string label() const {
+    const auto launch = sonoservo::launch::loadLaunchFile(launchFile, {}, {});
+    std::string text = std::filesystem::path(launchFile).filename().string() + ":";
+    for (std::size_t k = 0; k < launch.containers.size(); ++k) {
+      const auto& c = launch.containers[k];
+      text += (k ? ", " : " ") + c.name + " " +
+              (applyMode(parseVendor(c.vendor), mode) == Vendor::FastDds ? "fast" : "cyclone");
+    }
+    return text;
+  }
+};
+
+GraphConfig parseGraph(const std::string& text) {
+  const auto colon = text.rfind(':');
+  if (colon == std::string::npos) return {text, VendorMode::Shipped};
+  return {text.substr(0, colon), parseMode(text.substr(colon + 1))};
+}
+
+/// The default graphs (`--configs` indexes them): the demo's one container, and the three-container
+/// mixed launch file on each vendor, as shipped, and with its vendors swapped.
+std::vector<GraphConfig> defaultGraphs() {
+  const std::string dir = SONOSERVO_BRINGUP_DIR;
+  const std::string one = dir + "/sim.launch.yaml", mixed = dir + "/sim_mixed.launch.yaml";
+  return {{one, VendorMode::Shipped},
+          {mixed, VendorMode::AllFastDds},
+          {mixed, VendorMode::AllCyclone},
+          {mixed, VendorMode::Shipped},
+          {mixed, VendorMode::Swapped}};
+}
+
+/// The launch file's containers, as `sonoservo launch` would run them, with the measurement's
+/// scenario and domain, and two changes that make a command traceable to its image: the streamer's
+/// acceleration limits out of reach (it forwards each servo command unchanged from its first
+/// tick) and the command rate of the run (500 Hz or 1 kHz) at the streamer and the robot. The
+/// container with the robot comes first, so the imaging component finds a probe pose at its first tick.
+std::vector<ContainerPlan> plan(const GraphConfig& config, const std::string& scenario, int domain,
+                                double commandRate) {
+  sonoservo::launch::LaunchOverrides overrides;
+  overrides.scenario = scenario;
+  overrides.domain = domain;
+  const auto launch = sonoservo::launch::loadLaunchFile(config.launchFile, overrides, {});
+  std::vector<ContainerPlan> plans;
+  for (const auto& c : launch.containers) {
+    ContainerPlan p{c.name, applyMode(parseVendor(c.vendor), config.mode), {}};
+    for (const auto& e : c.components) {
+      ComponentSpec spec{e.type, e.name, YAML::Clone(e.parameters), e.realtime, YAML::Node()};
+      if (e.type == "command_streamer") {
+        spec.parameters["rate"] = commandRate;
+        spec.parameters["max_linear_acceleration"] = 1e9;
+        spec.parameters["max_angular_acceleration"] = 1e9;
+      }
+      if (e.type == "sim_robot") spec.parameters["command_rate"] = commandRate;
+      p.components.push_back(std::move(spec));
+    }
+    plans.push_back(std::move(p));
+  }
+  std::stable_partition(plans.begin(), plans.end(), [](const ContainerPlan& p) { return p.has("sim_robot"); });
+  return plans;
+}
+
+/// The container of a component type (the launch files hold each once).
+const ContainerPlan& containerOf(const std::vector<ContainerPlan>& plans, const std::string& type) {
+  for (const auto& p : plans)
+    if (p.has(type)) return p;
+  throw std::invalid_argument("the launch file has no " + type + " component");
 }
 
 volatile sig_atomic_t stopRequested = 0;
@@ -155,12 +226,11 @@ sonoservo::launch::ChildProcess spawnSelf(std::vector<std::string> args) {
   return sonoservo::launch::ChildProcess::spawn(args);
 }
 
-std::vector<sonoservo::launch::ChildProcess> startContainers(int config, std::size_t count, const std::string& scenario,
-                                                             int domain, double rate) {
+std::vector<sonoservo::launch::ChildProcess> startContainers(const GraphConfig& config, std::size_t count,
+                                                             const std::string& scenario, int domain, double rate) {
   std::vector<sonoservo::launch::ChildProcess> children;
-  // Robot first, so the imaging component finds a probe pose at its first tick.
-  for (std::size_t k = 0; k < count; ++k) {
-    children.push_back(spawnSelf({"--child-container", std::to_string(config), std::to_string(k),
+  for (std::size_t k = 0; k < count; ++k) {  // in plan() order: the robot's container first
+    children.push_back(spawnSelf({"--child-container", config.launchFile, modeName(config.mode), std::to_string(k),
                                   std::to_string(domain), std::to_string(rate), scenario}));
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
   }
@@ -310,6 +380,7 @@ Jitter jitterOf(std::vector<Sample> robot, double commandRate) {
 
 struct RunResult {
   std::string label;
+  std::size_t containers = 0;
   double commandRate = 0;
   Percentiles latency, imaged, segmented, estimated, servoed;
   Matched matched;
@@ -336,16 +407,17 @@ void publishTarget(RawWriter& writer, const YAML::Node& scenario) {
   writer.write(&target);
 }
 
-RunResult runGraph(int configIndex, const GraphConfig& config, const std::string& scenarioFile,
-                   const YAML::Node& scenario, int domain, double commandRate, int frames) {
-  auto children =
-      startContainers(configIndex, plan(config, scenarioFile, commandRate).size(), scenarioFile, domain, commandRate);
+RunResult runGraph(const GraphConfig& config, const std::string& scenarioFile, const YAML::Node& scenario, int domain,
+                   double commandRate, int frames) {
+  const auto plans = plan(config, scenarioFile, domain, commandRate);
+  auto children = startContainers(config, plans.size(), scenarioFile, domain, commandRate);
   TransportOptions options;
-  options.vendor = config.observer;
+  options.vendor = containerOf(plans, "sim_robot").vendor;  // the observer stands in for the robot's driver
   options.domain = domain;
   options.participantName = "latency_observer";
   RunResult result;
-  result.label = config.label;
+  result.label = config.label();
+  result.containers = plans.size();
   result.commandRate = commandRate;
   {
     auto transport = makeTransport(options);
@@ -494,15 +566,6 @@ RawHop measureHop(const std::string& payload, Vendor from, Vendor to, int domain
 
 std::string vendorShort(Vendor v) { return v == Vendor::FastDds ? "fast" : "cyclone"; }
 
-std::vector<GraphConfig> graphConfigs() {
-  const Vendor F = Vendor::FastDds, C = Vendor::CycloneDds;
-  return {
-      {"one process (in-process delivery)", F, F, F, F, F, true}, {"Fast DDS, 4 processes", F, F, F, F, F, false},
-      {"Cyclone DDS, 4 processes", C, C, C, C, C, false},         {"mixed (control on Cyclone)", F, F, C, F, F, false},
-      {"mixed (perception on Cyclone)", C, C, F, C, C, false},
-  };
-}
-
 struct Options {
   int frames =
       1150;  ///< images per graph: ~8 % give a command equal to the previous one (not timed), so >= 1000 latencies
@@ -510,7 +573,8 @@ struct Options {
   std::string scenario;
   int domain = 120;
   std::string json;
-  std::vector<int> configs = {0, 1, 2, 3, 4};
+  std::vector<std::string> graphs;  ///< `--graph FILE[:MODE]`; empty: defaultGraphs()
+  std::vector<int> configs;         ///< indexes into the graphs; empty: all
   bool raw = true, rawOnly = false;
   int rawIterations = 0;  ///< 0: 300 for images, 1000 for the small payloads
 };
@@ -521,8 +585,12 @@ Options parseOptions(int argc, char** argv) {
   CLI::App app{
       "End-to-end latency of the component graph (image acquisition -> command at the robot), per graph\n"
       "layout, plus raw one-way DDS latency of each hop's payload.\n"
-      "configs: 0 one process, 1 Fast DDS, 2 Cyclone DDS, 3 mixed (control on Cyclone),\n"
-      "         4 mixed (perception on Cyclone); 1 kHz jitter runs for the multi-process ones.\n"
+      "Graphs: the shipped launch files (--graph FILE[:MODE], MODE shipped | fastdds | cyclonedds | swapped:\n"
+      "the containers' vendors as written, all on one vendor, or each flipped). Default, as --configs indexes it:\n"
+      "  0 bringup/sim.launch.yaml (one container: in-process delivery), bringup/sim_mixed.launch.yaml\n"
+      "  (perception, control, robot containers) 1 all Fast DDS, 2 all Cyclone DDS, 3 as shipped (control\n"
+      "  on Cyclone), 4 swapped (perception and robot on Cyclone). --scenario replaces the launch file's\n"
+      "  scenario; 1 kHz jitter runs for the multi-container ones.\n"
       "Frames whose command equals the previous one cannot be timed and are skipped (about 8 %):\n"
       "the default 1150 images give at least 1000 latency samples per graph.\n"
       "Environment: BENCH_NO_CONTOUR_STAGE=1 leaves the observer's contour reader out.\n"
@@ -534,9 +602,10 @@ Options parseOptions(int argc, char** argv) {
       ->check(CLI::Range(0, 1000000));
   app.add_option("--scenario", o.scenario, "scenario file (default: bringup/scenarios/ellipsoid_model_l1.yaml)")
       ->check(CLI::ExistingFile);
-  app.add_option("--configs", o.configs, "graph layouts to run, e.g. 0,1,2,3,4")
+  app.add_option("--graph", o.graphs, "a launch file to measure, FILE[:MODE] (repeatable; default: see above)");
+  app.add_option("--configs", o.configs, "which of the graphs to run, e.g. 0,1,2,3,4 (default: all)")
       ->delimiter(',')
-      ->check(CLI::Range(0, 4));
+      ->check(CLI::NonNegativeNumber);
   bool no_raw = false, raw_only = false;
   auto* no_raw_flag = app.add_flag("--no-raw", no_raw, "skip the raw per-hop latencies");
   app.add_flag("--raw-only", raw_only, "only the raw per-hop latencies")->excludes(no_raw_flag);
@@ -585,7 +654,7 @@ void printRun(const RunResult& r) {
       r.imaged.p50, r.imaged.p99, r.segmented.p50, r.segmented.p99, r.estimated.p50, r.estimated.p99, r.servoed.p50,
       r.servoed.p99);
   std::printf(
-      "%-34s %6.0f Hz  frames %5zu  matched %5zu/%-5d  p50 %7.3f  p99 %7.3f  max %7.3f ms | stream %7.1f Hz  sd %.3f  "
+      "%-66s %6.0f Hz  frames %5zu  matched %5zu/%-5d  p50 %7.3f  p99 %7.3f  max %7.3f ms | stream %7.1f Hz  sd %.3f  "
       "p99|dev| %.3f  max|dev| %.3f ms\n",
       r.label.c_str(), r.commandRate, r.frames, r.latency.n, r.matched.distinguishable, r.latency.p50, r.latency.p99,
       r.latency.max, r.jitter.rateHz, r.jitter.stdMs, r.jitter.p99DevMs, r.jitter.maxDevMs);
@@ -625,8 +694,8 @@ void writeJson(std::ostream& json, const Options& options, const std::vector<Run
        << "\", \"frames\": " << options.frames << ", \"jitter_frames\": " << options.jitterFrames << ", \"runs\": [";
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const auto& r = runs[i];
-    json << (i ? ",\n  " : "\n  ") << "{\"label\": \"" << r.label << "\", \"rate\": " << number(r.commandRate)
-         << ", \"frames\": " << r.frames << ", \"matched\": " << r.latency.n
+    json << (i ? ",\n  " : "\n  ") << "{\"label\": \"" << r.label << "\", \"containers\": " << r.containers
+         << ", \"rate\": " << number(r.commandRate) << ", \"frames\": " << r.frames << ", \"matched\": " << r.latency.n
          << ", \"p50_ms\": " << number(r.latency.p50) << ", \"p99_ms\": " << number(r.latency.p99)
          << ", \"max_ms\": " << number(r.latency.max) << ", \"stages\": {\"imaged\": " << percentilesJson(r.imaged)
          << ", \"segmented\": " << percentilesJson(r.segmented) << ", \"estimated\": " << percentilesJson(r.estimated)
@@ -653,19 +722,40 @@ void writeJson(std::ostream& json, const Options& options, const std::vector<Run
 
 }  // namespace
 
+/// The graphs of this run: --graph or the defaults, narrowed by --configs.
+std::vector<GraphConfig> selectedGraphs(const Options& options) {
+  std::vector<GraphConfig> all;
+  for (const auto& g : options.graphs) all.push_back(parseGraph(g));
+  if (all.empty()) all = defaultGraphs();
+  if (options.configs.empty()) return all;
+  std::vector<GraphConfig> chosen;
+  for (int i : options.configs) {
+    if (i >= static_cast<int>(all.size()))
+      throw std::invalid_argument("--configs " + std::to_string(i) + ": there are " + std::to_string(all.size()) +
+                                  " graphs");
+    chosen.push_back(all[static_cast<std::size_t>(i)]);
+  }
+  return chosen;
+}
+
 int main(int argc, char** argv) {
   {
     std::error_code error;
     selfPath = std::filesystem::read_symlink("/proc/self/exe", error).string();
   }
-  if (argc == 7 && std::strcmp(argv[1], "--child-container") == 0) {
-    const auto plans = plan(graphConfigs().at(std::stoi(argv[2])), argv[6], std::stod(argv[5]));
-    runContainer(plans.at(std::stoul(argv[3])), std::stoi(argv[4]));
+  // --child-container FILE MODE INDEX DOMAIN RATE SCENARIO
+  if (argc == 8 && std::strcmp(argv[1], "--child-container") == 0) {
+    const GraphConfig config{argv[2], parseMode(argv[3])};
+    const auto plans = plan(config, argv[7], std::stoi(argv[5]), std::stod(argv[6]));
+    runContainer(plans.at(std::stoul(argv[4])), std::stoi(argv[5]));
   }
   if (argc == 4 && std::strcmp(argv[1], "--child-pong") == 0) runPong(parseVendor(argv[2]), std::stoi(argv[3]));
   Options options;
+  std::vector<GraphConfig> graphs;
   try {
     options = parseOptions(argc, argv);
+    graphs = selectedGraphs(options);
+    for (const auto& g : graphs) plan(g, SONOSERVO_DEFAULT_SCENARIO, 0, 500.0);  // a bad launch file fails here
   } catch (const std::exception& e) {
     std::cerr << "bench_graph_latency: " << e.what() << "\n";
     return 2;
@@ -673,18 +763,17 @@ int main(int argc, char** argv) {
   YAML::Node scenario;
   const std::string scenarioFile =
       measurementScenario(options.scenario, std::max(options.frames, options.jitterFrames), scenario);
-  const std::vector<GraphConfig> configs = graphConfigs();
   const Vendor F = Vendor::FastDds, C = Vendor::CycloneDds;
   std::vector<RunResult> runs;
   int domain = options.domain;
-  for (int i : options.configs) {
+  for (const auto& g : graphs) {
     if (options.rawOnly) break;
-    runs.push_back(runGraph(i, configs.at(i), scenarioFile, scenario, domain++, 500.0, options.frames));
+    runs.push_back(runGraph(g, scenarioFile, scenario, domain++, 500.0, options.frames));
     printRun(runs.back());
   }
-  for (int i : options.configs) {
-    if (configs.at(i).singleProcess || options.jitterFrames <= 0 || options.rawOnly) continue;
-    runs.push_back(runGraph(i, configs.at(i), scenarioFile, scenario, domain++, 1000.0, options.jitterFrames));
+  for (const auto& g : graphs) {
+    if (options.jitterFrames <= 0 || options.rawOnly || plan(g, scenarioFile, domain, 1000.0).size() < 2) continue;
+    runs.push_back(runGraph(g, scenarioFile, scenario, domain++, 1000.0, options.jitterFrames));
     printRun(runs.back());
   }
   // Raw one-way latency of each cross-process hop's payload, in the vendor pairs the graphs use.
@@ -705,22 +794,33 @@ int main(int argc, char** argv) {
     return Percentiles{};
   };
   // Target: p99(graph) <= p99(raw hops) + p99(one process) + 2 ms; plus half a command period for
-  // the streamer's tick, which the one-process figure already contains.
+  // the streamer's tick, which the one-process figure already contains. The raw hops are those the
+  // graph's layout sends between processes: image (imaging -> segmentation), normals (estimation ->
+  // servo), and the twist from the streamer to the observer (always another process).
   std::vector<Verdict> verdicts;
   const RunResult* inProcess = nullptr;
   for (const auto& r : runs)
-    if (r.label == configs[0].label && r.commandRate == 500.0) inProcess = &r;
+    if (r.containers == 1 && r.commandRate == 500.0 && !inProcess) inProcess = &r;
   if (!hops.empty()) {
-    std::printf("\n%-34s %10s %10s %12s %10s %s\n", "graph (500 Hz)", "p99 ms", "raw p99", "target p99", "ratio",
+    std::printf("\n%-66s %10s %10s %12s %10s %s\n", "graph (500 Hz)", "p99 ms", "raw p99", "target p99", "ratio",
                 "verdict");
-    for (const auto& r : runs) {
-      if (r.commandRate != 500.0 || !inProcess || &r == inProcess) continue;
-      const auto c =
-          *std::find_if(configs.begin(), configs.end(), [&](const GraphConfig& g) { return g.label == r.label; });
-      const double raw = hop("image", c.probe, c.perception).p99 + hop("normals", c.perception, c.control).p99 +
-                         hop("twist", c.control, c.observer).p99;
-      const Verdict v{c.label, r.latency.p99, raw, inProcess->latency.p99, raw + inProcess->latency.p99 + 2.0};
-      std::printf("%-34s %10.3f %10.3f %12.3f %10.2f %s\n", c.label.c_str(), v.p99, v.raw, v.target,
+    for (const auto& g : graphs) {
+      const auto found = std::find_if(runs.begin(), runs.end(), [&](const RunResult& r) {
+        return r.label == g.label() && r.commandRate == 500.0 && r.containers > 1;
+      });
+      if (!inProcess || found == runs.end()) continue;
+      const auto plans = plan(g, scenarioFile, 0, 500.0);
+      const auto& imaging = containerOf(plans, "imaging");
+      const auto& segmentation = containerOf(plans, "segmentation");
+      const auto& estimation = containerOf(plans, "estimation");
+      const auto& servo = containerOf(plans, "servo");
+      const auto& streamer = containerOf(plans, "command_streamer");
+      double raw = hop("twist", streamer.vendor, containerOf(plans, "sim_robot").vendor).p99;
+      if (imaging.name != segmentation.name) raw += hop("image", imaging.vendor, segmentation.vendor).p99;
+      if (estimation.name != servo.name) raw += hop("normals", estimation.vendor, servo.vendor).p99;
+      const Verdict v{found->label, found->latency.p99, raw, inProcess->latency.p99,
+                      raw + inProcess->latency.p99 + 2.0};
+      std::printf("%-66s %10.3f %10.3f %12.3f %10.2f %s\n", v.label.c_str(), v.p99, v.raw, v.target,
                   v.p99 / (v.raw + v.inProcessP99), v.p99 <= v.target ? "within target" : "OVER target");
       verdicts.push_back(v);
     }
