@@ -156,15 +156,16 @@ std::vector<ScenarioExpectation> build() {
                  "1551, 1.9e-12 m / 1.1e-10 rad, 3.5 deg mean normal error at the end"});
   // --- images in the loop ---
   {
-    // B-mode + snake, s* segmented from the target image: 171 frames to 1e-3, then to the 500-frame
-    // horizon; centroid 10.6 mm at the start, 1.7 um from s* at the end.
-    TargetBounds b = near(171, 1.15 * 3.95e-4);
-    b.maxCentroidError = 2 * 1.72e-6;
+    // B-mode + snake, s* segmented from the target image (image below the face, 80 mm deep): 201
+    // frames to 2e-3, then to the 500-frame horizon; |e| 1.21e-3 there (alpha's segmentation noise);
+    // centroid 10.5 mm at the start, 46 um from s* at the end (one frame: bound 2x).
+    TargetBounds b = near(201, 1.15 * 1.21e-3);
+    b.maxCentroidError = 2 * 4.58e-5;
     all.push_back({"ellipsoid_model_l1_bmode",
                    true,
                    {b},
                    std::pair{10.0e-3, 11.2e-3},
-                   "171 to 1e-3, |e| 3.95e-4 at 500, centroid 10.6 mm -> 1.7 um"});
+                   "201 to 2e-3, |e| 1.21e-3 at 500, centroid 10.5 mm -> 46 um"});
   }
   {
     // U1: B-mode volume + snake, curved line, 940 servo frames per target to the horizon. Floors: RMS
@@ -202,14 +203,15 @@ std::vector<ScenarioExpectation> build() {
   }
   {
     // V1 on binary images, 3500 servo frames per target to the horizon: the pose is recovered to the
-    // pixel grid's floor: measured 6.03e-5 m / 1.25e-4 rad and 2.49e-5 m / 3.44e-4 rad, 699 + 210
-    // frames to 5e-2 (as in docs/results.md); bounds 1.5x (pixel quantisation: a small change of the path
-    // can move the reached pose by a fraction of a pixel). ASan: 334 s CPU, the longest scenario.
-    TargetBounds t1 = near(699, 5e-2), t2 = near(210, 5e-2);
-    t1.maxPositionError = 1.5 * 6.0e-5;
-    t1.maxRotationError = 1.5 * 1.25e-4;
-    t2.maxPositionError = 1.5 * 2.5e-5;
-    t2.maxRotationError = 1.5 * 3.4e-4;
+    // pixel grid's floor: measured 2.52e-4 m / 6.96e-4 rad and 2.22e-5 m / 1.97e-3 rad, 620 + 904
+    // frames to 5e-2 (as in docs/results.md; the image below the face, 2026-12-22); bounds 1.5x (pixel
+    // quantisation: a small change of the path can move the reached pose by a fraction of a pixel).
+    // ASan: 334 s CPU, the longest scenario.
+    TargetBounds t1 = near(620, 5e-2), t2 = near(904, 5e-2);
+    t1.maxPositionError = 1.5 * 2.52e-4;
+    t1.maxRotationError = 1.5 * 6.96e-4;
+    t2.maxPositionError = 1.5 * 2.22e-5;
+    t2.maxRotationError = 1.5 * 1.97e-3;
     all.push_back({"binary_curved_line_6features", true, {t1, t2}, {}, "V1 on binary images"});
   }
   return all;

@@ -47,6 +47,24 @@ TEST(ScenarioFile, ValidFileLoads) {
   EXPECT_EQ(s.servo.normals, config::NormalSource::Model);
 }
 
+// The probe frame's origin is the centre of the transducer face, Y axial into the tissue: by
+// default an image spans x in [-width/2, width/2], y in [0, depth]; `origin` overrides it.
+TEST(ScenarioFile, TheDefaultImageLiesBelowTheFace) {
+  const std::string binary = std::string(kValid) + "imaging: binary\n";
+  const auto geometry = [](const std::string& yaml) {
+    return scenarioFromYaml(YAML::Load(yaml)).world.probe_image.geometry;
+  };
+  const auto sized = geometry(binary + "probe_image: {width: 0.05, depth: 0.08, pixels: [500, 400]}\n");
+  EXPECT_DOUBLE_EQ(sized.origin.x(), -0.025);
+  EXPECT_DOUBLE_EQ(sized.origin.y(), 0.0);
+  EXPECT_NEAR(sized.pixelToProbe(0, 399).y(), 0.08 - sized.spacing_y, 1e-12);  // the deepest row
+  const auto unsized = geometry(binary);                                       // no probe_image: ImageGeometry's pixels
+  EXPECT_DOUBLE_EQ(unsized.origin.x(), -unsized.width() / 2);
+  EXPECT_DOUBLE_EQ(unsized.origin.y(), 0.0);
+  const auto moved = geometry(binary + "probe_image: {width: 0.05, depth: 0.08, origin: [-0.025, -0.04]}\n");
+  EXPECT_DOUBLE_EQ(moved.origin.y(), -0.04);
+}
+
 TEST(ScenarioFile, ErrorsNameTheKey) {
   EXPECT_NE(errorOf(std::string(kValid) + "colour: red\n").find("colour: unknown key"), std::string::npos);
   EXPECT_NE(errorOf(withReplaced("gain: 0.7", "gian: 0.7")).find("control.gian"), std::string::npos);

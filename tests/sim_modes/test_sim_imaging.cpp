@@ -215,7 +215,8 @@ TEST(ImagingSources, RampedEdgesLetModelFreeServoingReachExactContourTolerances)
   auto run = [](double edge_px) {
     YAML::Node root = YAML::LoadFile(source("bringup/scenarios/ellipsoid_curved_line.yaml"));
     root["imaging"] = "binary";
-    root["probe_image"] = YAML::Load("{width: 0.1024, depth: 0.0768, pixels: [640, 480]}");
+    // Centred on the probe origin (not the default y in [0, depth]): the ellipsoid sits at the origin.
+    root["probe_image"] = YAML::Load("{width: 0.1024, depth: 0.0768, pixels: [640, 480], origin: [-0.0512, -0.0384]}");
     root["probe_image"]["edge_px"] = edge_px;
     root["capture"] = "exact";
     root["control"]["max_iterations"] = 650;
@@ -232,7 +233,7 @@ TEST(ImagingSources, RampedEdgesLetModelFreeServoingReachExactContourTolerances)
 TEST(ImagingSources, BModeSeedOutsideTheObjectIsAConfigError) {
   registerModes();
   YAML::Node root = YAML::LoadFile(source("bringup/scenarios/ellipsoid_model_l1_bmode.yaml"));
-  root["probe_image"]["seed_point"] = std::vector<double>{0.035, 0.035};  // speckle near the corner
+  root["probe_image"]["seed_point"] = std::vector<double>{0.035, 0.075};  // speckle near the deep corner
   const Scenario s = scenarioFromYaml(root);
   EXPECT_THROW(runScenario(s), ConfigError);
 }
@@ -248,7 +249,7 @@ void expectHoldsStillOnceLost(const std::string& imaging) {
       "features: [xg, yg, sqrt_a]\n"
       "excitation: {velocity: [0.05, 0, 0, 0, 0, 0], iterations: 20}\n"
       "control: {gain: 0.7, max_iterations: 100, tolerance: 1.0e-5}\n"
-      "probe_image: {width: 0.04, depth: 0.04, pixels: [320, 320]}\n");
+      "probe_image: {width: 0.04, depth: 0.04, pixels: [320, 320], origin: [-0.02, -0.02]}\n");  // sphere at the origin
   root["imaging"] = imaging;
   const SimulationResult r = runScenario(scenarioFromYaml(root));
   ASSERT_TRUE(r.error.empty()) << r.error;

@@ -17,7 +17,7 @@ void readGeometry(const YamlFields& f, ImageGeometry& g) {
   if (!(width > 0) || !(depth > 0)) throw ConfigError("probe_image.width/depth: must be positive (m)");
   g.spacing_x = width / g.width_px;
   g.spacing_y = depth / g.height_px;
-  g.origin = {-width / 2, -depth / 2};
+  g.origin = {-width / 2, 0.0};  // the physical convention: below the face, centred laterally
   if (f.has("origin")) {
     const auto o = f.numbers("origin", 2);
     g.origin = {o[0], o[1]};
@@ -62,7 +62,7 @@ NoiseSettings parseNoise(const YAML::Node& node) {
 void parseProbeImage(const YAML::Node& node, WorldConfig& world, ServoConfig& servo) {
   ProbeImageSettings& image = world.probe_image;
   SegmentationSettings& segmentation = servo.segmentation;
-  image.geometry.origin = {-image.geometry.width() / 2, -image.geometry.depth() / 2};
+  image.geometry.origin = {-image.geometry.width() / 2, 0.0};  // y in [0, depth]: a probe sees below its face
   if (!node || node.IsNull()) return;
   const YamlFields f(node, "probe_image");
   f.allowOnly({"width", "depth", "pixels", "origin", "seed", "frame_noise", "inside_echogenicity", "harmonics",

@@ -29,7 +29,7 @@ struct NoiseSettings {
 
 /// The simulated probe's image (`probe_image:` keys of image physics and geometry).
 struct ProbeImageSettings {
-  ImageGeometry geometry;          ///< default 256 x 256 px, centred on the probe origin
+  ImageGeometry geometry;          ///< default 640 x 480 px of 0.1 mm, x in [-width/2, width/2], y in [0, depth]
   imaging::BModeParameters bmode;  ///< speckle seed, frame noise, echogenicity
   /// `edge_px`: width of the edge ramp of binary images of a phantom (0: hard edges, as the thesis).
   double binary_edge_px = 0.0;
