@@ -805,8 +805,9 @@ int main(int argc, char** argv) {
     std::printf("\n%-66s %10s %10s %12s %10s %s\n", "graph (500 Hz)", "p99 ms", "raw p99", "target p99", "ratio",
                 "verdict");
     for (const auto& g : graphs) {
+      const std::string label = g.label();
       const auto found = std::find_if(runs.begin(), runs.end(), [&](const RunResult& r) {
-        return r.label == g.label() && r.commandRate == 500.0 && r.containers > 1;
+        return r.label == label && r.commandRate == 500.0 && r.containers > 1;
       });
       if (!inProcess || found == runs.end()) continue;
       const auto plans = plan(g, scenarioFile, 0, 500.0);

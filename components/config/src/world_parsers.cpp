@@ -5,6 +5,10 @@
 namespace sonoservo::config::detail {
 namespace {
 
+// The physical convention: the image lies below the transducer face (y in [0, depth]), centred
+// laterally on the probe origin.
+void placeBelowTheFace(ImageGeometry& g, double width) { g.origin = {-width / 2, 0.0}; }
+
 void readGeometry(const YamlFields& f, ImageGeometry& g) {
   if (f.has("pixels")) {
     const auto px = f.numbers("pixels", 2);
@@ -17,7 +21,7 @@ void readGeometry(const YamlFields& f, ImageGeometry& g) {
   if (!(width > 0) || !(depth > 0)) throw ConfigError("probe_image.width/depth: must be positive (m)");
   g.spacing_x = width / g.width_px;
   g.spacing_y = depth / g.height_px;
-  g.origin = {-width / 2, 0.0};  // the physical convention: below the face, centred laterally
+  placeBelowTheFace(g, width);
   if (f.has("origin")) {
     const auto o = f.numbers("origin", 2);
     g.origin = {o[0], o[1]};
@@ -62,7 +66,7 @@ NoiseSettings parseNoise(const YAML::Node& node) {
 void parseProbeImage(const YAML::Node& node, WorldConfig& world, ServoConfig& servo) {
   ProbeImageSettings& image = world.probe_image;
   SegmentationSettings& segmentation = servo.segmentation;
-  image.geometry.origin = {-image.geometry.width() / 2, 0.0};  // y in [0, depth]: a probe sees below its face
+  placeBelowTheFace(image.geometry, image.geometry.width());
   if (!node || node.IsNull()) return;
   const YamlFields f(node, "probe_image");
   f.allowOnly({"width", "depth", "pixels", "origin", "seed", "frame_noise", "inside_echogenicity", "harmonics",

@@ -23,6 +23,10 @@
 
 #include "sonoservo/robot/robot_loop.hpp"
 
+namespace sonoservo::hardware::simulated {
+class SimulatedRobot;
+}
+
 namespace sonoservo::robot {
 
 struct RobotComponentSettings {
@@ -90,11 +94,6 @@ class RobotDriverComponent : public runtime::Component {
 /// command_rate, state_rate, command_timeout, max_linear_velocity, max_angular_velocity,
 /// max_linear_acceleration, max_angular_acceleration.
 struct SimRobotParameters;
-}  // namespace sonoservo::robot
-namespace sonoservo::hardware::simulated {
-class SimulatedRobot;
-}
-namespace sonoservo::robot {
 
 class SimRobotComponent : public RobotDriverComponent {
  public:
