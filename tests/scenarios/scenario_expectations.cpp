@@ -115,6 +115,17 @@ std::vector<ScenarioExpectation> build() {
                    "36 + 3 to 2e-2 (floors 8.5e-4, 2.0e-3 at the horizons), 2 N held, RMS error 0.050 / 0.051 N"});
   }
   {
+    // X4 on binary images in contact, run to the 3000-frame horizon: first below 0.1 at 1661, final |s - s*|
+    // 0.0306 (phi2's pixel noise), pose 2.03e-5 m / 2.06e-3 rad, mean normal error 4.21 deg.
+    TargetBounds b = withNormals(near(1661, 1.15 * 0.0306), 4.21);
+    b.maxPositionError = 1.15 * 2.03e-5;
+    b.maxRotationError = 1.15 * 2.06e-3;
+    b.forceMean = {1.99, 2.01};          // measured 1.9998 N
+    b.maxForceRmsError = 1.15 * 0.0504;  // measured 0.0504 N
+    b.maxForce = 1.15 * 2.211;           // measured 2.211 N
+    all.push_back({"pear_contact_x4", true, {b}, {}, "X4: 1661 to 0.1, pose 2.0e-5 m / 2.1e-3 rad, 2 N held"});
+  }
+  {
     // The demo: B1 on B-mode images in contact (the snake in the loop), to 1e-3.
     TargetBounds b = near(46, 1e-3);
     b.forceMean = {1.985, 2.0};          // measured 1.9917 N (the probe moves: damping)

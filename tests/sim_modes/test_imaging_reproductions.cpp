@@ -94,5 +94,22 @@ TEST(ImagingReproduction, BinaryAsymmetricObjectRecoversThePose_V1) {
   EXPECT_LT(t.rotation_error, 1.5 * 6.96e-4);
 }
 
+// X4 in contact (pear_contact_x4): the same run with the estimator updated every frame, as the
+// thesis does, does not recover the pose: near the target the probe creeps and the updates fit
+// the pixel noise. Measured without the gate 2.65 mm / 0.150 rad, final mean normal error 27.5 deg
+// (with it: 2.0e-5 m / 2.1e-3 rad, 4.2 deg; tests/scenarios); bounds at about 0.7x of the measured.
+TEST(ImagingReproduction, X4WithoutTheUpdateGateDoesNotRecoverThePose) {
+  Scenario s = load("pear_contact_x4");
+  ASSERT_TRUE(s.servo.estimator.has_value());
+  ASSERT_GT(s.servo.estimator->gate.min_motion, 0.0);
+  s.servo.estimator->gate.min_motion = 0.0;
+  const SimulationResult r = runScenario(s);
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  const auto& t = r.targets.at(0);
+  EXPECT_GT(t.position_error, 1.8e-3);
+  EXPECT_GT(t.rotation_error, 0.1);
+  EXPECT_GT(t.final_normal_error_mean_deg, 19.0);
+}
+
 }  // namespace
 }  // namespace sonoservo::sim

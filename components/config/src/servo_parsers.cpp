@@ -113,7 +113,7 @@ estimation::ModelFreeConfig parseEstimator(NormalSource source, const YAML::Node
     const YamlFields f(node, "estimator");
     f.allowOnly({"beta", "beta0", "f0", "epsilon0", "n_ls", "segment_points", "start_up", "length_scale",
                  "kalman_measurement_sigma", "kalman_process_sigma", "tangent", "fourier_harmonics", "smooth_points",
-                 "k_guard", "k_max", "max_point_jump", "outlier_angle", "outlier_window"});
+                 "k_guard", "k_max", "max_point_jump", "outlier_angle", "outlier_window", "update_min_motion"});
     auto& e = c.estimator;
     e.beta = f.number("beta", e.beta);
     if (f.has("beta0")) e.beta0 = f.number("beta0");
@@ -134,6 +134,7 @@ estimation::ModelFreeConfig parseEstimator(NormalSource source, const YAML::Node
     c.outliers.max_angle = f.number("outlier_angle", c.outliers.max_angle);
     c.outliers.window = f.integer("outlier_window", c.outliers.window);
     c.health.max_point_jump = f.number("max_point_jump", c.health.max_point_jump);
+    c.gate.min_motion = f.number("update_min_motion", c.gate.min_motion);
     const std::string tangent = f.text("tangent", "central_difference");
     if (tangent == "fourier") {
       c.resampling.tangent_source = estimation::TangentSource::FourierSmoothed;

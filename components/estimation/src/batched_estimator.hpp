@@ -75,6 +75,12 @@ class BatchedEstimator final : public NormalEstimator {
     ++frames_;
   }
 
+  void evaluate(const EstimationFrame& frame) override {
+    frame.validate(count_);
+    const Eigen::Matrix3Xd points = frame.points_initial / parameters_.length_scale;
+    for (Eigen::Index i = 0; i < count_; ++i) storeNormal(i, points, frame);
+  }
+
   const Eigen::Matrix3Xd& normals() const override { return normals_; }
   const Eigen::Matrix3Xd& initialFrameDirections() const override { return directions_; }
   Eigen::VectorXd parameterVector(int index) const override {

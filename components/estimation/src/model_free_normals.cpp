@@ -16,6 +16,11 @@ void HealthLimits::validate() const {
     throw std::invalid_argument("health limit 'max_guarded_fraction' must lie in [0, 1]");
 }
 
+void UpdateGate::validate() const {
+  if (!(min_motion >= 0.0) || !std::isfinite(min_motion))
+    throw std::invalid_argument("update gate 'min_motion' must be finite and >= 0");
+}
+
 ModelFreeConfig ModelFreeConfig::defaultsFor(Method method) {
   ModelFreeConfig config;
   config.method = method;
@@ -29,6 +34,7 @@ void ModelFreeConfig::validate() const {
   guard.validate();
   outliers.validate();
   health.validate();
+  gate.validate();
 }
 
 namespace {
@@ -49,6 +55,7 @@ void ModelFreeNormals::reset() {
   initial_frame_.reset();
   previous_points_initial_.reset();
   previous_pose_.reset();
+  last_update_pose_.reset();
   still_frames_ = 0;
 }
 
@@ -73,6 +80,15 @@ void ModelFreeNormals::trackExcitation(const Pose& world_T_probe, EstimationStat
   previous_pose_ = world_T_probe;
   if (still_frames_ >= config_.health.still_frames_for_degraded)
     status.downgrade(Health::Degraded, "no excitation: probe still for " + std::to_string(still_frames_) + " frames");
+}
+
+// The SLS start-up is never gated: the open loop is its excitation, and gating it would only
+// stretch the open loop (tried on X4: worse, the probe drifts further from the target).
+bool ModelFreeNormals::gated(const Pose& world_T_probe) const {
+  if (config_.gate.min_motion <= 0.0 || !last_update_pose_ || estimator_->warmingUp()) return false;
+  const double motion = positionDistance(*last_update_pose_, world_T_probe) +
+                        config_.estimator.length_scale * rotationDistance(*last_update_pose_, world_T_probe);
+  return motion < config_.gate.min_motion;
 }
 
 std::vector<Eigen::Vector3d> normalsAtContourVertices(const ModelFreeResult& result,
@@ -131,7 +147,12 @@ ModelFreeResult ModelFreeNormals::update(const Contour& contour, const Pose& wor
   if (jump) return result;
   trackExcitation(world_T_probe, status);
 
-  estimator_->update(frame);
+  if (gated(world_T_probe)) {
+    estimator_->evaluate(frame);
+  } else {
+    estimator_->update(frame);
+    last_update_pose_ = world_T_probe;
+  }
   status.frames_used = estimator_->framesUsed();
   status.repaired_points = estimator_->repairedPoints();
   if (status.repaired_points > 0)

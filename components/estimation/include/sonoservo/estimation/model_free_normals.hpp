@@ -34,6 +34,21 @@ struct HealthLimits {
   void validate() const;  ///< throws std::invalid_argument naming the limit
 };
 
+/// Excitation gate of the estimator update (a project option; the thesis updates every frame).
+/// Near convergence the probe moves a few micrometres per frame, far less than the segmentation
+/// noise of real images: the same-index points then cluster in {Ri} and an update every frame
+/// fits the noise, so the estimated normals drift (30-80 degrees on snake contours of B-mode
+/// images at lambda 0.05). The gate skips the update until the probe has moved `min_motion`
+/// since the last update, so every update sees points spread wider than the noise; skipped
+/// frames re-evaluate the normals from the current estimate. The SLS start-up is never gated
+/// (the open loop is its excitation).
+struct UpdateGate {
+  /// Probe motion (m of translation + length_scale * rad of rotation) since the last update
+  /// below which the update is skipped; 0 updates every frame.
+  double min_motion = 0.0;
+  void validate() const;  ///< throws std::invalid_argument
+};
+
 struct ModelFreeConfig {
   Method method = Method::CurvedLine;
   EstimatorParameters estimator = EstimatorParameters::defaultsFor(Method::CurvedLine);
@@ -41,6 +56,7 @@ struct ModelFreeConfig {
   KGuardOptions guard;
   NormalOutlierOptions outliers;
   HealthLimits health;
+  UpdateGate gate;
 
   /// The thesis tuning of `method` with every other setting at its default.
   static ModelFreeConfig defaultsFor(Method method);
@@ -81,6 +97,7 @@ class ModelFreeNormals {
  private:
   bool jumped(const Eigen::Matrix3Xd& points_initial, EstimationStatus& status) const;
   void trackExcitation(const Pose& world_T_probe, EstimationStatus& status);
+  bool gated(const Pose& world_T_probe) const;  ///< true: skip this frame's update (UpdateGate)
 
   ModelFreeConfig config_;
   std::unique_ptr<NormalEstimator> estimator_;
@@ -88,6 +105,7 @@ class ModelFreeNormals {
   InitialFrame initial_frame_;
   std::optional<Eigen::Matrix3Xd> previous_points_initial_;
   std::optional<Pose> previous_pose_;
+  std::optional<Pose> last_update_pose_;  ///< world_T_probe of the last estimator update
   int still_frames_ = 0;
 };
 

@@ -31,6 +31,10 @@ class NormalEstimator {
   /// Updates the L estimators with one frame and recomputes the normals. Throws
   /// std::invalid_argument for a bad frame, leaving the state untouched.
   virtual void update(const EstimationFrame& frame) = 0;
+  /// Recomputes the normals for `frame` from the current Theta without updating it (a frame the
+  /// update gate skips: the curve models' tangent depends on where the point lies). Throws
+  /// std::invalid_argument for a bad frame.
+  virtual void evaluate(const EstimationFrame& frame) = 0;
 
   /// 3 x L unit normals s∇F of the last frame in the probe frame, in-plane part pointing out of
   /// the section. A column is zero when undefined (tangent estimate parallel to s_di).
