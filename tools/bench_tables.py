@@ -108,6 +108,8 @@ def table_micro():
          ", ".join(us(est, f"BM_EstimatorUpdate/{m}/400") for m in methods) + " µs"),
         ("`BM_ModelFreePipeline/curved_line/400` (resampling + update + guard + normal repair, one frame)",
          us(est, "BM_ModelFreePipeline/curved_line/400") + " µs"),
+        ("`BM_TwoSectionFrame/curved_line/2x400` (two sections of 400 points, model-free: both estimators, 2 × S5 features, 10 × 6 L, the law; issue #13's budget 2 ms)",
+         us(est, "BM_TwoSectionFrame/curved_line/2x400") + " µs"),
         ("`BM_RenderBMode/640x480`, with frame noise",
          ms(img, "BM_RenderBMode/640x480") + ", " + ms(img, "BM_RenderBModeFrameNoise/640x480") + " ms"),
         ("`BM_SnakeTrack/640x480`, `BM_SegmentBinary/640x480`, `BM_ResliceVolume/640x480`",

@@ -1,2 +1,2 @@
 add_executable(bench_estimation bench_estimation.cpp)
-target_link_libraries(bench_estimation PRIVATE sonoservo_estimation benchmark::benchmark)
+target_link_libraries(bench_estimation PRIVATE sonoservo_estimation sonoservo_pipeline benchmark::benchmark)

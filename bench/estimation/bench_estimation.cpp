@@ -3,7 +3,10 @@
 #include <benchmark/benchmark.h>
 
 #include "../../tests/estimation/ellipsoid_section.hpp"
+#include "sonoservo/core/control_law.hpp"
+#include "sonoservo/core/feature_set.hpp"
 #include "sonoservo/estimation/model_free_normals.hpp"
+#include "sonoservo/pipeline/section_normals.hpp"
 
 namespace {
 
@@ -68,6 +71,42 @@ void pipelineUpdate(benchmark::State& state, Method method) {
   }
 }
 
+// Issue #13's budget (<= 2 ms on one core): the servo's whole per-frame work for two sections of
+// 400 points, model-free: both sections' normals (one estimator each), 2 x S5 = 10 features and
+// their 10 x 6 L, the control law. The second section is the first one 30 mm further along x (its
+// own estimator, the same odometry). Segmentation and imaging are not included (bench_imaging).
+void twoSectionFrame(benchmark::State& state) {
+  pipeline::SectionNormals normals(ModelFreeConfig::defaultsFor(Method::CurvedLine), 2);
+  const FeatureSet set = FeatureSet::fromNames({"xg", "yg", "alpha", "sqrt_a", "l1"}, 2);
+  const ControlLaw law;
+  const testing::Ellipsoid ellipsoid;
+  std::vector<std::pair<std::array<Contour, 2>, Pose>> inputs;
+  Pose pose = testing::ellipsoidStartPose();
+  for (int k = 0; k < 120; ++k) {
+    Contour a = ellipsoid.section(pose, 517), b = a;
+    for (auto& p : b.points) p.x() += 0.03;
+    inputs.push_back({{a, b}, pose});
+    pose = applyBodyTwist(pose, testing::ellipsoidCrossingTwist(), 0.04);
+  }
+  const Eigen::VectorXd s_star = Eigen::VectorXd::Zero(10);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    std::vector<SectionFeatures> features;
+    for (std::uint32_t id = 0; id < 2; ++id) {
+      const pipeline::SectionEstimate e = normals.update(id, inputs[k].first[id], inputs[k].second);
+      if (e.hasNormals()) features.push_back(computeSectionFeatures(e.contour));
+    }
+    if (features.size() == 2) {
+      const Eigen::VectorXd error = set.error(set.value(features), s_star);
+      benchmark::DoNotOptimize(law.compute(set.interaction(features), error).velocity.data());
+    }
+    if (++k == inputs.size()) {
+      k = 0;
+      normals.reset();
+    }
+  }
+}
+
 void resample(benchmark::State& state) {
   const testing::Ellipsoid ellipsoid;
   const Contour contour = ellipsoid.section(testing::ellipsoidStartPose(), 517);
@@ -87,6 +126,7 @@ const bool registered = [] {
         ->Unit(benchmark::kMicrosecond);
   }
   benchmark::RegisterBenchmark("BM_ResampleContour/517_to_400", resample)->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("BM_TwoSectionFrame/curved_line/2x400", twoSectionFrame)->Unit(benchmark::kMicrosecond);
   return true;
 }();
 

@@ -5,6 +5,7 @@ add_library(sonoservo_config
   src/names.cpp
   src/servo_parsers.cpp
   src/world_parsers.cpp
+  src/motion_parser.cpp
   src/world_settings.cpp
   src/scenario.cpp)
 target_include_directories(sonoservo_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -4,6 +4,7 @@
 # the robot-rate command shaper. No DDS, no YAML (it takes the typed configuration), no simulator.
 add_library(sonoservo_pipeline STATIC
   src/servo_state_machine.cpp
+  src/motion_feedforward.cpp
   src/target_capture.cpp
   src/section_normals.cpp
   src/pose_cache.cpp

@@ -11,6 +11,7 @@ add_library(sonoservo_hardware_simulated
   src/simulated_robot.cpp
   src/contact_model.cpp
   src/coupled_imager.cpp
+  src/moving_object_imager.cpp
   src/force_sensor.cpp)
 target_include_directories(sonoservo_hardware_simulated PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(sonoservo_hardware_simulated PUBLIC sonoservo_hardware sonoservo_imaging sonoservo_core sonoservo_config opencv_core

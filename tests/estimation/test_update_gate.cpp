@@ -74,7 +74,8 @@ TEST(UpdateGate, SkipsUpdatesUntilTheProbeHasMovedThenUpdates) {
     EXPECT_LT(medianErrorDeg(r, ellipsoid, pose), 0.1) << "frame " << k;
     pose = applyBodyTwist(pose, testing::ellipsoidCrossingTwist(), kPeriod);
   }
-  EXPECT_EQ(used, (std::vector<long>{n_ls, n_ls, n_ls + 1, n_ls + 1, n_ls + 1, n_ls + 2, n_ls + 2, n_ls + 2, n_ls + 3}));
+  EXPECT_EQ(used,
+            (std::vector<long>{n_ls, n_ls, n_ls + 1, n_ls + 1, n_ls + 1, n_ls + 2, n_ls + 2, n_ls + 2, n_ls + 3}));
 }
 
 TEST(UpdateGate, AStillProbeNeverUpdatesAndKeepsItsNormals) {
@@ -122,8 +123,8 @@ double creepingError(double min_motion) {
 TEST(UpdateGate, KeepsTheNormalsOfACreepingProbeOnNoisyContours) {
   const double every_frame = creepingError(0.0);
   const double gated_error = creepingError(1e-4);
-  std::cout << "median normal error, last 200 of 600 creeping frames: every frame " << every_frame
-            << " deg, gated " << gated_error << " deg\n";
+  std::cout << "median normal error, last 200 of 600 creeping frames: every frame " << every_frame << " deg, gated "
+            << gated_error << " deg\n";
   EXPECT_GT(every_frame, 3.0 * gated_error);
 }
 

@@ -30,6 +30,59 @@ ServoFrame frameAt(const config::Scenario& s, const Pose& pose, std::uint64_t se
   return ServoFrame{sequence, sections};
 }
 
+// A loop that cannot reduce the error (the probe never moves here: the same frame every time, as
+// on a fold where the commands chatter) ends after stall_frames servo frames with a fault that says
+// why, well before max_iterations; run_to_horizon and stall_frames 0 keep the old behaviour.
+int framesUntilEnd(ServoSettings settings, std::string& reason) {
+  const config::Scenario s = defaultScenario();
+  settings.max_iterations = 900;
+  ServoStateMachine machine(settings);
+  machine.setTarget({0, pipeline::captureScenarioTarget(s, 0, {}).desired.s_star, std::nullopt});
+  const ServoFrame frame = frameAt(s, s.world.start_pose);
+  for (int k = 1; k <= 1000; ++k) {
+    const ServoStep step = machine.onFrame(frame);
+    if (step.end != TargetEnd::None) {
+      reason = step.reason;
+      EXPECT_EQ(step.command, Twist::Zero());
+      return k;
+    }
+  }
+  return -1;
+}
+
+TEST(ServoStateMachine, NoProgressEndsTheTargetWithAFaultThatSaysSo) {
+  const ServoSettings defaults = pipeline::servoSettings(defaultScenario());
+  ASSERT_EQ(defaults.stall_frames, 500);
+  std::string reason;
+  EXPECT_EQ(framesUntilEnd(defaults, reason), 501);  // the first frame sets the mark
+  EXPECT_NE(reason.find("no progress"), std::string::npos) << reason;
+  EXPECT_NE(reason.find("fold"), std::string::npos) << reason;
+  ServoSettings off = defaults;
+  off.stall_frames = 0;
+  EXPECT_EQ(framesUntilEnd(off, reason), 900);  // max_iterations
+  EXPECT_EQ(reason.find("no progress"), std::string::npos) << reason;
+  ServoSettings horizon = defaults;
+  horizon.run_to_horizon = true;
+  EXPECT_EQ(framesUntilEnd(horizon, reason), 900);
+}
+
+TEST(ServoStateMachine, SlowButSteadyProgressIsNoStall) {
+  // lambda = 0.05 /s at 25 Hz: 0.2 % per frame, 250 frames 39 %: above the 10 % the detector asks.
+  config::Scenario s = defaultScenario();
+  ServoSettings settings = pipeline::servoSettings(s);
+  settings.law.gain = 0.05;
+  settings.max_iterations = 400;
+  ServoStateMachine machine(settings);
+  machine.setTarget({0, pipeline::captureScenarioTarget(s, 0, {}).desired.s_star, std::nullopt});
+  Pose pose = s.world.start_pose;
+  for (int k = 0; k < 400; ++k) {
+    const ServoStep step = machine.onFrame(frameAt(s, pose, k));
+    ASSERT_EQ(step.reason.find("no progress"), std::string::npos) << step.reason;
+    if (step.end != TargetEnd::None) break;
+    pose = applyBodyTwist(pose, step.command, s.servo.control.period);
+  }
+}
+
 TEST(ServoStateMachine, ReproducesTheSimulatedLoopFrameForFrame) {
   const config::Scenario s = defaultScenario();
   const results::RunResult reference = sim::runScenario(s);

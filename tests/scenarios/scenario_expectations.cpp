@@ -133,6 +133,13 @@ std::vector<ScenarioExpectation> build() {
     b.maxForce = 1.15 * 2.157;           // measured 2.157 N
     all.push_back({"ellipsoid_contact_bmode", true, {b}, {}, "46 to 1e-3 on B-mode in contact, 2 N, RMS 0.053 N"});
   }
+  {
+    // Breathing (moving object), periodic feed-forward: first within 1e-3 at 226, final 3.74e-6, tracking RMS
+    // 1.84e-4 over 524 frames (without compensation 2.71e-3: tests/servo/test_moving_object.cpp).
+    TargetBounds b = near(226, 1.15 * 3.74e-6);
+    b.maxTrackingErrorRms = 1.15 * 1.84e-4;
+    all.push_back({"ellipsoid_breathing", true, {b}, {}, "226 to 1e-3, tracking RMS 1.8e-4 (periodic feed-forward)"});
+  }
   // --- six features on unions (pose recovered) ---
   all.push_back({"union_model_6features",
                  true,

@@ -30,6 +30,7 @@ struct TargetBounds {
   std::optional<std::pair<double, double>> forceMean;  ///< N, [min, max] of force_mean (force control)
   std::optional<double> maxForceRmsError;              ///< N
   std::optional<double> maxForce;                      ///< N, the target's max_force
+  std::optional<double> maxTrackingErrorRms;           ///< moving objects: tracking_error_rms
   int floorRows = 0;                                   ///< last rows of the target the floors are taken over
   std::vector<FloorBound> floors;
 };

@@ -182,6 +182,9 @@ TEST_P(ScenarioRun, ReproducesItsFigures) {
     if (b.maxForce) {
       EXPECT_LE(t.at("max_force").get<double>(), *b.maxForce);
     }
+    if (b.maxTrackingErrorRms) {
+      EXPECT_LE(t.at("tracking_error_rms").get<double>(), *b.maxTrackingErrorRms);
+    }
     if (b.maxCentroidError) {
       EXPECT_LE(std::hypot(featureError(summary, t, "xg"), featureError(summary, t, "yg")), *b.maxCentroidError);
     }

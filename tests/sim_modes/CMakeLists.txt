@@ -9,7 +9,7 @@ endif()
 # `sonoservo sim`) and the thesis 5.3 / 5.4 reproductions on images.
 if(TARGET sonoservo_estimation_sim AND TARGET sonoservo_imaging_sim)
   find_package(nlohmann_json REQUIRED)
-  sonoservo_add_gtest(test_sim_imaging SOURCES test_sim_imaging.cpp test_imaging_reproductions.cpp
+  sonoservo_add_gtest(test_sim_imaging SOURCES test_sim_imaging.cpp test_imaging_reproductions.cpp test_two_sections.cpp
     LIBS sonoservo_estimation_sim sonoservo_imaging_sim nlohmann_json::nlohmann_json LABELS imaging)
   add_dependencies(test_sim_imaging sonoservo)
   target_compile_definitions(test_sim_imaging PRIVATE SONOSERVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -24,6 +24,10 @@ void parseProbeImage(const YAML::Node& node, WorldConfig& world, ServoConfig& se
 ContactSettings parseContact(const YAML::Node& node, const WorldConfig& world);
 /// `force_sensor:` (null: the defaults).
 ForceSensorSettings parseForceSensor(const YAML::Node& node);
+/// `motion:`, the object's motion (periodic or waypoints).
+ObjectMotion parseMotion(const YAML::Node& node);
+/// `compensation:`, none | kalman | periodic, or a map {type, parameters}.
+MotionCompensationParameters parseCompensation(const YAML::Node& node);
 /// `volume:`; relative files are resolved against `directory`.
 VolumeSpec parseVolume(const YAML::Node& node, const std::filesystem::path& directory);
 

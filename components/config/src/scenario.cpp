@@ -51,6 +51,7 @@ void parseWorld(const YamlFields& f, const std::filesystem::path& directory, Sce
     throw ConfigError("probe_image: only used with imaging: bmode or binary");
   if (f.has("volume") && w.imaging == ImagingMode::Contour)
     throw ConfigError("volume: a volume is imaged; use imaging: bmode (intensity or labels) or binary (labels)");
+  if (f.has("motion")) w.motion = detail::parseMotion(f.node("motion"));
 }
 
 // `hand_eye: {flange_T_probe: [6], error: [6]}`: the truth (world) and the controller's estimate
@@ -98,6 +99,7 @@ void parseServo(const YamlFields& f, const WorldConfig& world, ScenarioPart part
     throw ConfigError("excitation: model-free normals (normals: " + normalSourceName(s.normals) +
                       ") need an open-loop excitation {velocity: [6 values], iterations: n} with out-of-plane motion");
   s.control = detail::parseControl(optionalNode(f, "control"));
+  if (f.has("compensation")) s.compensation = detail::parseCompensation(f.node("compensation"));
   if (f.has("force")) {
     s.force = detail::parseForce(f.node("force"));
     s.control.law.excluded_axis = s.force->axis;
@@ -106,8 +108,10 @@ void parseServo(const YamlFields& f, const WorldConfig& world, ScenarioPart part
   s.segmentation.method = world.imaging == ImagingMode::BMode    ? Segmentation::Snake
                           : world.imaging == ImagingMode::Binary ? Segmentation::Threshold
                                                                  : Segmentation::None;
-  if (s.segmentation.method == Segmentation::Snake && s.sections != 1)
-    throw ConfigError("imaging: bmode tracks one section (sections: 1)");
+  if (s.segmentation.method == Segmentation::Snake && s.sections > 1 && whole && !world.hasPhantom())
+    throw ConfigError(
+        "sections: " + std::to_string(s.sections) +
+        " on B-mode images: the snakes start from the phantom's exact sections (a seed point starts one)");
   const bool imaged = world.imaging != ImagingMode::Contour;
   s.capture = static_cast<Capture>(oneOf(f.text("capture", imaged ? "image" : "exact"), {"image", "exact"}, "capture"));
   if (s.capture == Capture::Image && !imaged)
@@ -121,9 +125,10 @@ void parseServo(const YamlFields& f, const WorldConfig& world, ScenarioPart part
 Scenario scenarioFromYaml(const YAML::Node& root, const std::string& name, const std::string& directory,
                           ScenarioPart part) {
   const YamlFields f(root, "");
-  f.allowOnly({"phantom",    "probe",          "targets",      "features", "sections", "normals",     "estimator",
-               "excitation", "contour_points", "control",      "noise",    "imaging",  "probe_image", "volume",
-               "capture",    "contact",        "force_sensor", "force",    "hand_eye", "description"});
+  f.allowOnly({"phantom",     "probe",       "targets",        "features",    "sections",     "normals",
+               "estimator",   "excitation",  "contour_points", "control",     "noise",        "imaging",
+               "probe_image", "volume",      "capture",        "contact",     "force_sensor", "force",
+               "hand_eye",    "description", "motion",         "compensation"});
   Scenario s;
   s.name = name;
   s.directory = directory;

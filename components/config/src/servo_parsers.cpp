@@ -74,7 +74,7 @@ ControlSettings parseControl(const YAML::Node& node) {
   if (!node || node.IsNull()) return c;
   const YamlFields f(node, "control");
   f.allowOnly({"gain", "period", "max_iterations", "tolerance", "max_linear_velocity", "max_angular_velocity",
-               "max_condition", "run_to_horizon"});
+               "max_condition", "run_to_horizon", "stall_frames", "stall_ratio"});
   c.law.gain = f.number("gain", c.law.gain);
   c.law.max_linear_velocity = f.number("max_linear_velocity", c.law.max_linear_velocity);
   c.law.max_angular_velocity = f.number("max_angular_velocity", c.law.max_angular_velocity);
@@ -83,6 +83,10 @@ ControlSettings parseControl(const YAML::Node& node) {
   c.max_iterations = f.integer("max_iterations", c.max_iterations);
   c.tolerance = f.number("tolerance", c.tolerance);
   if (f.has("run_to_horizon")) c.run_to_horizon = boolean(f, "run_to_horizon");
+  c.stall_frames = f.integer("stall_frames", c.stall_frames);
+  c.stall_ratio = f.number("stall_ratio", c.stall_ratio);
+  if (c.stall_frames < 0) throw ConfigError("control.stall_frames: must be >= 0 (0: off)");
+  if (!(c.stall_ratio > 0 && c.stall_ratio < 1)) throw ConfigError("control.stall_ratio: must lie in (0, 1)");
   try {
     c.law.validate();
   } catch (const std::invalid_argument& e) {

@@ -72,6 +72,19 @@ Pose expSE3(const Twist& xi) {
   return d;
 }
 
+Twist logSE3(const Pose& d) {
+  const Eigen::Vector3d phi = rotationToVector(d.rotation);
+  const double th = phi.norm();
+  const Eigen::Matrix3d W = skew(phi);
+  // V^-1 = I - W/2 + c W^2, c = (1 - th sin th / (2 (1 - cos th))) / th^2 (series below 1e-2 rad).
+  const double t2 = th * th;
+  const double c = th < 1e-2 ? 1.0 / 12.0 + t2 / 720.0 : (1.0 - th * std::sin(th) / (2.0 * (1.0 - std::cos(th)))) / t2;
+  Twist xi;
+  xi.tail<3>() = phi;
+  xi.head<3>() = (Eigen::Matrix3d::Identity() - 0.5 * W + c * W * W) * d.translation;
+  return xi;
+}
+
 Pose applyBodyTwist(const Pose& world_T_probe, const Twist& twist, double period) {
   return world_T_probe * expSE3(twist * period);
 }

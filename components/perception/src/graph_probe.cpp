@@ -35,6 +35,8 @@ ImageGeometry geometryFittingTheSections(const config::Scenario& s) {
 }
 
 std::unique_ptr<hardware::simulated::Imager> makeGraphImager(const config::Scenario& s) {
+  if (s.world.motion.moving())  // not silently static: the graph's probe has no world clock yet
+    throw config::ConfigError("motion: a moving object runs in `sonoservo sim` only (not yet in the graph)");
   if (s.world.imaging ==
       config::ImagingMode::Contour) {  // no volume and no probe_image (the scenario parser rejects them)
     auto field = std::make_shared<imaging::PhantomField>(

@@ -19,7 +19,7 @@ SegmenterSettings segmenterSettingsFor(const config::Scenario& s) {
   const config::SegmentationSettings& given = s.servo.segmentation;
   // Exact contours (imaging: contour) reach the graph as binary images with ramped edges.
   out.method = given.method == Segmentation::Snake ? Segmentation::Snake : Segmentation::Threshold;
-  out.sections = out.method == Segmentation::Snake ? 1 : s.servo.sections;
+  out.sections = s.servo.sections;
   out.binary.resample_points = s.servo.contour_points;
   out.start_points = s.servo.contour_points;
   out.snake = given.snake;
@@ -41,13 +41,17 @@ ImageSegmenter::ImageSegmenter(const ImageGeometry& geometry, const SegmenterSet
     settings_.snake.validate();
     if (!settings_.seed_point && !phantom_)
       throw std::invalid_argument("the snake needs a seed point or a phantom to start from");
+    if (settings_.sections > 1 && !phantom_)
+      throw std::invalid_argument("snakes for " + std::to_string(settings_.sections) +
+                                  " sections start from the phantom's exact sections (a seed point starts one)");
   }
 }
 
 ImageSegmenter::~ImageSegmenter() = default;
 
 bool ImageSegmenter::needsPoseToStart() const {
-  return settings_.method == Segmentation::Snake && !snake_ && !settings_.seed_point;
+  return settings_.method == Segmentation::Snake && snakes_.empty() &&
+         (!settings_.seed_point || settings_.sections > 1);
 }
 
 std::vector<SegmentedContour> ImageSegmenter::segment(const cv::Mat& image, const std::optional<Pose>& world_T_probe) {
@@ -148,36 +152,55 @@ std::vector<SegmentedContour> ImageSegmenter::segmentBinary(const cv::Mat& image
   return all;  // by decreasing area
 }
 
-// The snake starts once (the user's click in the thesis's interface: the seed point, or the exact
-// section at this image's pose, as `sonoservo sim` does), then tracks.
+// The snakes start once (the user's click in the thesis's interface: the seed point, or the exact
+// sections at this image's pose, as `sonoservo sim` does), one per section, then each tracks its
+// own section: the identity of a section is its snake's (continuity, not area rank).
 std::vector<SegmentedContour> ImageSegmenter::segmentSnake(const cv::Mat& image,
                                                            const std::optional<Pose>& world_T_probe) {
-  imaging::SnakeResult r;
-  if (!snake_) {
+  if (snakes_.empty()) return startSnakes(image, world_T_probe);
+  std::vector<SegmentedContour> out;
+  for (std::size_t k = 0; k < snakes_.size(); ++k) {
+    const imaging::SnakeResult r = snakes_[k]->track(image);
+    if (!r.tracking()) {
+      problem_ = "snake " + std::to_string(k) + ": no section (" + r.reason + ")";
+      continue;
+    }
+    out.push_back({r.contour, r.quality});
+  }
+  return out;
+}
+
+std::vector<SegmentedContour> ImageSegmenter::startSnakes(const cv::Mat& image,
+                                                          const std::optional<Pose>& world_T_probe) {
+  std::vector<std::unique_ptr<imaging::PolarSnake>> snakes;
+  std::vector<SegmentedContour> out;
+  auto start = [&](auto initialise) {
     auto snake = std::make_unique<imaging::PolarSnake>(geometry_, settings_.snake);
-    try {
-      if (settings_.seed_point) {
-        r = snake->initialiseFromSeed(image, *settings_.seed_point);
-      } else if (!world_T_probe) {
+    const imaging::SnakeResult r = initialise(*snake);
+    if (!r.tracking()) throw std::runtime_error(r.reason);
+    out.push_back({r.contour, r.quality});
+    snakes.push_back(std::move(snake));
+  };
+  try {
+    if (settings_.seed_point)
+      start([&](imaging::PolarSnake& snake) { return snake.initialiseFromSeed(image, *settings_.seed_point); });
+    if (static_cast<int>(snakes.size()) < settings_.sections) {
+      if (!world_T_probe) {
         problem_ = "snake not started: no probe pose for this image";
         return {};
-      } else {
-        const auto exact = phantom::slice(*phantom_, *world_T_probe, {settings_.start_points, std::nullopt});
-        r = snake->initialiseFromContour(image, exact.front());
       }
-    } catch (const std::exception& e) {  // no section there, seed outside the object, ...
-      problem_ = std::string("snake not started: ") + e.what();
-      return {};
+      for (const Contour& exact : phantom::slice(*phantom_, *world_T_probe, {settings_.start_points, std::nullopt})) {
+        if (static_cast<int>(snakes.size()) >= settings_.sections) break;
+        if (settings_.seed_point && imaging::insidePolygon(exact.points, *settings_.seed_point)) continue;  // seeded
+        start([&](imaging::PolarSnake& snake) { return snake.initialiseFromContour(image, exact); });
+      }
     }
-    if (r.tracking()) snake_ = std::move(snake);
-  } else {
-    r = snake_->track(image);
-  }
-  if (!r.tracking()) {
-    problem_ = "snake: no section (" + r.reason + ")";
+  } catch (const std::exception& e) {  // no section there, seed outside the object, ...
+    problem_ = std::string("snake not started: ") + e.what();
     return {};
   }
-  return {SegmentedContour{r.contour, r.quality}};
+  snakes_ = std::move(snakes);
+  return out;
 }
 
 }  // namespace sonoservo::pipeline

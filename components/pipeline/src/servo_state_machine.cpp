@@ -1,5 +1,7 @@
 #include "sonoservo/pipeline/servo_state_machine.hpp"
 
+#include <limits>
+#include <sstream>
 #include <stdexcept>
 
 namespace sonoservo::pipeline {
@@ -30,6 +32,7 @@ std::string_view toString(ServoPhase phase) {
 ServoStateMachine::ServoStateMachine(ServoSettings settings)
     : settings_(std::move(settings)),
       law_(settings_.law),
+      feedforward_(settings_.compensation, settings_.features.rows(), settings_.period, settings_.law.gain),
       excitation_left_(settings_.excitation_frames),
       extra_excitation_left_(settings_.max_extra_excitation_frames) {
   if (settings_.tolerance <= 0 || !std::isfinite(settings_.tolerance))
@@ -39,6 +42,8 @@ ServoStateMachine::ServoStateMachine(ServoSettings settings)
   if (settings_.excitation_frames < 0 || settings_.max_extra_excitation_frames < 0)
     throw std::invalid_argument("servo: excitation frames must be >= 0");
   if (settings_.max_consecutive_faults < 1) throw std::invalid_argument("servo: max_consecutive_faults must be >= 1");
+  if (settings_.stall_frames < 0 || !(settings_.stall_ratio > 0.0 && settings_.stall_ratio < 1.0))
+    throw std::invalid_argument("servo: stall_frames must be >= 0 and stall_ratio in (0, 1)");
   if (!settings_.excitation_velocity.allFinite())
     throw std::invalid_argument("servo: excitation velocity is not finite");
 }
@@ -54,6 +59,7 @@ void ServoStateMachine::setTarget(const ServoTargetSpec& target) {
     throw std::invalid_argument("servo target " + std::to_string(target.id) + ": tolerance must be > 0");
   if (target.id < 0) throw std::invalid_argument("servo target id must be >= 0");
   target_ = target;
+  feedforward_.interrupt();  // s* changes: e jumps
   state_ = ServoState::Servoing;
   reason_.clear();
   iteration_ = 0;
@@ -61,6 +67,8 @@ void ServoStateMachine::setTarget(const ServoTargetSpec& target) {
   faults_ = 0;
   within_ = false;
   first_within_ = -1;
+  progress_mark_ = std::numeric_limits<double>::infinity();
+  since_progress_ = 0;
 }
 
 double ServoStateMachine::tolerance() const {
@@ -131,6 +139,7 @@ ServoStep ServoStateMachine::onFrame(const ServoFrame& frame) {
 }
 
 ServoStep ServoStateMachine::onBadFrame(const std::string& reason) {
+  feedforward_.interrupt();
   ServoStep step = base();
   if (!target_) return step;
   if (inExcitation(last_warming_up_)) {  // a bad frame stops the open loop for this frame
@@ -156,6 +165,7 @@ bool ServoStateMachine::targetInProgress() const {
 }
 
 ServoStep ServoStateMachine::onSilence(double silent, double timeout, double abandon_after) {
+  feedforward_.interrupt();
   ServoStep step = base();
   if (!targetInProgress() || !(silent > timeout)) return step;
   // The reason names the limit, not the running duration: the status changes once, not every tick.
@@ -194,6 +204,7 @@ bool ServoStateMachine::inExcitation(bool warming_up) {
 }
 
 ServoStep ServoStateMachine::excitationStep(const ServoFrame& frame) {
+  feedforward_.interrupt();  // not a servo frame: the next one measures afresh
   ServoStep step = base();
   step.phase = ServoPhase::Excitation;
   last_warming_up_ = frame.normals_warming_up;
@@ -225,9 +236,24 @@ ServoStep ServoStateMachine::servoStep(const ServoFrame& frame) {
     finishTarget(step);
     return step;
   }
-  const ControlCommand command = law_.compute(m.L, m.error);
+  if (stalled(step.error_norm)) {
+    state_ = ServoState::Fault;
+    std::ostringstream why;
+    why << kAbandonedPrefix << "no progress: |s - s*| stayed above " << settings_.stall_ratio * progress_mark_
+        << " for " << since_progress_
+        << " servo frames (a fold of the pose-to-features map or a local minimum; more or other features, or a "
+           "second section, may remove it)";
+    reason_ = why.str();
+    ServoStep out = base();
+    out.phase = ServoPhase::Servo;
+    out.end = TargetEnd::Abandoned;
+    report(m, out);
+    return out;  // zero command
+  }
+  const ControlCommand command = law_.compute(m.L, feedforward_.lawError(frame.sequence, m.error, frame.probe_twist));
   step.control_status = command.status;
   if (command.status == ControlStatus::Fault) return faultStep(step, command.reason);
+  feedforward_.sent(frame.sequence, m.error, m.L, command.velocity);
   faults_ = 0;
   state_ = ServoState::Servoing;
   reason_.clear();
@@ -266,6 +292,7 @@ void ServoStateMachine::reportFeatures(const ServoFrame& frame, ServoStep& step)
 }
 
 ServoStep ServoStateMachine::holdStep(const ServoFrame& frame) {
+  feedforward_.interrupt();  // not a servo frame: the next one measures afresh
   ServoStep step = base();
   step.phase = ServoPhase::Hold;
   reportFeatures(frame, step);  // holding still anyway; the estimators (upstream) keep receiving frames
@@ -274,6 +301,7 @@ ServoStep ServoStateMachine::holdStep(const ServoFrame& frame) {
 }
 
 ServoStep ServoStateMachine::faultStep(ServoStep step, const std::string& reason) {
+  feedforward_.interrupt();  // not a servo frame: the next one measures afresh
   step.command = Twist::Zero();
   ++faults_;
   state_ = ServoState::Fault;
@@ -291,6 +319,26 @@ ServoStep ServoStateMachine::faultStep(ServoStep step, const std::string& reason
     step.end = TargetEnd::Unreached;
   }
   return step;
+}
+
+// One servo frame's progress check (ServoSettings::stall_frames).
+// Within kStallFloor x the tolerance a loop sits near its floor (a tight tolerance, pixel or
+// numerical noise), not on a fold: V1 to 1e-9 spends 250 frames between 3e-9 and 1e-9. (The default
+// window, 500 frames, outlasts the two-lobed union's 390 flat frames before it converges.)
+bool ServoStateMachine::stalled(double error_norm) {
+  constexpr double kStallFloor = 10.0;
+  if (settings_.stall_frames <= 0 || settings_.run_to_horizon) return false;
+  if (error_norm < kStallFloor * tolerance()) {
+    since_progress_ = 0;
+    progress_mark_ = error_norm;
+    return false;
+  }
+  if (!(error_norm >= settings_.stall_ratio * progress_mark_)) {
+    progress_mark_ = error_norm;
+    since_progress_ = 0;
+    return false;
+  }
+  return ++since_progress_ >= settings_.stall_frames;
 }
 
 // Converged: hold still for the target's hold frames, then report it done (FINISHED after the last).

@@ -13,6 +13,10 @@ ServoSettings servoSettings(const config::Scenario& scenario) {
   s.excitation_velocity = scenario.servo.excitation.velocity;
   for (const auto& t : scenario.targets) s.hold_frames.push_back(t.hold_iterations);
   s.target_count = static_cast<int>(scenario.targets.size());
+  s.period = scenario.servo.control.period;
+  s.stall_frames = scenario.servo.control.stall_frames;
+  s.stall_ratio = scenario.servo.control.stall_ratio;
+  s.compensation = scenario.servo.compensation;
   return s;
 }
 

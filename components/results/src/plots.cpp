@@ -207,6 +207,30 @@ std::vector<std::filesystem::path> writePlots(const RunResult& r, const std::fil
     panel(pls, components(r, t, wrench, 3, torque), "time (s)", "N m", "Contact torque about the probe origin");
     files.push_back(file);
   }
+  if (r.hasObjectMotion()) {  // moving objects: what moved, how the probe followed, the error
+    const auto file = dir / "motion.png";
+    plstream pls;
+    setUp(pls, file, 3);
+    static const char* object[] = {"object x", "object y", "object z"};
+    static const char* probe[] = {"probe x", "probe y", "probe z"};
+    static const char* turn[] = {"object tux", "object tuy", "object tuz"};
+    auto object_mm = [](const TraceRow& row) {
+      return Vector6d(row.object.value_or(Vector6d::Constant(std::nan(""))) * 1e3);
+    };
+    auto position_mm = [](const TraceRow& row) { return Vector6d(row.pose * 1e3); };
+    std::vector<Series> both = components(r, t, object_mm, 0, object);
+    for (Series& s : components(r, t, position_mm, 0, probe)) {
+      s.style = 2;
+      both.push_back(std::move(s));
+    }
+    panel(pls, both, "time (s)", "mm", "Object displacement (solid) and probe position (dashed), world frame");
+    panel(pls, components(r, t, object_mm, 3, turn), "time (s)", "mrad", "Object rotation, theta u");
+    std::vector<Series> error = {{"log10 |s - s*|", t, column(r, [](const TraceRow& row) {
+                                    return row.error.size() > 0 ? std::log10(row.error.norm()) : std::nan("");
+                                  })}};
+    panel(pls, error, "time (s)", "log10 |s - s*| (m, rad, -)", "Tracking error");
+    files.push_back(file);
+  }
   return files;
 }
 

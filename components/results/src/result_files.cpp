@@ -39,6 +39,12 @@ nlohmann::json targetJson(const TargetResult& t) {
   if (std::isfinite(t.max_force)) j["max_force"] = t.max_force;
   if (std::isfinite(t.force_mean)) j["force_mean"] = t.force_mean;
   if (std::isfinite(t.force_rms_error)) j["force_rms_error"] = t.force_rms_error;
+  if (t.tracking_frames > 0) {
+    j["tracking_error_rms"] = finiteOrNull(t.tracking_error_rms);
+    j["tracking_pose_error_rms"] = {{"position", finiteOrNull(t.tracking_position_error_rms)},
+                                    {"rotation", finiteOrNull(t.tracking_rotation_error_rms)}};
+    j["tracking_frames"] = t.tracking_frames;
+  }
   return j;
 }
 
@@ -75,6 +81,8 @@ void writeTrace(const RunResult& result, const std::filesystem::path& file) {
   out << ",vx,vy,vz,wx,wy,wz,x,y,z,tux,tuy,tuz,normal_error_mean_deg,normal_error_max_deg";
   const bool wrench = result.hasWrench();  // contact runs only: other runs' files stay as they were
   if (wrench) out << ",fx,fy,fz,tx,ty,tz";
+  const bool object = result.hasObjectMotion();  // moving objects only
+  if (object) out << ",object_x,object_y,object_z,object_tux,object_tuy,object_tuz";
   out << ",status\n";
   const std::size_t k = result.labels.size();
   auto put = [&](const Eigen::VectorXd& v) {
@@ -98,6 +106,8 @@ void writeTrace(const RunResult& result, const std::filesystem::path& file) {
     putNumber(r.normal_error_max_deg);
     if (wrench)
       for (int i = 0; i < 6; ++i) putNumber(r.wrench ? (*r.wrench)[i] : std::nan(""));
+    if (object)
+      for (int i = 0; i < 6; ++i) putNumber(r.object ? (*r.object)[i] : std::nan(""));
     std::string status = r.status;
     for (char& c : status)
       if (c == ',' || c == '\n') c = ';';

@@ -5,8 +5,8 @@
 namespace sonoservo::sim {
 
 SlicerSensor::SlicerSensor(const phantom::Phantom& phantom, int points, double noise_std, unsigned long seed,
-                           const std::optional<config::ContactSettings>& contact)
-    : phantom_(phantom), points_(points), noise_std_(noise_std), rng_(seed) {
+                           const std::optional<config::ContactSettings>& contact, ObjectMotion motion)
+    : phantom_(phantom), points_(points), noise_std_(noise_std), rng_(seed), motion_(std::move(motion)) {
   if (contact) contact_.emplace(*contact);
 }
 
@@ -55,11 +55,11 @@ std::vector<Contour> SlicerSensor::observe(const Pose& world_T_probe) {
   try {
     phantom::SliceOptions options;
     options.points = points_;
-    sections = phantom::slice(phantom_, world_T_probe, options);
+    sections = phantom::slice(phantom_, motion_.objectView(world_T_probe, time_), options);  // the object as it is
   } catch (const phantom::NoSection& e) {
     throw SectionLost(e.what());
   }
-  if (contact_) checkCoupling(sections, world_T_probe);
+  if (contact_) checkCoupling(sections, world_T_probe);  // the skin does not move
   // Noise-free sections keep the slicer's exact normals (each corner carries one per side); noisy
   // points are off the surface, so their normals are the NormalProvider's job.
   for (auto& c : sections)

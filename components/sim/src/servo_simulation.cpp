@@ -79,6 +79,7 @@ class Loop {
     if (const auto& force = scenario_.servo.force) result_.force = results::ForceReference{force->axis, force->desired};
     if (motion_.forceLoop() && !approach()) return result_;
     try {
+      perception_.sensor->setWorldTime(now());
       result_.initial_sections = perception_.sensor->observe(motion_.pose());
     } catch (const SectionLost& e) {
       result_.error = std::string("the start pose sees no section: ") + e.what();
@@ -114,14 +115,18 @@ class Loop {
     try {
       Observation obs;
       const Pose& pose = motion_.pose();
+      perception_.sensor->setWorldTime(now());
       auto raw = perception_.sensor->observe(pose);  // the image of the true probe
       if (static_cast<int>(raw.size()) < set_.sections())
         throw SectionLost("only " + std::to_string(raw.size()) + " section(s) visible, " +
                           std::to_string(set_.sections()) + " needed");
       raw.resize(set_.sections());
-      obs.sections = perception_.normals->attach(raw, motion_.believedPose());  // the controller's odometry
+      // The estimators get the controller's odometry; the model's normals are the object's as it is.
+      const Pose believed = motion_.believedPose();
+      const bool model = scenario_.servo.normals == config::NormalSource::Model;
+      obs.sections = perception_.normals->attach(raw, model ? objectView(believed) : believed);
       obs.warming_up = perception_.normals->warmingUp();
-      if (perception_.truth) measureNormalError(obs, *perception_.truth, pose);
+      if (perception_.truth) measureNormalError(obs, *perception_.truth, objectView(pose));
       return obs;
     } catch (const std::exception& e) {
       problem = e.what();
@@ -129,12 +134,21 @@ class Loop {
     }
   }
 
+  double now() const { return frame_ * scenario_.servo.control.period; }
+  /// The probe pose relative to the object at rest (the pose itself for a static object).
+  Pose objectView(const Pose& world_T_probe) const { return scenario_.world.motion.objectView(world_T_probe, now()); }
+
   // One frame through the state machine, traced.
   pipeline::ServoStep frame(int target, TraceRow& r, std::optional<Observation>& obs) {
     std::string problem;
     obs = observe(problem);
+    const Pose believed = motion_.believedPose();
+    std::optional<Twist> probe_twist;  // odometry over the last period (motion compensation)
+    if (previous_believed_)
+      probe_twist = logSE3(previous_believed_->inverse() * believed) / scenario_.servo.control.period;
+    previous_believed_ = believed;
     const pipeline::ServoStep step =
-        obs ? machine_.onFrame({static_cast<std::uint64_t>(frame_), obs->sections, obs->warming_up})
+        obs ? machine_.onFrame({static_cast<std::uint64_t>(frame_), obs->sections, obs->warming_up, probe_twist})
             : machine_.onBadFrame(problem);
     r = TraceRow{};
     r.time = frame_ * scenario_.servo.control.period;
@@ -155,6 +169,7 @@ class Loop {
     }
     r.velocity = step.command;
     r.wrench = motion_.reading(r.time);  // contact runs: the force sensor's sample at the frame
+    if (scenario_.world.motion.moving()) r.object = scenario_.world.motion.displacementVector(r.time);
     r.status = statusOf(step, obs ? std::string() : problem);
     result_.trace.push_back(r);
     if (obs && perception_.on_frame) perception_.on_frame(frame_, motion_.pose(), obs->sections, current_desired_);
@@ -188,6 +203,7 @@ class Loop {
     out.converged = false;
     out.fault = force->fault();
     out.reached_pose = motion_.pose();
+    reached_time_ = now();
     retract();
     return true;
   }
@@ -230,6 +246,7 @@ class Loop {
     r.iteration = static_cast<int>(n);
     r.pose = motion_.pose().toVector();
     r.wrench = motion_.reading(r.time);
+    if (scenario_.world.motion.moving()) r.object = scenario_.world.motion.displacementVector(r.time);
     r.status = status;
     result_.trace.push_back(r);
     move(Twist::Zero());
@@ -265,6 +282,7 @@ class Loop {
                        (index < static_cast<int>(settings.hold_frames.size()) ? settings.hold_frames[index] : 0) + 2;
     int servo_frames = 0;
     Eigen::MatrixXd last_interaction;
+    const std::size_t first_row = result_.trace.size();
     for (long n = 0;; ++n) {
       if (n > limit) throw std::logic_error("simulated loop: target " + std::to_string(index) + " never ended");
       TraceRow r;
@@ -288,6 +306,7 @@ class Loop {
                             ? step.reason.substr(pipeline::kAbandonedPrefix.size())
                             : step.reason;
           out.reached_pose = motion_.pose();
+          reached_time_ = now();
         }
       }
       if (servoOver(step) || targetDone(step)) break;
@@ -302,9 +321,41 @@ class Loop {
     takeForceStats(out);
     out.time = out.iterations * scenario_.servo.control.period;
     if (last_interaction.size() > 0) out.constrained_dofs = constrainedDofs(last_interaction);
-    out.position_error = positionDistance(out.reached_pose, out.target_pose);
-    out.rotation_error = rotationDistance(out.reached_pose, out.target_pose);
+    // Against the object as it was when the target ended (the pose itself for a static object).
+    const Pose relative = scenario_.world.motion.objectView(out.reached_pose, reached_time_);
+    out.position_error = positionDistance(relative, out.target_pose);
+    out.rotation_error = rotationDistance(relative, out.target_pose);
+    if (scenario_.world.motion.moving()) measureTracking(out, first_row);
     return out;
+  }
+
+  // Moving objects: the tracking figures over the target's servo rows (TargetResult).
+  void measureTracking(TargetResult& out, std::size_t first_row) const {
+    const double tolerance = machine_.tolerance();
+    std::vector<const TraceRow*> rows;
+    for (std::size_t i = first_row; i < result_.trace.size(); ++i) {
+      const TraceRow& r = result_.trace[i];
+      if (r.phase == Phase::Servo && r.error.size() > 0) rows.push_back(&r);
+    }
+    std::size_t from = rows.size() / 2;  // never converged: the second half
+    for (std::size_t i = 0; i < rows.size(); ++i)
+      if (rows[i]->error.norm() < tolerance) {
+        from = i;
+        break;
+      }
+    double e2 = 0, p2 = 0, r2 = 0;
+    for (std::size_t i = from; i < rows.size(); ++i) {
+      const Pose relative = scenario_.world.motion.objectView(Pose::fromVector(rows[i]->pose), rows[i]->time);
+      e2 += rows[i]->error.squaredNorm();
+      p2 += std::pow(positionDistance(relative, out.target_pose), 2);
+      r2 += std::pow(rotationDistance(relative, out.target_pose), 2);
+    }
+    const std::size_t n = rows.size() - from;
+    out.tracking_frames = static_cast<int>(n);
+    if (n == 0) return;
+    out.tracking_error_rms = std::sqrt(e2 / n);
+    out.tracking_position_error_rms = std::sqrt(p2 / n);
+    out.tracking_rotation_error_rms = std::sqrt(r2 / n);
   }
 
   const config::Scenario& scenario_;
@@ -316,7 +367,9 @@ class Loop {
   Phase phase_ = Phase::None;  ///< of the previous frame, for the per-phase frame index
   int phase_frame_ = 0;
   std::vector<pipeline::ScenarioTarget> targets_;
-  std::vector<Contour> current_desired_;  ///< the active target's sections (frame pictures)
+  std::vector<Contour> current_desired_;   ///< the active target's sections (frame pictures)
+  double reached_time_ = 0.0;              ///< s, when the active target ended (moving objects)
+  std::optional<Pose> previous_believed_;  ///< the odometry at the previous traced frame
   SimulationResult result_;
 };
 
@@ -333,7 +386,7 @@ Perception makeDefaultPerception(const config::Scenario& s) {
   Perception p;
   if (s.world.imaging == config::ImagingMode::Contour) {
     p.sensor = std::make_unique<SlicerSensor>(s.world.phantom, s.world.contour_points, s.world.noise.contour_std,
-                                              s.world.noise.seed, s.world.contact);
+                                              s.world.noise.seed, s.world.contact, s.world.motion);
   } else if (auto it = imagingFactories().find(s.world.imaging); it != imagingFactories().end()) {
     p.sensor = it->second(s);
   } else {

@@ -6,6 +6,7 @@
 #include "sonoservo/hardware/simulated/binary_imager.hpp"
 #include "sonoservo/hardware/simulated/bmode_imager.hpp"
 #include "sonoservo/hardware/simulated/coupled_imager.hpp"
+#include "sonoservo/hardware/simulated/moving_object_imager.hpp"
 #include "sonoservo/hardware/simulated/volume_imager.hpp"
 #include "sonoservo/imaging/phantom_field.hpp"
 #include "sonoservo/imaging/volume_generators.hpp"
@@ -101,8 +102,14 @@ WorldVolume loadWorldVolume(const config::VolumeSpec& spec) {
   return out;
 }
 
-std::unique_ptr<Imager> makeWorldImager(const config::WorldConfig& world, const std::optional<WorldVolume>& volume) {
+std::unique_ptr<Imager> makeWorldImager(const config::WorldConfig& world, const std::optional<WorldVolume>& volume,
+                                        std::function<double()> clock) {
   std::unique_ptr<Imager> imager = makeFreeImager(world, volume);
+  if (world.motion.moving()) {
+    if (!clock)
+      throw ConfigError("motion: this simulated probe has no world clock (a moving object is not supported here)");
+    imager = std::make_unique<MovingObjectImager>(std::move(imager), world.motion, std::move(clock));
+  }
   if (!world.contact) return imager;
   // What is not imaged: no echo (black) in B-mode, no object (the background) in binary images.
   const unsigned char silent =
@@ -110,9 +117,10 @@ std::unique_ptr<Imager> makeWorldImager(const config::WorldConfig& world, const 
   return std::make_unique<CoupledImager>(std::move(imager), *world.contact, silent);
 }
 
-std::unique_ptr<Imager> makeWorldImager(const config::WorldConfig& world) {
+std::unique_ptr<Imager> makeWorldImager(const config::WorldConfig& world, std::function<double()> clock) {
   return makeWorldImager(world,
-                         world.volume ? std::optional<WorldVolume>(loadWorldVolume(*world.volume)) : std::nullopt);
+                         world.volume ? std::optional<WorldVolume>(loadWorldVolume(*world.volume)) : std::nullopt,
+                         std::move(clock));
 }
 
 }  // namespace sonoservo::hardware::simulated

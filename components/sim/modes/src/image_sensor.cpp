@@ -30,16 +30,20 @@ pipeline::SegmenterSettings checkedSettings(const config::Scenario& scenario) {
 
 }  // namespace
 
-ImageSensor::ImageSensor(const config::Scenario& scenario, std::unique_ptr<hardware::simulated::Imager> probe)
+ImageSensor::ImageSensor(const config::Scenario& scenario, std::unique_ptr<hardware::simulated::Imager> probe,
+                         std::shared_ptr<double> clock)
     : scenario_(scenario),
       probe_(std::move(probe)),
+      clock_(std::move(clock)),
       segmenter_(probe_->geometry(), checkedSettings(scenario),
                  scenario.world.hasPhantom() ? &scenario.world.phantom : nullptr) {}
 
 std::vector<Contour> ImageSensor::observe(const Pose& world_T_probe) {
   last_image_ = probe_->image(world_T_probe, frame_++);
   last_pose_ = world_T_probe;
-  std::vector<pipeline::SegmentedContour> found = segmenter_.segment(last_image_, world_T_probe);
+  // The pose only places the snake's first start on the exact section: that of the object as it is.
+  std::vector<pipeline::SegmentedContour> found =
+      segmenter_.segment(last_image_, scenario_.world.motion.objectView(world_T_probe, *clock_));
   const bool first = !started_;
   if (!found.empty()) started_ = true;
   // A seed that starts nothing is the scenario's error (the user clicked outside the object).

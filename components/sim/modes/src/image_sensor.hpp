@@ -18,7 +18,10 @@ namespace sonoservo::imaging_sim {
 class ImageSensor : public sim::SectionSensor {
  public:
   /// Throws config::ConfigError when a snake has neither a seed point nor a phantom to start from.
-  ImageSensor(const config::Scenario& scenario, std::unique_ptr<hardware::simulated::Imager> probe);
+  /// `clock`: the world time the imager reads (a moving object), set by setWorldTime.
+  ImageSensor(const config::Scenario& scenario, std::unique_ptr<hardware::simulated::Imager> probe,
+              std::shared_ptr<double> clock = std::make_shared<double>(0.0));
+  void setWorldTime(double seconds) override { *clock_ = seconds; }
   std::vector<Contour> observe(const Pose& world_T_probe) override;
   std::vector<Contour> capture(const Pose& world_T_probe, const std::optional<Eigen::Vector2d>& seed_point) override;
   bool writeSnapshot(const Pose& world_T_probe, const std::vector<Contour>& current,
@@ -27,6 +30,7 @@ class ImageSensor : public sim::SectionSensor {
  private:
   const config::Scenario& scenario_;
   std::unique_ptr<hardware::simulated::Imager> probe_;
+  std::shared_ptr<double> clock_;
   pipeline::ImageSegmenter segmenter_;
   bool started_ = false;
   std::uint64_t frame_ = 0, captures_ = 0;

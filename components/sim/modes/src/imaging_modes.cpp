@@ -6,15 +6,20 @@
 
 namespace sonoservo::imaging_sim {
 
+namespace {
+
+// The world time the loop sets (SectionSensor::setWorldTime) is the moving object's clock.
+std::unique_ptr<sim::SectionSensor> makeImageSensor(const config::Scenario& s) {
+  auto clock = std::make_shared<double>(0.0);
+  auto imager = hardware::simulated::makeWorldImager(s.world, [clock] { return *clock; });
+  return std::make_unique<ImageSensor>(s, std::move(imager), clock);
+}
+
+}  // namespace
+
 void registerImagingModes() {
-  sim::registerImagingMode(config::ImagingMode::BMode,
-                           [](const config::Scenario& s) -> std::unique_ptr<sim::SectionSensor> {
-                             return std::make_unique<ImageSensor>(s, hardware::simulated::makeWorldImager(s.world));
-                           });
-  sim::registerImagingMode(config::ImagingMode::Binary,
-                           [](const config::Scenario& s) -> std::unique_ptr<sim::SectionSensor> {
-                             return std::make_unique<ImageSensor>(s, hardware::simulated::makeWorldImager(s.world));
-                           });
+  sim::registerImagingMode(config::ImagingMode::BMode, makeImageSensor);
+  sim::registerImagingMode(config::ImagingMode::Binary, makeImageSensor);
 }
 
 }  // namespace sonoservo::imaging_sim

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "sonoservo/core/control_law.hpp"
+#include "sonoservo/core/motion_compensation.hpp"
 #include "sonoservo/core/feature_set.hpp"
 #include "sonoservo/core/force_loop.hpp"
 #include "sonoservo/core/pose.hpp"
@@ -39,6 +40,10 @@ struct ControlSettings {
   /// counts as reached if |s - s*| is below tolerance at the end; `iterations` is the first
   /// frame it was).
   bool run_to_horizon = false;
+  /// No progress for this many servo frames (|s - s*| not below stall_ratio x its last progress
+  /// mark) abandons the target with a fault (a fold); 0 disables; not with run_to_horizon.
+  int stall_frames = 500;
+  double stall_ratio = 0.9;
 };
 
 struct ExcitationSettings {
@@ -67,6 +72,9 @@ struct ServoConfig {
   /// `force:`, hybrid force/vision control (METHOD 10.4): the force loop's axis is left out of
   /// the vision law (control.law.excluded_axis). Unset: vision drives all six components.
   std::optional<ForceLoopParameters> force;
+  /// `compensation:`, feed-forward of the object's motion (core/motion_compensation.hpp); none
+  /// by default.
+  MotionCompensationParameters compensation;
   /// The controller's estimate of the flange-to-probe (hand-eye) transform: `hand_eye.flange_T_probe`
   /// composed with `hand_eye.error` (flange_T_probe * error, the error in the probe frame). Probe
   /// twists become flange twists through it, and the odometry of the model-free estimators uses it.

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "sonoservo/core/image_geometry.hpp"
+#include "sonoservo/core/object_motion.hpp"
 #include "sonoservo/core/pose.hpp"
 #include "sonoservo/imaging/bmode_model.hpp"
 #include "sonoservo/imaging/volume.hpp"
@@ -93,6 +94,9 @@ struct WorldConfig {
   Pose flange_T_probe;
   std::optional<ContactSettings> contact;  ///< none: the probe floats in space and always images
   ForceSensorSettings force_sensor;        ///< used only with contact
+  /// `motion:`, the object's (phantom's and volume's) motion; the skin plane of `contact` stays
+  /// where it is (the organ moves under it). Targets refer to the object at rest.
+  ObjectMotion motion;
 
   bool hasPhantom() const { return !phantom.empty(); }
 };

@@ -46,6 +46,8 @@ struct Pose {
 
 /// Exponential map of a twist xi = (v, w) applied for unit time: the displacement (dR, dp) of METHOD 1.4.
 Pose expSE3(const Twist& xi);
+/// Its inverse for rotations below pi: the twist xi with expSE3(xi) = d.
+Twist logSE3(const Pose& d);
 
 /// Moves a pose by a constant body-frame twist held for `period` seconds (METHOD 1.4):
 /// p <- p + R dp, R <- R dR.

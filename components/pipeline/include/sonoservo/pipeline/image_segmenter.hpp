@@ -5,8 +5,9 @@
 //   binary: OpenCV contours refined at the threshold crossing (imaging binary_segmentation),
 //           resampled to `points` vertices at uniform arc length from the +X ray of the centroid;
 //           a section touching the image border gives no contour;
-//   snake:  the polar snake (imaging), started on the first image from the seed point or the
-//           exact section of the phantom at that image's pose, then tracking frame to frame.
+//   snake:  one polar snake (imaging) per section, started on the first image from the seed point
+//           (that section) and the exact sections of the phantom at that image's pose (the
+//           others, largest first), then each tracking its section frame to frame.
 // Identities (`SegmentedContour::id`, the section_id of the graph's contours): on the first image
 // the section holding the seed point is 0, the others follow by decreasing area; after that each
 // section keeps the id of the previous image's section whose centroid is nearest (greedy, closest
@@ -34,7 +35,7 @@ namespace sonoservo::pipeline {
 
 struct SegmenterSettings {
   config::Segmentation method = config::Segmentation::Threshold;  ///< Threshold (binary) or Snake
-  int sections = 1;                                               ///< ids 0 .. sections-1 are delivered (snake: 1)
+  int sections = 1;                                               ///< ids 0 .. sections-1 are delivered
   imaging::BinarySegmentationOptions binary;  ///< binary.resample_points = vertices (0: raw polygon), arc length
   imaging::PolarSnakeOptions snake;
   std::optional<Eigen::Vector2d> seed_point;  ///< snake start / binary: this section is id 0 (probe frame, m)
@@ -81,13 +82,14 @@ class ImageSegmenter {
   };
   std::vector<SegmentedContour> segmentBinary(const cv::Mat& image);
   std::vector<SegmentedContour> segmentSnake(const cv::Mat& image, const std::optional<Pose>& world_T_probe);
+  std::vector<SegmentedContour> startSnakes(const cv::Mat& image, const std::optional<Pose>& world_T_probe);
   void assignIds(std::vector<SegmentedContour>& sections);
 
   ImageGeometry geometry_;
   SegmenterSettings settings_;
   const phantom::Phantom* phantom_;
-  std::unique_ptr<imaging::PolarSnake> snake_;  ///< set once started
-  std::vector<Tracked> tracked_;                ///< every section of the previous image with sections
+  std::vector<std::unique_ptr<imaging::PolarSnake>> snakes_;  ///< one per section, set once started
+  std::vector<Tracked> tracked_;                              ///< every section of the previous image with sections
   bool seed_found_ = true;
   std::string problem_;
 };

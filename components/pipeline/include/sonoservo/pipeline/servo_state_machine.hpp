@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -15,6 +16,7 @@
 
 #include "sonoservo/core/contour.hpp"
 #include "sonoservo/core/control_law.hpp"
+#include "sonoservo/pipeline/motion_feedforward.hpp"
 #include "sonoservo/core/feature_set.hpp"
 #include "sonoservo/core/pose.hpp"
 
@@ -47,6 +49,17 @@ struct ServoSettings {
   std::vector<int> hold_frames;  ///< per target id; missing ids hold 0 frames
   int target_count = 1;          ///< FINISHED after the last one
   int max_consecutive_faults = 25;
+  /// s between frames of consecutive sequence numbers (the camera period).
+  double period = 0.04;
+  /// No progress (a fold of the pose-to-features map, a local minimum: the loop chatters): when
+  /// |s - s*| has not dropped below stall_ratio x its last progress mark for stall_frames servo
+  /// frames, the target is abandoned with a fault that says so. Not within 10 x the tolerance
+  /// (a floor near a tight tolerance is no fold); 0 disables; never with run_to_horizon (those
+  /// runs sit on a floor by design).
+  int stall_frames = 500;
+  double stall_ratio = 0.9;
+  /// Feed-forward of the object's motion (moving organs; motion_feedforward.hpp). None by default.
+  MotionCompensationParameters compensation;
 };
 
 struct ServoTargetSpec {
@@ -63,6 +76,9 @@ struct ServoFrame {
   /// The open loop goes on through the first frame that is no longer provisional, and a target is
   /// not reached on a provisional frame.
   bool normals_warming_up = false;
+  /// The probe's twist over the period before this frame, from odometry (motion compensation);
+  /// unset: the twist last commanded is assumed.
+  std::optional<Twist> probe_twist = std::nullopt;
 };
 
 /// How a target's servoing ended, on the frame it ended (None on every other frame).
@@ -109,6 +125,8 @@ class ServoStateMachine {
 
   ServoState state() const { return state_; }
   const ServoSettings& settings() const { return settings_; }
+  /// |s - s*| below which the current target counts as reached (its own, else the default).
+  double tolerance() const;
 
  private:
   struct Measurement {
@@ -125,11 +143,12 @@ class ServoStateMachine {
   void reportFeatures(const ServoFrame& frame, ServoStep& step) const;
   ServoStep faultStep(ServoStep step, const std::string& reason);
   void finishTarget(ServoStep& step);
-  double tolerance() const;
+  bool stalled(double error_norm);
   bool lastTarget() const { return target_ && target_->id + 1 >= settings_.target_count; }
 
   ServoSettings settings_;
   ControlLaw law_;
+  MotionFeedforward feedforward_;
   std::optional<ServoTargetSpec> target_;
   ServoState state_ = ServoState::Idle;
   std::string reason_;
@@ -142,6 +161,8 @@ class ServoStateMachine {
   int faults_ = 0;       // consecutive
   bool within_ = false;  // run_to_horizon: below tolerance on the last frame
   int first_within_ = -1;
+  double progress_mark_ = std::numeric_limits<double>::infinity();  // |s - s*| at the last progress
+  int since_progress_ = 0;                                          // servo frames since then
 };
 
 }  // namespace sonoservo::pipeline

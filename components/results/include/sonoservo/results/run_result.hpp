@@ -33,6 +33,9 @@ struct TraceRow {
   /// (fx, fy, fz, tx, ty, tz), N and N m: the force/torque sensor's sample at the frame (probe
   /// frame, what the body applies to the probe); runs with contact only.
   std::optional<Vector6d> wrench;
+  /// The object's displacement d(t) (x, y, z m, tux, tuy, tuz rad; core/object_motion.hpp) at the
+  /// frame; runs with `motion:` only.
+  std::optional<Vector6d> object;
 };
 
 struct TargetResult {
@@ -58,6 +61,13 @@ struct TargetResult {
   /// phase's robot-rate samples (N).
   double force_mean = std::nan("");
   double force_rms_error = std::nan("");
+  /// Moving objects (`motion:`), over the tracking window (the servo frames from the first with
+  /// |s - s*| < tolerance; the second half of them if none is): RMS of |s - s*|, and of the
+  /// probe pose relative to the moving object against the target (m, rad). NaN without motion.
+  double tracking_error_rms = std::nan("");
+  double tracking_position_error_rms = std::nan("");
+  double tracking_rotation_error_rms = std::nan("");
+  int tracking_frames = 0;
 };
 
 /// The force loop's reference, for runs under hybrid force/vision control.
@@ -80,6 +90,12 @@ struct RunResult {
   bool hasWrench() const {
     for (const auto& r : trace)
       if (r.wrench) return true;
+    return false;
+  }
+  /// True when the frames carry the object's displacement (trace.csv has object_x .. object_tuz).
+  bool hasObjectMotion() const {
+    for (const auto& r : trace)
+      if (r.object) return true;
     return false;
   }
 };

@@ -29,6 +29,9 @@ class SectionSensor {
   virtual ~SectionSensor() = default;
   /// Sections ordered by decreasing area. Throws SectionLost.
   virtual std::vector<Contour> observe(const Pose& world_T_probe) = 0;
+  /// The world time (s) of the next observation: where a moving object (`motion:`) is. The
+  /// sensors of the simulator's modes honour it; a sensor of a static world may ignore it.
+  virtual void setWorldTime(double /*seconds*/) {}
   /// Sensors that form images write the image seen at a pose as a PNG with the current contours in
   /// green and the desired ones in red (thesis figures); returns false when there is no image.
   virtual bool writeSnapshot(const Pose& /*world_T_probe*/, const std::vector<Contour>& /*current*/,
@@ -65,8 +68,9 @@ class NormalProvider {
 class SlicerSensor : public SectionSensor {
  public:
   SlicerSensor(const phantom::Phantom& phantom, int points, double noise_std, unsigned long seed,
-               const std::optional<config::ContactSettings>& contact = std::nullopt);
+               const std::optional<config::ContactSettings>& contact = std::nullopt, ObjectMotion motion = {});
   std::vector<Contour> observe(const Pose& world_T_probe) override;
+  void setWorldTime(double seconds) override { time_ = seconds; }
 
  private:
   void addContourNoise(Contour& contour);
@@ -76,6 +80,8 @@ class SlicerSensor : public SectionSensor {
   int points_;
   double noise_std_;
   std::mt19937_64 rng_;
+  ObjectMotion motion_;
+  double time_ = 0.0;
 };
 
 /// Model-based normals (METHOD 7): the gradient of the owning shape at each contour point (kept

@@ -3,6 +3,7 @@
 // a voxel volume resliced (intensity volume as is, label volume as B-mode or binary). Loading the
 // volume (or generating it) is the device's job, not the parser's: it happens here, once.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -30,7 +31,10 @@ WorldVolume loadWorldVolume(const config::VolumeSpec& spec);
 /// probe couples to the body (coupled_imager.hpp). `world` must outlive the imager (the phantom
 /// is referenced, not copied). Throws config::ConfigError for combinations the volume rules out
 /// (binary images of an intensity volume, edge_px on a volume).
-std::unique_ptr<Imager> makeWorldImager(const config::WorldConfig& world, const std::optional<WorldVolume>& volume);
+/// With `world.motion`, the object moves under the skin (moving_object_imager.hpp) and `clock`
+/// gives the world time (s) of each image; a moving world without a clock is a ConfigError.
+std::unique_ptr<Imager> makeWorldImager(const config::WorldConfig& world, const std::optional<WorldVolume>& volume,
+                                        std::function<double()> clock = {});
 
 /// The frame index of the k-th image taken to capture a target (the desired image): apart from
 /// the loop's frames, so that its per-frame noise differs from theirs. The simulated loop and the
@@ -38,6 +42,6 @@ std::unique_ptr<Imager> makeWorldImager(const config::WorldConfig& world, const 
 constexpr std::uint64_t captureFrameIndex(std::uint64_t k) { return (std::uint64_t{1} << 40) + k; }
 
 /// Both: loads world.volume when there is one.
-std::unique_ptr<Imager> makeWorldImager(const config::WorldConfig& world);
+std::unique_ptr<Imager> makeWorldImager(const config::WorldConfig& world, std::function<double()> clock = {});
 
 }  // namespace sonoservo::hardware::simulated
