@@ -57,9 +57,7 @@ double predictionError(const MotionCompensationParameters& p, double noise) {
   return std::sqrt(sum / count);
 }
 
-TEST(MotionCompensation, NoneBuildsNoEstimator) {
-  EXPECT_EQ(makeFeatureMotionEstimator({}, 5), nullptr);
-}
+TEST(MotionCompensation, NoneBuildsNoEstimator) { EXPECT_EQ(makeFeatureMotionEstimator({}, 5), nullptr); }
 
 TEST(MotionCompensation, KalmanFollowsASmoothRate) {
   const double error = predictionError(kalman(), 0.0);

@@ -10,7 +10,9 @@
 namespace sonoservo {
 namespace {
 
-Vector6d six(double x, double y, double z, double a, double b, double c) { return (Vector6d() << x, y, z, a, b, c).finished(); }
+Vector6d six(double x, double y, double z, double a, double b, double c) {
+  return (Vector6d() << x, y, z, a, b, c).finished();
+}
 
 TEST(ObjectMotion, NoneIsTheIdentity) {
   const ObjectMotion none;
@@ -40,8 +42,8 @@ TEST(ObjectMotion, RotationTurnsAboutTheCentre) {
 
 TEST(ObjectMotion, TheProbeSeesTheObjectAtRestFromTheInverseDisplacement) {
   // A probe that moves with the object sees it as at rest: objectView(D probe) = probe.
-  const ObjectMotion m = ObjectMotion::periodic(six(0.01, -0.002, 0.004, 0.05, 0.0, -0.1), 3.0, 0.0,
-                                                Eigen::Vector3d(0, 0.03, 0));
+  const ObjectMotion m =
+      ObjectMotion::periodic(six(0.01, -0.002, 0.004, 0.05, 0.0, -0.1), 3.0, 0.0, Eigen::Vector3d(0, 0.03, 0));
   const Pose probe = Pose::fromVector(six(0.002, -0.01, 0.001, 0.1, -0.2, 0.05));
   const double t = 0.9;
   const Pose carried = m.displacement(t) * probe;
@@ -59,7 +61,9 @@ TEST(ObjectMotion, WaypointsPassThroughEveryPoseSmoothly) {
   EXPECT_EQ(m.displacementVector(50.0), poses.back());   // and after the last
   // C1: the slope is continuous across the inner waypoints; the hand starts and stops at rest.
   const double h = 1e-6;
-  auto slope = [&](double t) { return Vector6d((m.displacementVector(t + h) - m.displacementVector(t - h)) / (2 * h)); };
+  auto slope = [&](double t) {
+    return Vector6d((m.displacementVector(t + h) - m.displacementVector(t - h)) / (2 * h));
+  };
   for (double t : {3.0, 4.0}) {
     const Vector6d left = (m.displacementVector(t) - m.displacementVector(t - h)) / h;
     const Vector6d right = (m.displacementVector(t + h) - m.displacementVector(t)) / h;
@@ -78,14 +82,19 @@ TEST(ObjectMotion, BadParametersAreNamed) {
     }
     return std::string();
   };
-  EXPECT_NE(message([] { ObjectMotion::periodic(Vector6d::Zero(), 0.0, 0.0); }).find("motion.period"), std::string::npos);
-  EXPECT_NE(message([] { ObjectMotion::periodic(Vector6d::Constant(std::nan("")), 1.0, 0.0); }).find("motion.amplitude"),
+  EXPECT_NE(message([] { ObjectMotion::periodic(Vector6d::Zero(), 0.0, 0.0); }).find("motion.period"),
             std::string::npos);
+  EXPECT_NE(
+      message([] { ObjectMotion::periodic(Vector6d::Constant(std::nan("")), 1.0, 0.0); }).find("motion.amplitude"),
+      std::string::npos);
   EXPECT_NE(message([] { ObjectMotion::waypoints({}, {}); }).find("motion.times"), std::string::npos);
-  EXPECT_NE(message([] { ObjectMotion::waypoints({1.0, 1.0}, {Vector6d::Zero(), Vector6d::Zero()}); })
-                .find("increase strictly"),
+  EXPECT_NE(message([] {
+              ObjectMotion::waypoints({1.0, 1.0}, {Vector6d::Zero(), Vector6d::Zero()});
+            }).find("increase strictly"),
             std::string::npos);
-  EXPECT_NE(message([] { ObjectMotion::waypoints({1.0, 2.0}, {Vector6d::Zero()}); }).find("motion.poses"),
+  EXPECT_NE(message([] {
+              ObjectMotion::waypoints({1.0, 2.0}, {Vector6d::Zero()});
+            }).find("motion.poses"),
             std::string::npos);
 }
 

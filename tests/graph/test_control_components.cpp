@@ -412,5 +412,24 @@ TEST(ControlComponents, ServoConfiguresUnderForceControl) {
   c.shutdownAll();
 }
 
+// Motion compensation needs the probe's measured twist, which the graph's frames do not carry: the
+// servo refuses the shipped breathing scenario (compensation: periodic) at configure, naming the key.
+TEST(ControlComponents, ServoRefusesMotionCompensation) {
+  runtime::TransportOptions transport;
+  transport.domain = graphDomain(7);
+  runtime::Container c(runtime::ContainerOptions{"control_compensation", transport});
+  YAML::Node parameters;
+  parameters["scenario"] = SONOSERVO_SCENARIO_DIR "/ellipsoid_breathing.yaml";
+  auto& servo = c.load({"servo", "servo", parameters, false, {}});
+  try {
+    c.configureAll();
+    FAIL() << "compensation was accepted";
+  } catch (const runtime::ParameterError& e) {
+    EXPECT_NE(std::string(e.what()).find("compensation"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(servo.state(), runtime::LifecycleState::Unconfigured);
+  c.shutdownAll();
+}
+
 }  // namespace
 }  // namespace sonoservo::graph_test

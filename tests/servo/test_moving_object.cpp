@@ -152,8 +152,7 @@ TEST(MovingObject, BadKeysAreNamed) {
             std::string::npos);
   EXPECT_NE(errorOf("compensation: periodic").find("needs its period"), std::string::npos);
   EXPECT_NE(errorOf("compensation: lms").find("compensation"), std::string::npos);
-  EXPECT_NE(errorOf("compensation: {type: kalman, measurement_sigma: 0}").find("measurement_sigma"),
-            std::string::npos);
+  EXPECT_NE(errorOf("compensation: {type: kalman, measurement_sigma: 0}").find("measurement_sigma"), std::string::npos);
   EXPECT_NE(errorOf("compensation: {type: periodic, period: 4, harmonics: 40}").find("harmonics"), std::string::npos);
   EXPECT_EQ(errorOf("compensation: none"), "");
 }

@@ -43,6 +43,12 @@ config::Scenario loadScenario(const std::string& component, const std::string& p
   } catch (const std::exception& e) {
     throw runtime::ParameterError("component '" + component + "': parameter 'scenario': " + e.what());
   }
+  // The feed-forward needs the probe's measured twist; the graph's frames do not carry it yet, and
+  // the commanded one differs from it (acceleration limits, the force loop): refused, not guessed.
+  if (scenario.servo.compensation.type != MotionCompensationParameters::Type::None)
+    throw runtime::ParameterError("component '" + component +
+                                  "': parameter 'scenario': compensation: runs in `sonoservo sim` only for now "
+                                  "(the graph's frames carry no measured probe twist)");
   return scenario;
 }
 

@@ -110,10 +110,7 @@ class KalmanFeatureMotion final : public FeatureMotionEstimator {
 class PeriodicFeatureMotion final : public FeatureMotionEstimator {
  public:
   PeriodicFeatureMotion(const MotionCompensationParameters& p, int features)
-      : omega_(2.0 * std::numbers::pi / p.period),
-        harmonics_(p.harmonics),
-        forgetting_(p.forgetting),
-        n_(features) {
+      : omega_(2.0 * std::numbers::pi / p.period), harmonics_(p.harmonics), forgetting_(p.forgetting), n_(features) {
     reset();
   }
 
