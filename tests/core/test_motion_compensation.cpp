@@ -13,14 +13,14 @@
 namespace sonoservo {
 namespace {
 
-constexpr double kPeriod = 0.04;  // s, frames
+constexpr double kCompensationFramePeriod = 0.04;  // s, frames
 
-MotionCompensationParameters kalman() {
+MotionCompensationParameters kalmanParameters() {
   MotionCompensationParameters p;
   p.type = MotionCompensationParameters::Type::Kalman;
   return p;
 }
-MotionCompensationParameters periodic(double period) {
+MotionCompensationParameters periodicParameters(double period) {
   MotionCompensationParameters p;
   p.type = MotionCompensationParameters::Type::Periodic;
   p.period = period;
@@ -28,7 +28,7 @@ MotionCompensationParameters periodic(double period) {
 }
 
 // Two features: a breathing-like rate (4 s, two harmonics) in m/s and in rad/s, plus noise.
-Eigen::VectorXd rate(double t) {
+Eigen::VectorXd breathingRate(double t) {
   const double w = 2 * std::numbers::pi / 4.0;
   Eigen::VectorXd d(2);
   d << 0.004 * std::sin(w * t) + 0.001 * std::cos(2 * w * t), 0.02 * std::cos(w * t + 0.4);
@@ -43,13 +43,14 @@ double predictionError(const MotionCompensationParameters& p, double noise) {
   double sum = 0;
   int count = 0;
   for (int k = 1; k <= 400; ++k) {
-    const double t = k * kPeriod;
-    Eigen::VectorXd z = rate(t - 0.5 * kPeriod);  // the period's mean rate, about its middle
+    const double t = k * kCompensationFramePeriod;
+    Eigen::VectorXd z = breathingRate(t - 0.5 * kCompensationFramePeriod);  // the period's mean rate, about its middle
     z[0] += n(random) * 0.004;
     z[1] += n(random) * 0.02;
     estimator->update(t, z);
     if (k > 300) {
-      const Eigen::VectorXd e = estimator->predict(t + 0.5 * kPeriod) - rate(t + 0.5 * kPeriod);
+      const Eigen::VectorXd e =
+          estimator->predict(t + 0.5 * kCompensationFramePeriod) - breathingRate(t + 0.5 * kCompensationFramePeriod);
       sum += e[0] * e[0] / (0.004 * 0.004) + e[1] * e[1] / (0.02 * 0.02);  // relative to the amplitudes
       ++count;
     }
@@ -60,14 +61,14 @@ double predictionError(const MotionCompensationParameters& p, double noise) {
 TEST(MotionCompensation, NoneBuildsNoEstimator) { EXPECT_EQ(makeFeatureMotionEstimator({}, 5), nullptr); }
 
 TEST(MotionCompensation, KalmanFollowsASmoothRate) {
-  const double error = predictionError(kalman(), 0.0);
+  const double error = predictionError(kalmanParameters(), 0.0);
   std::cout << "kalman, noise-free: relative RMS prediction error " << error << "\n";
   EXPECT_LT(error, 0.06);  // measured 0.051: the default gain lags a 4 s sine by about 5 % of its amplitude
 }
 
 TEST(MotionCompensation, PeriodicPredictsABreathingRateThroughNoise) {
-  const double periodic_error = predictionError(periodic(4.0), 0.2);
-  const double kalman_error = predictionError(kalman(), 0.2);
+  const double periodic_error = predictionError(periodicParameters(4.0), 0.2);
+  const double kalman_error = predictionError(kalmanParameters(), 0.2);
   std::cout << "20 % noise: relative RMS prediction error periodic " << periodic_error << ", kalman " << kalman_error
             << "\n";
   EXPECT_LT(periodic_error, 0.04);  // measured 0.035 (kalman 0.217)
@@ -75,10 +76,10 @@ TEST(MotionCompensation, PeriodicPredictsABreathingRateThroughNoise) {
 }
 
 TEST(MotionCompensation, IgnoresBadInput) {
-  for (const auto& p : {kalman(), periodic(4.0)}) {
+  for (const auto& p : {kalmanParameters(), periodicParameters(4.0)}) {
     auto estimator = makeFeatureMotionEstimator(p, 2);
     EXPECT_EQ(estimator->predict(1.0), Eigen::VectorXd::Zero(2));  // nothing measured yet
-    EXPECT_TRUE(estimator->update(0.04, rate(0.02)));
+    EXPECT_TRUE(estimator->update(0.04, breathingRate(0.02)));
     const Eigen::VectorXd before = estimator->predict(0.06);
     EXPECT_FALSE(estimator->update(0.08, Eigen::VectorXd::Constant(2, std::nan(""))));
     EXPECT_FALSE(estimator->update(0.08, Eigen::VectorXd::Zero(3)));
@@ -87,15 +88,15 @@ TEST(MotionCompensation, IgnoresBadInput) {
 }
 
 TEST(MotionCompensation, ValidatesItsParameters) {
-  MotionCompensationParameters p = kalman();
+  MotionCompensationParameters p = kalmanParameters();
   p.measurement_sigma = 0.0;
   EXPECT_THROW(p.validate(), std::invalid_argument);
-  p = periodic(-1.0);
+  p = periodicParameters(-1.0);
   EXPECT_THROW(p.validate(), std::invalid_argument);
-  p = periodic(4.0);
+  p = periodicParameters(4.0);
   p.harmonics = 0;
   EXPECT_THROW(p.validate(), std::invalid_argument);
-  p = periodic(4.0);
+  p = periodicParameters(4.0);
   p.forgetting = 1.5;
   EXPECT_THROW(p.validate(), std::invalid_argument);
   EXPECT_THROW(parseCompensationType("lms"), std::invalid_argument);

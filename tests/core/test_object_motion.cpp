@@ -10,7 +10,7 @@
 namespace sonoservo {
 namespace {
 
-Vector6d six(double x, double y, double z, double a, double b, double c) {
+Vector6d motionVector(double x, double y, double z, double a, double b, double c) {
   return (Vector6d() << x, y, z, a, b, c).finished();
 }
 
@@ -18,12 +18,12 @@ TEST(ObjectMotion, NoneIsTheIdentity) {
   const ObjectMotion none;
   EXPECT_FALSE(none.moving());
   EXPECT_EQ(none.displacement(3.7).toVector(), Vector6d::Zero());
-  const Pose probe = Pose::fromVector(six(0.01, 0.02, 0.03, 0.1, 0.2, 0.3));
+  const Pose probe = Pose::fromVector(motionVector(0.01, 0.02, 0.03, 0.1, 0.2, 0.3));
   EXPECT_EQ(none.objectView(probe, 1.0).toVector(), probe.toVector());
 }
 
 TEST(ObjectMotion, PeriodicIsASineOfTheGivenPeriodAndPhase) {
-  const Vector6d amplitude = six(0.01, 0, 0.004, 0, 0.05, 0);
+  const Vector6d amplitude = motionVector(0.01, 0, 0.004, 0, 0.05, 0);
   const ObjectMotion m = ObjectMotion::periodic(amplitude, 4.0, 0.3);
   for (double t : {0.0, 0.7, 1.0, 2.5, 4.0, 9.1}) {
     const Vector6d expected = amplitude * std::sin(2 * std::numbers::pi * t / 4.0 + 0.3);
@@ -34,7 +34,8 @@ TEST(ObjectMotion, PeriodicIsASineOfTheGivenPeriodAndPhase) {
 
 TEST(ObjectMotion, RotationTurnsAboutTheCentre) {
   const Eigen::Vector3d centre(0.0, 0.05, 0.01);
-  const ObjectMotion m = ObjectMotion::periodic(six(0, 0, 0, 0.2, -0.1, 0.3), 2.0, std::numbers::pi / 2, centre);
+  const ObjectMotion m =
+      ObjectMotion::periodic(motionVector(0, 0, 0, 0.2, -0.1, 0.3), 2.0, std::numbers::pi / 2, centre);
   const Pose d = m.displacement(0.0);  // sin(pi / 2) = 1: the full amplitude
   EXPECT_LT((d.transform(centre) - centre).norm(), 1e-15);
   EXPECT_LT((rotationToVector(d.rotation) - Eigen::Vector3d(0.2, -0.1, 0.3)).norm(), 1e-12);
@@ -43,8 +44,8 @@ TEST(ObjectMotion, RotationTurnsAboutTheCentre) {
 TEST(ObjectMotion, TheProbeSeesTheObjectAtRestFromTheInverseDisplacement) {
   // A probe that moves with the object sees it as at rest: objectView(D probe) = probe.
   const ObjectMotion m =
-      ObjectMotion::periodic(six(0.01, -0.002, 0.004, 0.05, 0.0, -0.1), 3.0, 0.0, Eigen::Vector3d(0, 0.03, 0));
-  const Pose probe = Pose::fromVector(six(0.002, -0.01, 0.001, 0.1, -0.2, 0.05));
+      ObjectMotion::periodic(motionVector(0.01, -0.002, 0.004, 0.05, 0.0, -0.1), 3.0, 0.0, Eigen::Vector3d(0, 0.03, 0));
+  const Pose probe = Pose::fromVector(motionVector(0.002, -0.01, 0.001, 0.1, -0.2, 0.05));
   const double t = 0.9;
   const Pose carried = m.displacement(t) * probe;
   EXPECT_LT(positionDistance(m.objectView(carried, t), probe), 1e-15);
@@ -53,8 +54,9 @@ TEST(ObjectMotion, TheProbeSeesTheObjectAtRestFromTheInverseDisplacement) {
 
 TEST(ObjectMotion, WaypointsPassThroughEveryPoseSmoothly) {
   const std::vector<double> times = {1.0, 3.0, 4.0, 7.0};
-  const std::vector<Vector6d> poses = {Vector6d::Zero(), six(0.01, 0, 0, 0, 0, 0.1), six(0.01, 0.005, 0, 0, 0, 0),
-                                       six(-0.002, 0, 0.003, 0.02, 0, 0)};
+  const std::vector<Vector6d> poses = {Vector6d::Zero(), motionVector(0.01, 0, 0, 0, 0, 0.1),
+                                       motionVector(0.01, 0.005, 0, 0, 0, 0),
+                                       motionVector(-0.002, 0, 0.003, 0.02, 0, 0)};
   const ObjectMotion m = ObjectMotion::waypoints(times, poses);
   for (std::size_t i = 0; i < times.size(); ++i) EXPECT_LT((m.displacementVector(times[i]) - poses[i]).norm(), 1e-15);
   EXPECT_EQ(m.displacementVector(-5.0), poses.front());  // held before the first time
@@ -99,8 +101,9 @@ TEST(ObjectMotion, BadParametersAreNamed) {
 }
 
 TEST(Pose, LogInvertsExp) {
-  for (const Twist& xi : {Twist(six(0.01, -0.02, 0.003, 0.2, -0.1, 0.4)), Twist(six(1e-3, 0, 2e-3, 1e-5, 0, -2e-6)),
-                          Twist(six(0.1, 0.2, 0.3, 0, 0, 0)), Twist(six(0, 0, 0, 2.5, 0.3, -0.2))}) {
+  for (const Twist& xi :
+       {Twist(motionVector(0.01, -0.02, 0.003, 0.2, -0.1, 0.4)), Twist(motionVector(1e-3, 0, 2e-3, 1e-5, 0, -2e-6)),
+        Twist(motionVector(0.1, 0.2, 0.3, 0, 0, 0)), Twist(motionVector(0, 0, 0, 2.5, 0.3, -0.2))}) {
     EXPECT_LT((logSE3(expSE3(xi)) - xi).norm(), 1e-12) << xi.transpose();
   }
 }

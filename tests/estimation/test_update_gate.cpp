@@ -14,9 +14,9 @@ namespace {
 
 using testing::Ellipsoid;
 
-constexpr double kPeriod = 0.04;  // s, one frame
+constexpr double kGateFramePeriod = 0.04;  // s, one frame
 
-double medianErrorDeg(const ModelFreeResult& result, const Ellipsoid& ellipsoid, const Pose& pose) {
+double gatedMedianErrorDeg(const ModelFreeResult& result, const Ellipsoid& ellipsoid, const Pose& pose) {
   std::vector<double> errors;
   for (std::size_t i = 0; i < result.points.size(); ++i)
     errors.push_back(testing::angleBetween(result.normals[i], ellipsoid.normalAt(pose, result.points[i])) * 180 / M_PI);
@@ -32,7 +32,7 @@ ModelFreeConfig gated(double min_motion) {
 // The crossing twist moves the probe 0.092 mm + length_scale * 1.5 mrad = 0.107 mm per frame.
 double motionPerFrame() {
   const Pose start = testing::ellipsoidStartPose();
-  const Pose next = applyBodyTwist(start, testing::ellipsoidCrossingTwist(), kPeriod);
+  const Pose next = applyBodyTwist(start, testing::ellipsoidCrossingTwist(), kGateFramePeriod);
   return positionDistance(start, next) + 0.01 * rotationDistance(start, next);
 }
 
@@ -44,7 +44,7 @@ TEST(UpdateGate, OffByDefaultEveryFrameUpdates) {
   for (int k = 0; k < 40; ++k) {
     pipeline.update(ellipsoid.section(pose, 517), pose);
     EXPECT_EQ(pipeline.estimator().framesUsed(), k + 1);
-    pose = applyBodyTwist(pose, testing::ellipsoidCrossingTwist() / 100.0, kPeriod);  // nearly still
+    pose = applyBodyTwist(pose, testing::ellipsoidCrossingTwist() / 100.0, kGateFramePeriod);  // nearly still
   }
 }
 
@@ -58,7 +58,7 @@ TEST(UpdateGate, SkipsUpdatesUntilTheProbeHasMovedThenUpdates) {
   // The start-up is never gated: n_ls frames, n_ls updates.
   for (int k = 0; k < n_ls; ++k) {
     pipeline.update(ellipsoid.section(pose, 517), pose);
-    pose = applyBodyTwist(pose, testing::ellipsoidCrossingTwist(), kPeriod);
+    pose = applyBodyTwist(pose, testing::ellipsoidCrossingTwist(), kGateFramePeriod);
   }
   ASSERT_EQ(pipeline.estimator().framesUsed(), n_ls);
   // Then frame n_ls + 2 (0.32 mm from the last update, frame n_ls - 1) updates, the two before do not.
@@ -71,8 +71,8 @@ TEST(UpdateGate, SkipsUpdatesUntilTheProbeHasMovedThenUpdates) {
     const bool updated = used.back() > (used.size() > 1 ? used[used.size() - 2] : n_ls);
     EXPECT_EQ(updated, pipeline.estimator().parameterVector(11) != before) << "frame " << k;
     // Skipped or not, the normals are those of this frame's contour, not a stale copy.
-    EXPECT_LT(medianErrorDeg(r, ellipsoid, pose), 0.1) << "frame " << k;
-    pose = applyBodyTwist(pose, testing::ellipsoidCrossingTwist(), kPeriod);
+    EXPECT_LT(gatedMedianErrorDeg(r, ellipsoid, pose), 0.1) << "frame " << k;
+    pose = applyBodyTwist(pose, testing::ellipsoidCrossingTwist(), kGateFramePeriod);
   }
   EXPECT_EQ(used,
             (std::vector<long>{n_ls, n_ls, n_ls + 1, n_ls + 1, n_ls + 1, n_ls + 2, n_ls + 2, n_ls + 2, n_ls + 3}));
@@ -84,13 +84,13 @@ TEST(UpdateGate, AStillProbeNeverUpdatesAndKeepsItsNormals) {
   Pose pose = testing::ellipsoidStartPose();
   for (int k = 0; k < 40; ++k) {
     pipeline.update(ellipsoid.section(pose, 517), pose);
-    pose = applyBodyTwist(pose, testing::ellipsoidCrossingTwist(), kPeriod);
+    pose = applyBodyTwist(pose, testing::ellipsoidCrossingTwist(), kGateFramePeriod);
   }
   ModelFreeResult r = pipeline.update(ellipsoid.section(pose, 517), pose);  // may update: moved since the last
   const long used = pipeline.estimator().framesUsed();
   for (int k = 0; k < 200; ++k) r = pipeline.update(ellipsoid.section(pose, 517), pose);
   EXPECT_EQ(pipeline.estimator().framesUsed(), used);
-  EXPECT_LT(medianErrorDeg(r, ellipsoid, pose), 0.1);
+  EXPECT_LT(gatedMedianErrorDeg(r, ellipsoid, pose), 0.1);
   EXPECT_NE(r.status.reason.find("no excitation"), std::string::npos) << r.status.reason;  // still reported
 }
 
@@ -109,13 +109,13 @@ double creepingError(double min_motion) {
   Pose pose = testing::ellipsoidStartPose();
   for (int k = 0; k < 60; ++k) {  // the start-up at crossing speed (the open loop)
     pipeline.update(noisy(ellipsoid.section(pose, 517)), pose);
-    pose = applyBodyTwist(pose, testing::ellipsoidCrossingTwist(), kPeriod);
+    pose = applyBodyTwist(pose, testing::ellipsoidCrossingTwist(), kGateFramePeriod);
   }
   std::vector<double> errors;
   for (int k = 0; k < 600; ++k) {
     const ModelFreeResult r = pipeline.update(noisy(ellipsoid.section(pose, 517)), pose);
-    if (k >= 400) errors.push_back(medianErrorDeg(r, ellipsoid, pose));
-    pose = applyBodyTwist(pose, testing::ellipsoidCrossingTwist() / 20.0, kPeriod);
+    if (k >= 400) errors.push_back(gatedMedianErrorDeg(r, ellipsoid, pose));
+    pose = applyBodyTwist(pose, testing::ellipsoidCrossingTwist() / 20.0, kGateFramePeriod);
   }
   return testing::quantile(errors, 0.5);
 }

@@ -59,7 +59,7 @@ TEST(MovingObject, BreathingCompensatedTracksAtLeastThreeTimesCloser) {
 // A tray moved by hand (waypoints, translation and rotation) under an asymmetric union seen with six
 // features: the pose relative to the moving object is held. Measured: none 9.27 RMS |s - s*| (phi2
 // dominates), 1.06 mm / 0.111 rad; kalman 0.204, 1.53e-5 m / 1.53e-4 rad.
-const char* kTray = R"(
+const char* kMovingTray = R"(
 phantom:
   shapes:
     - {type: ellipsoid, semi_axes: [0.012, 0.02, 0.03]}
@@ -77,7 +77,7 @@ motion:
 )";
 
 TEST(MovingObject, SixFeaturesHoldThePoseOnAMovedTray) {
-  config::Scenario s = scenarioFromYaml(YAML::Load(kTray));
+  config::Scenario s = scenarioFromYaml(YAML::Load(kMovingTray));
   const TargetResult none = runWith(s, Type::None);
   const TargetResult kalman = runWith(s, Type::Kalman);
   EXPECT_GT(none.tracking_position_error_rms, 0.85 * 1.06e-3);
@@ -89,7 +89,7 @@ TEST(MovingObject, SixFeaturesHoldThePoseOnAMovedTray) {
 // In contact at 2 N under force control, the organ moving under a still skin (lateral and
 // elevation, a tilt): the force loop keeps 2 N and the feed-forward the section. Measured: none
 // 2.51e-3, kalman 2.22e-4; force mean 1.9992 N, RMS error 0.0513 N, max 2.20 N (kalman).
-const char* kContact = R"(
+const char* kMovingContact = R"(
 phantom:
   shapes:
     - {type: ellipsoid, semi_axes: [0.01, 0.025, 0.04], pose: [0, 0.045, 0, 0, 0, 0]}
@@ -107,7 +107,7 @@ motion: {type: periodic, amplitude: [0.004, 0, 0.006, 0, 0.03, 0], period: 5.0, 
 )";
 
 TEST(MovingObject, InContactTheOrganMovesUnderTheSkin) {
-  config::Scenario s = scenarioFromYaml(YAML::Load(kContact));
+  config::Scenario s = scenarioFromYaml(YAML::Load(kMovingContact));
   const TargetResult none = runWith(s, Type::None);
   const TargetResult kalman = runWith(s, Type::Kalman);
   EXPECT_LT(3 * kalman.tracking_error_rms, none.tracking_error_rms);
@@ -128,9 +128,10 @@ TEST(MovingObject, StaticRunsReportNoTracking) {
   EXPECT_FALSE(r.hasObjectMotion());
 }
 
-std::string errorOf(const std::string& extra) {
+std::string movingErrorOf(const std::string& extra) {
   try {
-    scenarioFromYaml(YAML::Load(std::string(kContact).substr(0, std::string(kContact).find("motion:")) + extra));
+    scenarioFromYaml(
+        YAML::Load(std::string(kMovingContact).substr(0, std::string(kMovingContact).find("motion:")) + extra));
   } catch (const std::exception& e) {
     return e.what();
   }
@@ -138,23 +139,27 @@ std::string errorOf(const std::string& extra) {
 }
 
 TEST(MovingObject, BadKeysAreNamed) {
-  EXPECT_NE(errorOf("motion: {type: sway}").find("motion.type"), std::string::npos);
-  EXPECT_NE(errorOf("motion: {type: periodic, amplitude: [0, 0, 0.01, 0, 0, 0], period: -4}").find("motion.period"),
+  EXPECT_NE(movingErrorOf("motion: {type: sway}").find("motion.type"), std::string::npos);
+  EXPECT_NE(
+      movingErrorOf("motion: {type: periodic, amplitude: [0, 0, 0.01, 0, 0, 0], period: -4}").find("motion.period"),
+      std::string::npos);
+  EXPECT_NE(movingErrorOf("motion: {type: periodic, amplitude: [0, 0, 0.01], period: 4}").find("motion.amplitude"),
             std::string::npos);
-  EXPECT_NE(errorOf("motion: {type: periodic, amplitude: [0, 0, 0.01], period: 4}").find("motion.amplitude"),
-            std::string::npos);
-  EXPECT_NE(errorOf("motion: {type: waypoints, times: [1, 1], poses: [[0,0,0,0,0,0],[0,0,0,0,0,0]]}")
+  EXPECT_NE(movingErrorOf("motion: {type: waypoints, times: [1, 1], poses: [[0,0,0,0,0,0],[0,0,0,0,0,0]]}")
                 .find("increase strictly"),
             std::string::npos);
-  EXPECT_NE(errorOf("motion: {type: waypoints, times: [1, 2], poses: [[0,0,0,0,0,0]]}").find("motion.poses"),
+  EXPECT_NE(movingErrorOf("motion: {type: waypoints, times: [1, 2], poses: [[0,0,0,0,0,0]]}").find("motion.poses"),
             std::string::npos);
-  EXPECT_NE(errorOf("motion: {type: periodic, amplitude: [0,0,0,0,0,0], period: 4, speed: 2}").find("motion.speed"),
+  EXPECT_NE(
+      movingErrorOf("motion: {type: periodic, amplitude: [0,0,0,0,0,0], period: 4, speed: 2}").find("motion.speed"),
+      std::string::npos);
+  EXPECT_NE(movingErrorOf("compensation: periodic").find("needs its period"), std::string::npos);
+  EXPECT_NE(movingErrorOf("compensation: lms").find("compensation"), std::string::npos);
+  EXPECT_NE(movingErrorOf("compensation: {type: kalman, measurement_sigma: 0}").find("measurement_sigma"),
             std::string::npos);
-  EXPECT_NE(errorOf("compensation: periodic").find("needs its period"), std::string::npos);
-  EXPECT_NE(errorOf("compensation: lms").find("compensation"), std::string::npos);
-  EXPECT_NE(errorOf("compensation: {type: kalman, measurement_sigma: 0}").find("measurement_sigma"), std::string::npos);
-  EXPECT_NE(errorOf("compensation: {type: periodic, period: 4, harmonics: 40}").find("harmonics"), std::string::npos);
-  EXPECT_EQ(errorOf("compensation: none"), "");
+  EXPECT_NE(movingErrorOf("compensation: {type: periodic, period: 4, harmonics: 40}").find("harmonics"),
+            std::string::npos);
+  EXPECT_EQ(movingErrorOf("compensation: none"), "");
 }
 
 }  // namespace

@@ -29,7 +29,7 @@ features: [xg, yg, alpha, sqrt_a, l1]
 )" + extra;
 }
 
-SimulationResult run(const std::string& yaml) {
+SimulationResult runTwoSections(const std::string& yaml) {
   estimation_sim::registerNormalSources();
   imaging_sim::registerImagingModes();
   const config::Scenario s = config::scenarioFromYaml(YAML::Load(yaml));
@@ -41,8 +41,8 @@ SimulationResult run(const std::string& yaml) {
 // 2.5e-6 rad).
 TEST(TwoSections, FixTheSixDofOneSymmetricSectionCannot) {
   const std::string control = "control: {gain: 0.7, period: 0.04, max_iterations: 600, tolerance: 1.0e-6}\n";
-  const SimulationResult one = run(twoEllipsoids("sections: 1\n" + control));
-  const SimulationResult two = run(twoEllipsoids("sections: 2\n" + control));
+  const SimulationResult one = runTwoSections(twoEllipsoids("sections: 1\n" + control));
+  const SimulationResult two = runTwoSections(twoEllipsoids("sections: 2\n" + control));
   ASSERT_TRUE(one.ok && two.ok) << one.error << two.error;
   EXPECT_EQ(one.targets[0].constrained_dofs, 5);
   EXPECT_EQ(two.targets[0].constrained_dofs, 6);
@@ -57,7 +57,7 @@ TEST(TwoSections, FixTheSixDofOneSymmetricSectionCannot) {
 // Model-free (curved line, each section its own estimators) on binary images: measured 394
 // frames to 1e-6, 2.73e-5 m / 6.59e-4 rad.
 TEST(TwoSections, ModelFreeOnBinaryImagesRecoversThePose) {
-  const SimulationResult r = run(twoEllipsoids(R"(sections: 2
+  const SimulationResult r = runTwoSections(twoEllipsoids(R"(sections: 2
 normals: curved_line
 excitation: {velocity: [0.001, 0, -0.002, 0.01, 0.01, 0], iterations: 20}
 control: {gain: 0.7, period: 0.04, max_iterations: 600, tolerance: 1.0e-6}
@@ -73,7 +73,7 @@ probe_image: {width: 0.064, depth: 0.064, pixels: [640, 640]}
 // (the two keep their identities: s stays continuous). Model normals, to 2e-3: measured 303
 // frames, |s - s*| 1.82e-3, pose 2.86 mm / 0.078 rad (the snakes' bias bounds it).
 TEST(TwoSections, TwoSnakesTrackTwoSectionsOnBModeImages) {
-  const SimulationResult r = run(twoEllipsoids(R"(sections: 2
+  const SimulationResult r = runTwoSections(twoEllipsoids(R"(sections: 2
 control: {gain: 0.7, period: 0.04, max_iterations: 600, tolerance: 2.0e-3}
 imaging: bmode
 probe_image: {width: 0.064, depth: 0.064, pixels: [640, 640]}
