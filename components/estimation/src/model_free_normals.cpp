@@ -71,12 +71,15 @@ bool ModelFreeNormals::jumped(const Eigen::Matrix3Xd& points_initial, Estimation
   return true;
 }
 
+// Probe motion between two poses: m of translation + length_scale * rad of rotation.
+double ModelFreeNormals::motionBetween(const Pose& a, const Pose& b) const {
+  return positionDistance(a, b) + config_.estimator.length_scale * rotationDistance(a, b);
+}
+
 void ModelFreeNormals::trackExcitation(const Pose& world_T_probe, EstimationStatus& status) {
-  if (previous_pose_) {
-    const double motion = positionDistance(*previous_pose_, world_T_probe) +
-                          config_.estimator.length_scale * rotationDistance(*previous_pose_, world_T_probe);
-    still_frames_ = motion < config_.health.min_probe_motion ? still_frames_ + 1 : 0;
-  }
+  if (previous_pose_)
+    still_frames_ =
+        motionBetween(*previous_pose_, world_T_probe) < config_.health.min_probe_motion ? still_frames_ + 1 : 0;
   previous_pose_ = world_T_probe;
   if (still_frames_ >= config_.health.still_frames_for_degraded)
     status.downgrade(Health::Degraded, "no excitation: probe still for " + std::to_string(still_frames_) + " frames");
@@ -86,9 +89,7 @@ void ModelFreeNormals::trackExcitation(const Pose& world_T_probe, EstimationStat
 // stretch the open loop (tried on X4: worse, the probe drifts further from the target).
 bool ModelFreeNormals::gated(const Pose& world_T_probe) const {
   if (config_.gate.min_motion <= 0.0 || !last_update_pose_ || estimator_->warmingUp()) return false;
-  const double motion = positionDistance(*last_update_pose_, world_T_probe) +
-                        config_.estimator.length_scale * rotationDistance(*last_update_pose_, world_T_probe);
-  return motion < config_.gate.min_motion;
+  return motionBetween(*last_update_pose_, world_T_probe) < config_.gate.min_motion;
 }
 
 std::vector<Eigen::Vector3d> normalsAtContourVertices(const ModelFreeResult& result,

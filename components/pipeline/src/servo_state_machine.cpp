@@ -244,11 +244,7 @@ ServoStep ServoStateMachine::servoStep(const ServoFrame& frame) {
         << " servo frames (a fold of the pose-to-features map or a local minimum; more or other features, or a "
            "second section, may remove it)";
     reason_ = why.str();
-    ServoStep out = base();
-    out.phase = ServoPhase::Servo;
-    out.end = TargetEnd::Abandoned;
-    report(m, out);
-    return out;  // zero command
+    return endStep(m, TargetEnd::Abandoned);  // zero command
   }
   const ControlCommand command = law_.compute(m.L, feedforward_.lawError(frame.sequence, m.error, frame.probe_twist));
   step.control_status = command.status;
@@ -269,11 +265,8 @@ ServoStep ServoStateMachine::servoStep(const ServoFrame& frame) {
     state_ = ServoState::Fault;
     reason_ = std::string(kAbandonedPrefix) + "not reached within max_iterations (" +
               std::to_string(settings_.max_iterations) + "), |s - s*| = " + std::to_string(step.error_norm);
-    ServoStep out = base();
-    out.phase = ServoPhase::Servo;
-    out.end = TargetEnd::Unreached;
+    ServoStep out = endStep(m, TargetEnd::Unreached);
     out.control_status = command.status;
-    report(m, out);
     return out;  // zero command: the last frame's command is not applied, as in the simulated loop
   }
   step.command = command.velocity;
@@ -321,6 +314,15 @@ ServoStep ServoStateMachine::faultStep(ServoStep step, const std::string& reason
   return step;
 }
 
+// The servo frame a target ends on without being reached: its features, a zero command.
+ServoStep ServoStateMachine::endStep(const Measurement& m, TargetEnd end) const {
+  ServoStep out = base();
+  out.phase = ServoPhase::Servo;
+  out.end = end;
+  report(m, out);
+  return out;
+}
+
 // One servo frame's progress check (ServoSettings::stall_frames).
 // Within kStallFloor x the tolerance a loop sits near its floor (a tight tolerance, pixel or
 // numerical noise), not on a fold: V1 to 1e-9 spends 250 frames between 3e-9 and 1e-9. (The default
@@ -328,12 +330,7 @@ ServoStep ServoStateMachine::faultStep(ServoStep step, const std::string& reason
 bool ServoStateMachine::stalled(double error_norm) {
   constexpr double kStallFloor = 10.0;
   if (settings_.stall_frames <= 0 || settings_.run_to_horizon) return false;
-  if (error_norm < kStallFloor * tolerance()) {
-    since_progress_ = 0;
-    progress_mark_ = error_norm;
-    return false;
-  }
-  if (!(error_norm >= settings_.stall_ratio * progress_mark_)) {
+  if (error_norm < kStallFloor * tolerance() || !(error_norm >= settings_.stall_ratio * progress_mark_)) {
     progress_mark_ = error_norm;
     since_progress_ = 0;
     return false;

@@ -138,6 +138,15 @@ class Loop {
   /// The probe pose relative to the object at rest (the pose itself for a static object).
   Pose objectView(const Pose& world_T_probe) const { return scenario_.world.motion.objectView(world_T_probe, now()); }
 
+  // What the world is at this frame: time, probe pose, the force sensor's sample (contact runs),
+  // the object's displacement (moving objects).
+  void traceWorld(TraceRow& r) const {
+    r.time = now();
+    r.pose = motion_.pose().toVector();
+    r.wrench = motion_.reading(r.time);
+    if (scenario_.world.motion.moving()) r.object = scenario_.world.motion.displacementVector(r.time);
+  }
+
   // One frame through the state machine, traced.
   pipeline::ServoStep frame(int target, TraceRow& r, std::optional<Observation>& obs) {
     std::string problem;
@@ -151,12 +160,11 @@ class Loop {
         obs ? machine_.onFrame({static_cast<std::uint64_t>(frame_), obs->sections, obs->warming_up, probe_twist})
             : machine_.onBadFrame(problem);
     r = TraceRow{};
-    r.time = frame_ * scenario_.servo.control.period;
+    traceWorld(r);
     r.target = target;
     r.phase = step.phase == Phase::None ? Phase::Servo : step.phase;
     r.iteration = r.phase == phase_ ? ++phase_frame_ : (phase_frame_ = 0);
     phase_ = r.phase;
-    r.pose = motion_.pose().toVector();
     r.s_star = targets_[target].desired.s_star;
     if (step.has_features) {
       r.s = step.s;
@@ -168,8 +176,6 @@ class Loop {
       r.normal_error_max_deg = obs->normal_error_max_deg;
     }
     r.velocity = step.command;
-    r.wrench = motion_.reading(r.time);  // contact runs: the force sensor's sample at the frame
-    if (scenario_.world.motion.moving()) r.object = scenario_.world.motion.displacementVector(r.time);
     r.status = statusOf(step, obs ? std::string() : problem);
     result_.trace.push_back(r);
     if (obs && perception_.on_frame) perception_.on_frame(frame_, motion_.pose(), obs->sections, current_desired_);
@@ -240,13 +246,10 @@ class Loop {
   // A frame period of the force loop alone (no image used), traced.
   void forceRow(Phase phase, long n, const std::string& status) {
     TraceRow r;
-    r.time = frame_ * scenario_.servo.control.period;
+    traceWorld(r);
     r.target = static_cast<int>(result_.targets.size());
     r.phase = phase;
     r.iteration = static_cast<int>(n);
-    r.pose = motion_.pose().toVector();
-    r.wrench = motion_.reading(r.time);
-    if (scenario_.world.motion.moving()) r.object = scenario_.world.motion.displacementVector(r.time);
     r.status = status;
     result_.trace.push_back(r);
     move(Twist::Zero());

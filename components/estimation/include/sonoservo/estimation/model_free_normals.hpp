@@ -98,6 +98,7 @@ class ModelFreeNormals {
   bool jumped(const Eigen::Matrix3Xd& points_initial, EstimationStatus& status) const;
   void trackExcitation(const Pose& world_T_probe, EstimationStatus& status);
   bool gated(const Pose& world_T_probe) const;  ///< true: skip this frame's update (UpdateGate)
+  double motionBetween(const Pose& a, const Pose& b) const;
 
   ModelFreeConfig config_;
   std::unique_ptr<NormalEstimator> estimator_;

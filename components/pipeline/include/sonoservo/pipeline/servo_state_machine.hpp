@@ -144,6 +144,7 @@ class ServoStateMachine {
   ServoStep faultStep(ServoStep step, const std::string& reason);
   void finishTarget(ServoStep& step);
   bool stalled(double error_norm);
+  ServoStep endStep(const Measurement& m, TargetEnd end) const;
   bool lastTarget() const { return target_ && target_->id + 1 >= settings_.target_count; }
 
   ServoSettings settings_;
