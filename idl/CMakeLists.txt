@@ -67,3 +67,17 @@ target_include_directories(sonoservo_idl_cyclone SYSTEM PUBLIC ${generated_root}
 target_link_libraries(sonoservo_idl_cyclone PUBLIC CycloneDDS::ddsc)
 target_compile_options(sonoservo_idl_cyclone PRIVATE -w)
 set_target_properties(sonoservo_idl_cyclone PROPERTIES SONOSERVO_GENERATED_CODE ON)
+
+# ROS 2 .msg definitions of the same structs (recordings name and describe their types the way rosbag2
+# does): generated from the IDL, never written by hand.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(ros2msg_source ${generated_root}/sonoservo/msgs/ros2/ros2_definitions.cpp)
+add_custom_command(
+  OUTPUT ${ros2msg_source}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${generated_root}/sonoservo/msgs/ros2
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/idl_to_ros2msg.py ${ros2msg_source} ${idl_files}
+  DEPENDS ${idl_files} ${CMAKE_CURRENT_SOURCE_DIR}/idl_to_ros2msg.py
+  COMMENT "idl_to_ros2msg: ROS 2 .msg definitions from idl/"
+  VERBATIM)
+add_library(sonoservo_idl_ros2msg STATIC ${ros2msg_source} src/ros2_schema_lookup.cpp)
+target_include_directories(sonoservo_idl_ros2msg PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

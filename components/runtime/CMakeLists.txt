@@ -30,6 +30,7 @@ add_library(sonoservo_runtime
   src/topic_discovery.cpp
   src/message_format.cpp
   src/logger.cpp
+  src/raw_message.cpp
 )
 target_include_directories(sonoservo_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(sonoservo_runtime

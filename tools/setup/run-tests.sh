@@ -3,6 +3,8 @@
 set -euo pipefail
 top=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 "$top/tools/setup/install-deps.sh"
+# npm oracles of the recording tests (tests/node).
+"$top/tools/setup/install-node-tools.sh"
 "$top/tools/setup/build.sh"
 cd "${BUILD_DIR:-$top/build}"
 ctest --output-on-failure -j "${JOBS:-$(nproc)}" --timeout 600

@@ -11,6 +11,9 @@ void addSimCommand(CLI::App& app);
 void addLaunchCommand(CLI::App& app);
 void addContainerCommand(CLI::App& app);
 void addTopicCommand(CLI::App& app);
+// Recordings (MCAP): cmd_record.cpp, cmd_play.cpp.
+void addRecordCommand(CLI::App& app);
+void addPlayCommand(CLI::App& app);
 
 /// Exit status for errors the user can fix (bad file, bad value); 1 is kept for failed runs.
 inline constexpr int kUsageError = 2;

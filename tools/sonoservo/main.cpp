@@ -33,6 +33,10 @@ int main(int argc, char** argv) {
   sonoservo::cli::addContainerCommand(app);
   sonoservo::cli::addTopicCommand(app);
 #endif
+#ifdef HAVE_SONOSERVO_RECORDING
+  sonoservo::cli::addRecordCommand(app);
+  sonoservo::cli::addPlayCommand(app);
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

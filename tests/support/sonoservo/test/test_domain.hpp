@@ -4,7 +4,7 @@
 // Each area keeps to its offsets (the domains of the default base):
 //   tests/dds        0-39   (150-189)     tests/perception  40-49  (190-199)
 //   tests/graph     50-74   (200-224)     tests/install     75     (225, test_install.sh)
-//   tests/netns     76-79   (226-229)
+//   tests/netns     76-79   (226-229)     tests/recording   80-82  (230-232)
 // Domain ids above 232 do not fit Fast DDS's port formula (7400 + 250 * domain + ...).
 #include <cstdlib>
 #include <stdexcept>
@@ -13,10 +13,10 @@
 namespace sonoservo::test {
 
 inline constexpr int kDefaultTestDomainBase = 150;
-inline constexpr int kMaxTestDomainOffset = 79;
+inline constexpr int kMaxTestDomainOffset = 82;
 
-/// Throws std::invalid_argument for an offset out of 0..79 or a base that is not an integer with
-/// base + 79 <= 232.
+/// Throws std::invalid_argument for an offset out of 0..82 or a base that is not an integer with
+/// base + 82 <= 232.
 inline int testDomain(int offset) {
   if (offset < 0 || offset > kMaxTestDomainOffset)
     throw std::invalid_argument("test domain offset " + std::to_string(offset) + " is not in 0.." +

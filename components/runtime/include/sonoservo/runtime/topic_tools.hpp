@@ -5,6 +5,8 @@
 #include <sonoservo/runtime/transport.hpp>
 
 #include <chrono>
+#include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -16,6 +18,24 @@ struct DiscoveredTopic {
   std::string typeName;  ///< DDS type name
   int writers = 0;
   int readers = 0;
+  /// QoS offered by the first writer seen (reliability, durability, deadline, lifespan, liveliness
+  /// lease; depth is not announced in discovery and stays 1); empty while no writer was seen.
+  std::optional<QosProfile> offered;
+};
+
+/// A participant that only listens to discovery, for as long as it lives (record's topic finder).
+class TopicWatcher {
+ public:
+  explicit TopicWatcher(const TransportOptions& options);  ///< throws std::runtime_error if DDS refuses
+  ~TopicWatcher();
+  TopicWatcher(const TopicWatcher&) = delete;
+  TopicWatcher& operator=(const TopicWatcher&) = delete;
+  /// Every topic seen so far, sorted by name.
+  std::vector<DiscoveredTopic> topics();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
 };
 
 /// Joins the domain with `options` (vendor, domain) for `listenFor` and reports every topic seen in

@@ -1,0 +1,90 @@
+#include "compression.hpp"
+
+#include <lz4frame.h>
+#include <zstd.h>
+
+namespace sonoservo::mcap::detail {
+
+namespace {
+
+std::vector<std::uint8_t> zstdCompress(std::span<const std::uint8_t> data, int level) {
+  std::vector<std::uint8_t> out(ZSTD_compressBound(data.size()));
+  const std::size_t n = ZSTD_compress(out.data(), out.size(), data.data(), data.size(), level);
+  if (ZSTD_isError(n)) throw WriteError(std::string("zstd: ") + ZSTD_getErrorName(n));
+  out.resize(n);
+  return out;
+}
+
+std::vector<std::uint8_t> lz4Compress(std::span<const std::uint8_t> data, int level) {
+  LZ4F_preferences_t prefs{};
+  prefs.compressionLevel = level;
+  prefs.frameInfo.contentSize = data.size();
+  std::vector<std::uint8_t> out(LZ4F_compressFrameBound(data.size(), &prefs));
+  const std::size_t n = LZ4F_compressFrame(out.data(), out.size(), data.data(), data.size(), &prefs);
+  if (LZ4F_isError(n)) throw WriteError(std::string("lz4: ") + LZ4F_getErrorName(n));
+  out.resize(n);
+  return out;
+}
+
+std::vector<std::uint8_t> zstdDecompress(std::span<const std::uint8_t> data, std::uint64_t size, std::uint64_t at) {
+  std::vector<std::uint8_t> out(static_cast<std::size_t>(size));
+  const std::size_t n = ZSTD_decompress(out.data(), out.size(), data.data(), data.size());
+  if (ZSTD_isError(n)) throw FormatError(at, std::string("corrupt zstd chunk: ") + ZSTD_getErrorName(n));
+  if (n != size)
+    throw FormatError(at, "zstd chunk holds " + std::to_string(n) + " bytes, its record says " + std::to_string(size));
+  return out;
+}
+
+std::vector<std::uint8_t> lz4Decompress(std::span<const std::uint8_t> data, std::uint64_t size, std::uint64_t at) {
+  LZ4F_dctx* ctx = nullptr;
+  if (LZ4F_isError(LZ4F_createDecompressionContext(&ctx, LZ4F_VERSION))) throw FormatError(at, "lz4: no context");
+  std::vector<std::uint8_t> out(static_cast<std::size_t>(size));
+  std::size_t produced = 0, consumed = 0;
+  std::size_t status = 1;
+  while (status != 0 && consumed < data.size()) {
+    std::size_t dst = out.size() - produced, src = data.size() - consumed;
+    status = LZ4F_decompress(ctx, out.data() + produced, &dst, data.data() + consumed, &src, nullptr);
+    if (LZ4F_isError(status)) {
+      LZ4F_freeDecompressionContext(ctx);
+      throw FormatError(at, std::string("corrupt lz4 chunk: ") + LZ4F_getErrorName(status));
+    }
+    produced += dst;
+    consumed += src;
+    if (dst == 0 && src == 0) break;  // output full and the frame wants more: sizes disagree
+  }
+  LZ4F_freeDecompressionContext(ctx);
+  if (status != 0 || produced != size)
+    throw FormatError(at, "lz4 chunk holds " + std::to_string(produced) + " bytes (frame " +
+                              (status == 0 ? "complete" : "incomplete") + "), its record says " +
+                              std::to_string(size));
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> compress(Compression compression, std::span<const std::uint8_t> data, int level) {
+  switch (compression) {
+    case Compression::Zstd:
+      return zstdCompress(data, level);
+    case Compression::Lz4:
+      return lz4Compress(data, level);
+    case Compression::None:
+      break;
+  }
+  return {data.begin(), data.end()};
+}
+
+std::vector<std::uint8_t> decompress(const std::string& compression, std::span<const std::uint8_t> data,
+                                     std::uint64_t uncompressedSize, std::uint64_t offset) {
+  if (compression.empty()) {
+    if (data.size() != uncompressedSize)
+      throw FormatError(offset, "uncompressed chunk of " + std::to_string(data.size()) + " bytes, its record says " +
+                                    std::to_string(uncompressedSize));
+    return {data.begin(), data.end()};
+  }
+  if (compression == "zstd") return zstdDecompress(data, uncompressedSize, offset);
+  if (compression == "lz4") return lz4Decompress(data, uncompressedSize, offset);
+  throw FormatError(offset, "unknown chunk compression '" + compression + "'");
+}
+
+}  // namespace sonoservo::mcap::detail

@@ -1,0 +1,185 @@
+#include <sonoservo/recording/player.hpp>
+
+#include <sonoservo/mcap/reader.hpp>
+#include <sonoservo/msgs/ros2_schema.hpp>
+#include <sonoservo/recording/ros2_layout.hpp>
+#include <sonoservo/runtime/raw_message.hpp>
+#include <sonoservo/runtime/topic_tools.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <set>
+#include <thread>
+
+namespace sonoservo::recording {
+
+void PlayerOptions::validate() const {
+  transport.validate();
+  if (input.empty()) throw std::invalid_argument("play: no input file");
+  if (!std::isfinite(rate) || rate <= 0 || rate > 1000) throw std::invalid_argument("play: --rate must be in (0, 1000]");
+  if (!std::isfinite(delay) || delay < 0 || delay > 60) throw std::invalid_argument("play: --delay must be in [0, 60] s");
+  for (const auto& t : topics) runtime::validateTopicName(ddsTopicName(t));
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// A channel that is played: its writer and what checks a message before it goes out.
+struct Output {
+  std::unique_ptr<runtime::RawWriter> writer;
+  std::unique_ptr<eprosima::fastdds::dds::TopicDataType> typed;  // decode check
+  void* scratch = nullptr;
+  std::size_t maxPayload = 0;
+  ~Output() {
+    if (typed && scratch) typed->deleteData(scratch);
+  }
+  bool decodes(std::span<const std::uint8_t> cdr) {
+    if (cdr.size() > maxPayload) return false;
+    eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(cdr.size()));
+    std::memcpy(payload.data, cdr.data(), cdr.size());
+    payload.length = static_cast<std::uint32_t>(cdr.size());
+    return typed->deserialize(&payload, scratch);
+  }
+};
+
+class Session {
+ public:
+  Session(const PlayerOptions& options, const std::atomic<bool>& stop,
+          const std::function<void(const PlayReport&)>& onPublished)
+      : options_(options), stop_(stop), onPublished_(onPublished), transport_(runtime::makeTransport(options.transport)) {
+    for (const auto& t : options.topics) wanted_.insert(ros2TopicName(ddsTopicName(t)));
+  }
+
+  PlayReport run() {
+    prepare();
+    if (!report_.error && options_.delay > 0) sleepFor(std::chrono::duration<double>(options_.delay));
+    do {
+      pass();
+      if (report_.error || report_.interrupted) break;
+      ++report_.loops;
+    } while (options_.loop && !stop_.load());
+    if (stop_.load()) report_.interrupted = true;
+    return report_;
+  }
+
+ private:
+  /// Creates the writers of the channels defined before the first message, so readers can match
+  /// before anything is published (channels defined later get theirs when they appear).
+  void prepare() {
+    mcap::ReadHandler h;
+    h.onSchema = [&](const mcap::Schema& s) { schemas_[s.id] = s; };
+    h.onChannel = [&](const mcap::Channel& c) { output(c); };
+    h.onMessage = [](const mcap::MessageView&, const mcap::Channel&) { return false; };
+    const auto r = mcap::readMcap(options_.input, h);
+    if (r.error) report_.error = r.error->what();
+  }
+
+  void pass() {
+    std::optional<std::uint64_t> t0;
+    Clock::time_point wall0;
+    mcap::ReadHandler h;
+    h.onSchema = [&](const mcap::Schema& s) { schemas_[s.id] = s; };
+    h.onChannel = [&](const mcap::Channel& c) { output(c); };
+    h.onMessage = [&](const mcap::MessageView& m, const mcap::Channel& c) {
+      if (stop_.load()) {
+        report_.interrupted = true;
+        return false;
+      }
+      Output* out = output(c);
+      if (!out) return true;
+      if (!t0) {
+        t0 = m.logTime;
+        wall0 = Clock::now();
+      }
+      if (m.logTime > *t0) {
+        const auto offset = std::chrono::nanoseconds(static_cast<std::int64_t>((m.logTime - *t0) / options_.rate));
+        if (!sleepUntil(wall0 + offset)) return false;
+      }
+      publish(*out, m);
+      return true;
+    };
+    const auto r = mcap::readMcap(options_.input, h);
+    if (r.error) report_.error = r.error->what();
+  }
+
+  void publish(Output& out, const mcap::MessageView& m) {
+    if (!out.decodes(m.data)) {
+      ++report_.undecodable;
+      return;
+    }
+    runtime::RawSample sample{{m.data.begin(), m.data.end()}};
+    out.writer->write(&sample);
+    ++report_.published;
+    if (onPublished_) onPublished_(report_);
+  }
+
+  /// The output of a channel (created at its first sight), or nullptr when it is not played.
+  Output* output(const mcap::Channel& c) {
+    if (auto it = outputs_.find(c.id); it != outputs_.end()) return it->second.get();
+    auto& slot = outputs_[c.id];
+    if (!wanted_.empty() && !wanted_.contains(c.topic)) return nullptr;
+    const auto warn = [&](const std::string& why) {
+      report_.warnings.push_back("skipping " + c.topic + ": " + why);
+      return nullptr;
+    };
+    const auto schema = schemas_.find(c.schemaId);
+    if (schema == schemas_.end()) return warn("no schema");
+    if (schema->second.encoding != kSchemaEncoding || c.messageEncoding != kMessageEncoding)
+      return warn("encoding " + schema->second.encoding + "/" + c.messageEncoding + ", not ros2msg/cdr");
+    const auto* ros2 = msgs::findRos2SchemaByName(schema->second.name);
+    const auto* type = ros2 ? runtime::findMessageType(ros2->ddsTypeName) : nullptr;
+    if (!type) return warn("schema '" + schema->second.name + "' is not a type of this project");
+    runtime::QosProfile qos = runtime::qos::stream();
+    if (auto q = c.metadata.find(kQosKey); q != c.metadata.end() && !q->second.empty()) {
+      try {
+        qos = qosFromOfferedYaml(q->second);
+      } catch (const std::invalid_argument& e) {
+        report_.warnings.push_back(c.topic + ": recorded QoS unreadable (" + e.what() + "), playing reliable");
+      }
+    }
+    auto out = std::make_unique<Output>();
+    out->typed = type->createTypeSupport();
+    out->scratch = out->typed->createData();
+    out->maxPayload = type->maxPayloadBytes;
+    out->writer = transport_->createWriter(ddsTopicName(c.topic), runtime::rawMessageType(*type), qos);
+    slot = std::move(out);
+    return slot.get();
+  }
+
+  bool sleepUntil(Clock::time_point when) {
+    while (Clock::now() < when) {
+      if (stop_.load()) {
+        report_.interrupted = true;
+        return false;
+      }
+      std::this_thread::sleep_for(std::min<Clock::duration>(when - Clock::now(), std::chrono::milliseconds(20)));
+    }
+    return true;
+  }
+  void sleepFor(std::chrono::duration<double> d) {
+    sleepUntil(Clock::now() + std::chrono::duration_cast<Clock::duration>(d));
+  }
+
+  const PlayerOptions& options_;
+  const std::atomic<bool>& stop_;
+  const std::function<void(const PlayReport&)>& onPublished_;
+  std::unique_ptr<runtime::Transport> transport_;
+  std::set<std::string> wanted_;
+  std::map<std::uint16_t, mcap::Schema> schemas_;
+  std::map<std::uint16_t, std::unique_ptr<Output>> outputs_;  // nullptr: not played
+  PlayReport report_;
+};
+
+}  // namespace
+
+PlayReport play(const PlayerOptions& options, const std::atomic<bool>& stop,
+                const std::function<void(const PlayReport&)>& onPublished) {
+  options.validate();
+  Session session(options, stop, onPublished);
+  return session.run();
+}
+
+}  // namespace sonoservo::recording
