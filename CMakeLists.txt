@@ -54,6 +54,8 @@ if(SONOSERVO_WITH_DDS)
   sonoservo_add_subdirectory_if_present(components/launch)
   # Recording and replay of the graph's topics (MCAP files, ros2 layout).
   sonoservo_add_subdirectory_if_present(components/recording)
+  # Live views: a Foxglove WebSocket bridge and the live page.
+  sonoservo_add_subdirectory_if_present(components/bridge)
 else()
   # Without DDS only the DDS-free cores (guarded there), e.g. for the ASan tree.
   sonoservo_add_subdirectory_if_present(components/robot)

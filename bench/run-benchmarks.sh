@@ -3,7 +3,8 @@
 # benchmark tables of docs/benchmarks.md from them (tools/bench_tables.py --write). Commit the JSON with the docs.
 #
 #   bench/run-benchmarks.sh [bench_core bench_slicer ...]   (default: all; bench_graph_latency
-#                                                             runs whole graphs in real time, ~8 min)
+#                                                             runs whole graphs in real time, ~8 min;
+#                                                             bench_record_soak records for 10 min)
 # Environment: BUILD (build tree, default build), RESULTS (default bench/results),
 #              CPU (core the single-threaded benchmarks are pinned to, default 1),
 #              REPETITIONS (default 3; the tables use the median), GRAPH_ARGS (extra options of
@@ -22,7 +23,7 @@ mkdir -p "$RESULTS"
 # Single-threaded computations: pinned to one core.
 pinned=(bench_core bench_visp_moments bench_slicer bench_estimation bench_imaging)
 # Several processes / threads (DDS ping-pong, whole graphs): not pinned.
-free=(bench_dds_transport bench_graph_latency bench_force_loop)
+free=(bench_dds_transport bench_graph_latency bench_force_loop bench_record_soak)
 selected=("$@")
 [ ${#selected[@]} -gt 0 ] || selected=("${pinned[@]}" "${free[@]}")
 
@@ -50,6 +51,9 @@ for name in "${selected[@]}"; do
     bench_force_loop)
       echo "== $name (load average $(cut -d' ' -f1-3 /proc/loadavg))"
       "$BUILD/bin/$name" --seconds 60 --json "$RESULTS/$name.json" ;;
+    bench_record_soak)  # 10 minutes of the graph's streams through `sonoservo record`
+      echo "== $name (load average $(cut -d' ' -f1-3 /proc/loadavg))"
+      "$BUILD/bin/$name" --seconds "${SOAK_SECONDS:-600}" --json "$RESULTS/$name.json" ;;
     *) echo "run-benchmarks: unknown benchmark $name" >&2; exit 2 ;;
   esac
 done

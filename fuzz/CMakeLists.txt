@@ -26,6 +26,11 @@ sonoservo_add_fuzzer(contour_csv SOURCES fuzz_contour_csv.cpp ${PROJECT_SOURCE_D
 target_include_directories(fuzz_contour_csv PRIVATE ${PROJECT_SOURCE_DIR}/tools/sonoservo)
 sonoservo_add_fuzzer(contour_features SOURCES fuzz_contour_features.cpp LIBS sonoservo_core)
 
+# Recordings: MCAP files through the streaming reader (chunks, compression, CRCs).
+if(TARGET sonoservo_mcap)
+  sonoservo_add_fuzzer(mcap_reader SOURCES fuzz_mcap_reader.cpp LIBS sonoservo_mcap)
+endif()
+
 # YAML: the project's parsers on top of yaml-cpp.
 sonoservo_add_fuzzer(phantom_yaml SOURCES fuzz_phantom_yaml.cpp LIBS sonoservo_phantom yaml-cpp)
 sonoservo_add_fuzzer(scenario_yaml SOURCES fuzz_scenario_yaml.cpp LIBS sonoservo_config yaml-cpp)

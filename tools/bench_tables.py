@@ -222,6 +222,17 @@ def table_force_loop():
             f"ended {f['date']}, load average at the end {f['loadavg_at_end']}).\n")
 
 
+def table_record_soak():
+    f = load("bench_record_soak")
+    lines = ["| stream | rate | published | recorded | missing |", "|---|---:|---:|---:|---:|"]
+    for r in f["streams"]:
+        lines.append(f"| `{r['topic']}` | {r['rate_hz']:g} Hz | {group(r['published'])} | {group(r['recorded'])} | "
+                     f"{r['published'] - r['recorded']} |")
+    return ("\n".join(lines) + f"\n\nSource: `bench/results/bench_record_soak.json` ({f['seconds']:g} s, file "
+            f"{f['file_mb']:.0f} MB, {'complete' if f['file_complete'] else 'INCOMPLETE'}; {f['missing']} messages missing in all; "
+            f"ended {f['date']}, load average at the end {f['loadavg_at_end']}).\n")
+
+
 def group(n):
     """1234567 -> '1 234 567' (the docs' thousands separator)."""
     return f"{n:,}".replace(",", " ")
@@ -257,6 +268,7 @@ TABLES = {
     "graph_target": table_graph_target,
     "graph_streams": table_graph_streams,
     "force_loop": table_force_loop,
+    "record_soak": table_record_soak,
     "fuzz": table_fuzz,
 }
 
@@ -276,7 +288,7 @@ def main():
     mode = parser.add_mutually_exclusive_group(required=True)
     mode.add_argument("--write", action="store_true", help="rewrite the tables in the markdown files")
     mode.add_argument("--check", action="store_true", help="fail when a table differs from the JSON")
-    parser.add_argument("files", nargs="*", default=["docs/benchmarks.md", "docs/fuzzing.md"], help="markdown files (relative to the top)")
+    parser.add_argument("files", nargs="*", default=["docs/benchmarks.md", "docs/fuzzing.md", "docs/recording.md"], help="markdown files (relative to the top)")
     args = parser.parse_args()
     status = 0
     for f in args.files:

@@ -1,7 +1,8 @@
 // Writes a recording with the ecosystem's own libraries, not the project's: @mcap/core's McapWriter
 // (ros2 profile, lz4 chunks) and @foxglove/rosmsg2-serialization's MessageWriter, with the ROS 2
 // definitions written out here. 200 TwistStamped on /robot/cmd_twist at 100 Hz (linear.x = i mm/s,
-// header.stamp = i ms) and a PoseStamped on /robot/probe_pose every 10th (position.x = i x 0.1 mm).
+// header.stamp = i ms), a PoseStamped on /robot/probe_pose every 10th (position.x = i x 0.1 mm),
+// 5 messages of a type the project does not know on /acme/gadget, and one cut TwistStamped.
 //   node write_recording.mjs OUT.mcap
 import { McapWriter } from "@mcap/core";
 import { parse } from "@foxglove/rosmsg";
@@ -107,6 +108,14 @@ const poseChannel = await writer.registerChannel({
   messageEncoding: "cdr",
   metadata: new Map([["offered_qos_profiles", qos(1)]]),
 });
+// A type the player does not know (skipped with a warning) and, below, one cut message (not published).
+const gadgetSchema = await writer.registerSchema({ name: "acme_msgs/msg/Gadget", encoding: "ros2msg", data: enc.encode("int32 x\n") });
+const gadgetChannel = await writer.registerChannel({
+  topic: "/acme/gadget",
+  schemaId: gadgetSchema,
+  messageEncoding: "cdr",
+  metadata: new Map([["offered_qos_profiles", qos(1)]]),
+});
 const twistWriter = new MessageWriter(parse(twistStamped, { ros2: true }));
 const poseWriter = new MessageWriter(parse(poseStamped, { ros2: true }));
 const t0 = 1_700_000_000_000_000_000n;
@@ -126,5 +135,10 @@ for (let i = 0; i < 200; ++i) {
     await writer.addMessage({ channelId: poseChannel, sequence: i / 10, logTime, publishTime: logTime, data: poseWriter.writeMessage(pose) });
   }
 }
+const gadgetWriter = new MessageWriter(parse("int32 x\n", { ros2: true }));
+for (let i = 0; i < 5; ++i)
+  await writer.addMessage({ channelId: gadgetChannel, sequence: i, logTime: t0 + BigInt(i), publishTime: t0, data: gadgetWriter.writeMessage({ x: i }) });
+const cut = twistWriter.writeMessage({ header: { stamp: { sec: 0, nanosec: 0 }, frame_id: "probe" }, twist: { linear: { x: 9, y: 9, z: 9 }, angular: { x: 9, y: 9, z: 9 } } });
+await writer.addMessage({ channelId: twistChannel, sequence: 999, logTime: t0 + 1_990_000_000n, publishTime: t0, data: cut.subarray(0, 20) });
 await writer.end();
 await handle.close();

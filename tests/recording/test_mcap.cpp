@@ -42,7 +42,8 @@ Written writeFile(const fs::path& path, Compression compression, std::size_t chu
   options.chunkSize = chunkSize;
   Writer writer(path.string(), options);
   const std::string def = "float64 x\n";
-  const auto schema = writer.addSchema("test_msgs/msg/A", "ros2msg", {reinterpret_cast<const std::uint8_t*>(def.data()), def.size()});
+  const auto schema =
+      writer.addSchema("test_msgs/msg/A", "ros2msg", {reinterpret_cast<const std::uint8_t*>(def.data()), def.size()});
   const auto a = writer.addChannel(schema, "/a", "cdr", {{"offered_qos_profiles", ""}});
   const auto b = writer.addChannel(schema, "/b", "cdr", {});
   Written w;
@@ -107,8 +108,9 @@ TEST_P(McapRoundTrip, EveryMessageBackWithStatisticsAndCrcs) {
 
 INSTANTIATE_TEST_SUITE_P(Compressions, McapRoundTrip,
                          ::testing::Values(Compression::None, Compression::Zstd, Compression::Lz4),
-                         [](const auto& info) { return info.param == Compression::None ? std::string("none")
-                                                                                        : compressionName(info.param); });
+                         [](const auto& info) {
+                           return info.param == Compression::None ? std::string("none") : compressionName(info.param);
+                         });
 
 std::vector<char> bytesOf(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);

@@ -119,8 +119,9 @@ TEST_P(RecordGraph, EcosystemDecodersReadEveryMessage) {
                     "--domain", domain, "--out", (dir / "graph").string(), "--no-plots"},
                    dir / "graph.log");
   const fs::path file = dir / "graph.mcap";
-  ASSERT_EQ(runLogged(kExe, {"record", "--all", "--vendor", vendor, "--domain", domain, "--duration", "8", "-o",
-                             file.string(), "--quiet"},
+  ASSERT_EQ(runLogged(kExe,
+                      {"record", "--all", "--vendor", vendor, "--domain", domain, "--duration", "8", "-o",
+                       file.string(), "--quiet"},
                       dir / "record.log"),
             0)
       << slurp(dir / "record.log");
@@ -162,7 +163,8 @@ INSTANTIATE_TEST_SUITE_P(Vendors, RecordGraph, ::testing::Values("fastdds", "cyc
                          [](const auto& info) { return info.param; });
 
 // A file written by @mcap/core and @foxglove/rosmsg2-serialization (not by us) plays into a graph
-// reader of each vendor: every message, its values, at the recorded 100 Hz.
+// reader of each vendor: every message, its values, at the recorded 100 Hz; a channel of an unknown
+// type is skipped with a warning and a cut message is not published.
 TEST(PlayRecording, FileWrittenByTheEcosystemPlaysWithItsTiming) {
   const fs::path dir = freshDir("play_foreign");
   const fs::path file = dir / "foreign.mcap";
@@ -192,7 +194,13 @@ TEST(PlayRecording, FileWrittenByTheEcosystemPlaysWithItsTiming) {
                       dir / "play.log"),
             0)
       << slurp(dir / "play.log");
-  EXPECT_NE(slurp(dir / "play.log").find("published 220 messages"), std::string::npos) << slurp(dir / "play.log");
+  const std::string log = slurp(dir / "play.log");
+  EXPECT_NE(log.find("published 220 messages"), std::string::npos) << log;
+  // The unknown type is skipped with a warning, the cut message is refused, the rest plays.
+  EXPECT_NE(log.find("skipping /acme/gadget: schema 'acme_msgs/msg/Gadget' is not a type of this project"),
+            std::string::npos)
+      << log;
+  EXPECT_NE(log.find("1 messages did not decode as their type and were not published"), std::string::npos) << log;
   std::this_thread::sleep_for(300ms);
   std::lock_guard l(mutex);
   for (const auto& [name, list] : arrivals) {
@@ -215,8 +223,9 @@ TEST(PlayRecording, ReplayedImagesDriveSegmentation) {
     Background graph({"launch", std::string(SONOSERVO_BRINGUP_DIR) + "/sim_mixed.launch.yaml", "--scenario", scenario,
                       "--domain", domain, "--out", (dir / "graph").string(), "--no-plots"},
                      dir / "graph.log");
-    ASSERT_EQ(runLogged(kExe, {"record", "--topics", "/probe/image", "/probe/geometry", "--domain", domain,
-                               "--duration", "5", "-o", file.string(), "--quiet"},
+    ASSERT_EQ(runLogged(kExe,
+                        {"record", "--topics", "/probe/image", "/probe/geometry", "--domain", domain, "--duration", "5",
+                         "-o", file.string(), "--quiet"},
                         dir / "record.log"),
               0)
         << slurp(dir / "record.log");
@@ -227,16 +236,17 @@ TEST(PlayRecording, ReplayedImagesDriveSegmentation) {
   EXPECT_EQ(own.logTimes.size(), 2u);  // only the two topics asked for
   std::atomic<int> contours{0};
   auto transport = test::transportFor(runtime::Vendor::FastDds, std::stoi(domain), "replay_observer");
-  auto reader = transport->createReader("rt/segmentation/contour",
-                                        runtime::messageType<sonoservo_msgs::msg::dds_::Contour_>(),
-                                        runtime::qos::stream(), [&](void* sample, const runtime::SampleMeta&) {
-                                          if (!static_cast<sonoservo_msgs::msg::dds_::Contour_*>(sample)->points().empty())
-                                            ++contours;
-                                        });
+  auto reader =
+      transport->createReader("rt/segmentation/contour", runtime::messageType<sonoservo_msgs::msg::dds_::Contour_>(),
+                              runtime::qos::stream(), [&](void* sample, const runtime::SampleMeta&) {
+                                if (!static_cast<sonoservo_msgs::msg::dds_::Contour_*>(sample)->points().empty())
+                                  ++contours;
+                              });
   Background perception({"launch", (fs::path(SONOSERVO_RECORDING_TEST_DIR) / "replay_perception.launch.yaml").string(),
                          "--domain", domain, "--out", (dir / "perception").string(), "--no-plots"},
                         dir / "perception.log");
-  ASSERT_EQ(runLogged(kExe, {"play", file.string(), "--domain", domain, "--delay", "3", "--quiet"}, dir / "play.log"), 0)
+  ASSERT_EQ(runLogged(kExe, {"play", file.string(), "--domain", domain, "--delay", "3", "--quiet"}, dir / "play.log"),
+            0)
       << slurp(dir / "play.log");
   std::this_thread::sleep_for(500ms);
   // Every replayed image after the geometry is segmented (a few before it are refused, and say so).
@@ -258,9 +268,9 @@ TEST(PlayRecording, DamagedFilePlaysItsIntactPartAndNamesTheOffset) {
     std::ofstream out(file, std::ios::binary | std::ios::trunc);
     out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   }
-  const int status = runLogged(kExe, {"play", file.string(), "--domain", std::to_string(test::testDomain(82)),
-                                      "--delay", "0", "--rate", "10"},
-                               dir / "play.log");
+  const int status = runLogged(
+      kExe, {"play", file.string(), "--domain", std::to_string(test::testDomain(82)), "--delay", "0", "--rate", "10"},
+      dir / "play.log");
   const std::string log = slurp(dir / "play.log");
   EXPECT_EQ(status, 1) << log;
   EXPECT_NE(log.find("MCAP damaged at byte"), std::string::npos) << log;

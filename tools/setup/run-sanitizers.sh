@@ -22,10 +22,10 @@ common=(-G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
 # target must not define the same name in their anonymous namespaces (the tree would not compile).
 asan_unity=(-DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=8)
 # The CTest labels of those targets' tests: other areas' tests are registered in every tree too.
-asan_labels='^(core|estimation|phantom|imaging|servo|cli|robot|hardware|graph|pipeline|oracle)$'
+asan_labels='^(core|estimation|phantom|imaging|servo|cli|robot|hardware|graph|pipeline|oracle|recording)$'
 asan_targets=(test_core test_estimation test_phantom test_imaging test_servo test_sim_modes
               test_sim_imaging test_model_free_unions test_cli test_robot_sim test_hardware test_pipeline
-              test_visp_oracle)
+              test_visp_oracle test_mcap)
 # Closed-loop runs of 20 s to 250 s each under ASan (docs/sanitizers.md has the figures): they
 # repeat, thousands of times, the code their suite's shorter tests already run under ASan, and
 # together would take ~30 min on 2 cores. They run in the Release tree only.

@@ -22,8 +22,9 @@ struct PlayOptions {
 int playFile(const PlayOptions& o) {
   installStopSignals();
   recording::PlayerOptions options;
-  options.transport = transportFor(o.vendor, o.domain, "sonoservo/play",
-                                   o.interfaceAddress.empty() ? std::nullopt : std::optional(o.interfaceAddress), o.peers);
+  options.transport =
+      transportFor(o.vendor, o.domain, "sonoservo/play",
+                   o.interfaceAddress.empty() ? std::nullopt : std::optional(o.interfaceAddress), o.peers);
   options.input = o.input;
   options.rate = o.rate;
   options.loop = o.loop;
@@ -40,8 +41,8 @@ int playFile(const PlayOptions& o) {
   for (const auto& w : report.warnings) std::cerr << "play: warning: " << w << "\n";
   if (report.undecodable > 0)
     std::cerr << "play: " << report.undecodable << " messages did not decode as their type and were not published\n";
-  std::cout << "published " << report.published << " messages" << (report.loops > 1 ? " in " + std::to_string(report.loops) + " loops" : "")
-            << "\n";
+  std::cout << "published " << report.published << " messages"
+            << (report.loops > 1 ? " in " + std::to_string(report.loops) + " loops" : "") << "\n";
   if (report.error) {
     std::cerr << "play: error: " << *report.error << " (every message before it was played)\n";
     return 1;

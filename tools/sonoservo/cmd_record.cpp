@@ -24,14 +24,16 @@ struct RecordOptions {
 void progress(const recording::RecorderStats& s, bool final) {
   std::fprintf(stderr, "\rrecording: %zu topics, %llu messages, %.1f MB, %llu dropped, %llu lost%s", s.topics.size(),
                static_cast<unsigned long long>(s.messages), static_cast<double>(s.bytes) / 1e6,
-               static_cast<unsigned long long>(s.dropped), static_cast<unsigned long long>(s.lost), final ? "\n" : "  ");
+               static_cast<unsigned long long>(s.dropped), static_cast<unsigned long long>(s.lost),
+               final ? "\n" : "  ");
 }
 
 int record(const RecordOptions& o) {
   installStopSignals();
   recording::RecorderOptions options;
-  options.transport = transportFor(o.vendor, o.domain, "sonoservo/record",
-                                   o.interfaceAddress.empty() ? std::nullopt : std::optional(o.interfaceAddress), o.peers);
+  options.transport =
+      transportFor(o.vendor, o.domain, "sonoservo/record",
+                   o.interfaceAddress.empty() ? std::nullopt : std::optional(o.interfaceAddress), o.peers);
   options.output = o.output;
   options.topics = o.topics;
   options.all = o.all || o.topics.empty();

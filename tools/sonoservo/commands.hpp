@@ -14,6 +14,8 @@ void addTopicCommand(CLI::App& app);
 // Recordings (MCAP): cmd_record.cpp, cmd_play.cpp.
 void addRecordCommand(CLI::App& app);
 void addPlayCommand(CLI::App& app);
+// Live views: cmd_bridge.cpp.
+void addBridgeCommand(CLI::App& app);
 
 /// Exit status for errors the user can fix (bad file, bad value); 1 is kept for failed runs.
 inline constexpr int kUsageError = 2;

@@ -37,6 +37,9 @@ int main(int argc, char** argv) {
   sonoservo::cli::addRecordCommand(app);
   sonoservo::cli::addPlayCommand(app);
 #endif
+#ifdef HAVE_SONOSERVO_BRIDGE
+  sonoservo::cli::addBridgeCommand(app);
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -86,6 +86,7 @@ struct MissionComponent::Impl {
   std::string last_status = "no servo status yet";
   std::atomic<std::uint64_t> bad_poses{0};
   runtime::Publisher<msgs::ServoTarget_> target;
+  runtime::Publisher<msgs::Contour_> desired;  ///< the target's captured sections (live views draw them)
   runtime::Subscription<msgs::ServoStatus_> status;
   runtime::Subscription<msgs::ServoFeatures_> features;
   runtime::Subscription<geometry::TwistStamped_> commands;
@@ -130,7 +131,18 @@ struct MissionComponent::Impl {
     t.has_pose(true);  // informational: the servo uses s_star when it is given
     t.pose(graph::toPoseMsg(recorder->scenario().targets[index].pose));
     t.tolerance(recorder->scenario().servo.control.tolerance);
-    if (target.publish(t)) sent = index;
+    if (!target.publish(t)) return;
+    sent = index;
+    const auto& sections = recorder->target(index).sections;
+    for (std::size_t k = 0; k < sections.size(); ++k) {
+      msgs::Contour_ c;
+      c.header(t.header());
+      c.header().frame_id("probe");
+      c.section_id(static_cast<std::uint32_t>(k));
+      c.points(graph::toPointMsgs(sections[k].points));
+      c.quality(1.0);
+      desired.publish(c);
+    }
   }
 };
 
@@ -142,6 +154,9 @@ MissionComponent::MissionComponent(const runtime::ComponentOptions& options)
   auto& ctx = context();
   Impl* impl = impl_.get();
   impl->target = ctx.createPublisher<msgs::ServoTarget_>("servo/target", runtime::qos::latched());
+  runtime::QosProfile desired = runtime::qos::latched();
+  desired.depth = 4;  // one sample per section of the target (two-section targets, METHOD 10.3)
+  impl->desired = ctx.createPublisher<msgs::Contour_>("servo/desired_contour", desired);
   impl->status = ctx.createSubscription<msgs::ServoStatus_>(
       "servo/status", runtime::qos::latched(), [impl](const std::shared_ptr<const msgs::ServoStatus_>& m) {
         std::lock_guard lock(impl->mutex);

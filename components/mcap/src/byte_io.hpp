@@ -105,8 +105,8 @@ class ByteReader {
  private:
   void need(std::uint64_t n, const char* field) const {
     if (n > remaining())
-      fail(std::string("field '") + field + "' needs " + std::to_string(n) + " bytes, " +
-           std::to_string(remaining()) + " left in the record");
+      fail(std::string("field '") + field + "' needs " + std::to_string(n) + " bytes, " + std::to_string(remaining()) +
+           " left in the record");
   }
   std::span<const std::uint8_t> data_;
   std::uint64_t base_;

@@ -55,8 +55,7 @@ std::vector<std::uint8_t> lz4Decompress(std::span<const std::uint8_t> data, std:
   LZ4F_freeDecompressionContext(ctx);
   if (status != 0 || produced != size)
     throw FormatError(at, "lz4 chunk holds " + std::to_string(produced) + " bytes (frame " +
-                              (status == 0 ? "complete" : "incomplete") + "), its record says " +
-                              std::to_string(size));
+                              (status == 0 ? "complete" : "incomplete") + "), its record says " + std::to_string(size));
   return out;
 }
 
@@ -64,12 +63,9 @@ std::vector<std::uint8_t> lz4Decompress(std::span<const std::uint8_t> data, std:
 
 std::vector<std::uint8_t> compress(Compression compression, std::span<const std::uint8_t> data, int level) {
   switch (compression) {
-    case Compression::Zstd:
-      return zstdCompress(data, level);
-    case Compression::Lz4:
-      return lz4Compress(data, level);
-    case Compression::None:
-      break;
+    case Compression::Zstd: return zstdCompress(data, level);
+    case Compression::Lz4: return lz4Compress(data, level);
+    case Compression::None: break;
   }
   return {data.begin(), data.end()};
 }

@@ -49,8 +49,9 @@ class Walker {
     while (!done_) {
       const std::uint64_t start = pos;
       if (size_ - pos < 9)
-        throw FormatError(pos, size_ == pos ? "file ends after " + std::to_string(pos) + " bytes without a footer (cut?)"
-                                            : "record header cut: " + std::to_string(size_ - pos) + " bytes left");
+        throw FormatError(pos, size_ == pos
+                                   ? "file ends after " + std::to_string(pos) + " bytes without a footer (cut?)"
+                                   : "record header cut: " + std::to_string(size_ - pos) + " bytes left");
       std::uint8_t head[9];
       read(pos, head, 9);
       const auto op = static_cast<Opcode>(head[0]);
@@ -81,7 +82,8 @@ class Walker {
     if (report.stopped) return;  // the caller asked to stop: the rest of the file is not checked
     readMagic(pos, "closing");
     if (pos + kMagic.size() != size_)
-      throw FormatError(pos + kMagic.size(), std::to_string(size_ - pos - kMagic.size()) + " bytes after the closing magic");
+      throw FormatError(pos + kMagic.size(),
+                        std::to_string(size_ - pos - kMagic.size()) + " bytes after the closing magic");
     report.complete = true;
   }
 
@@ -109,23 +111,14 @@ class Walker {
         report_->header.library = r.string("library");
         if (handler_.onHeader) handler_.onHeader(report_->header);
         return;
-      case Opcode::Schema:
-        return schema(r, start);
-      case Opcode::Channel:
-        return channel(r, start);
-      case Opcode::Message:
-        return message(r, start);
-      case Opcode::Chunk:
-        return chunk(r, start);
-      case Opcode::DataEnd:
-        return dataEnd(r, start);
-      case Opcode::Statistics:
-        report_->statistics = statistics(r);
-        return;
-      case Opcode::Footer:
-        return footer(r, start, head);
-      default:
-        return;  // indexes, attachments, metadata, unknown opcodes: not needed for a linear read
+      case Opcode::Schema: return schema(r, start);
+      case Opcode::Channel: return channel(r, start);
+      case Opcode::Message: return message(r, start);
+      case Opcode::Chunk: return chunk(r, start);
+      case Opcode::DataEnd: return dataEnd(r, start);
+      case Opcode::Statistics: report_->statistics = statistics(r); return;
+      case Opcode::Footer: return footer(r, start, head);
+      default: return;  // indexes, attachments, metadata, unknown opcodes: not needed for a linear read
     }
   }
 
@@ -191,8 +184,8 @@ class Walker {
     const std::uint64_t n = r.u64("chunk.records");
     const auto compressed = r.bytes(n, "chunk.records");
     if (uncompressedSize > options_.maxChunkBytes)
-      throw FormatError(start, "chunk claims " + std::to_string(uncompressedSize) + " uncompressed bytes, over the limit of " +
-                                   std::to_string(options_.maxChunkBytes));
+      throw FormatError(start, "chunk claims " + std::to_string(uncompressedSize) +
+                                   " uncompressed bytes, over the limit of " + std::to_string(options_.maxChunkBytes));
     const auto records = detail::decompress(compression, compressed, uncompressedSize, start);
     if (options_.validateCrcs && crc != 0 && crcOf(0, records) != crc)
       throw FormatError(start, "chunk CRC " + hex(crcOf(0, records)) + " does not match its record's " + hex(crc));
@@ -259,7 +252,8 @@ class Walker {
         fields[8 + i] = static_cast<std::uint8_t>(summaryOffsetStart >> (8 * i));
       }
       expected = crcOf(expected, fields);
-      if (expected != crc) throw FormatError(start, "summary CRC " + hex(expected) + " does not match the footer's " + hex(crc));
+      if (expected != crc)
+        throw FormatError(start, "summary CRC " + hex(expected) + " does not match the footer's " + hex(crc));
     }
     report_->hasSummary = summaryStart != 0;
     done_ = true;

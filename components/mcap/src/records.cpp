@@ -4,12 +4,9 @@ namespace sonoservo::mcap {
 
 std::string compressionName(Compression compression) {
   switch (compression) {
-    case Compression::Zstd:
-      return "zstd";
-    case Compression::Lz4:
-      return "lz4";
-    case Compression::None:
-      break;
+    case Compression::Zstd: return "zstd";
+    case Compression::Lz4: return "lz4";
+    case Compression::None: break;
   }
   return "";
 }

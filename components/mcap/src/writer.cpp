@@ -298,7 +298,8 @@ std::uint16_t Writer::addSchema(const std::string& name, const std::string& enco
 std::uint16_t Writer::addChannel(std::uint16_t schemaId, const std::string& topic, const std::string& messageEncoding,
                                  const std::map<std::string, std::string>& metadata) {
   if (!state_->open) throw WriteError("MCAP writer is closed");
-  if (schemaId >= state_->nextSchemaId) throw std::invalid_argument("MCAP: unknown schema id " + std::to_string(schemaId));
+  if (schemaId >= state_->nextSchemaId)
+    throw std::invalid_argument("MCAP: unknown schema id " + std::to_string(schemaId));
   Channel c{state_->nextChannelId++, schemaId, topic, messageEncoding, metadata};
   ByteWriter w(state_->chunk);
   encodeChannel(w, c);
@@ -311,7 +312,8 @@ void Writer::write(std::uint16_t channelId, std::uint32_t sequence, std::uint64_
                    std::span<const std::uint8_t> data) {
   auto& s = *state_;
   if (!s.open) throw WriteError("MCAP writer is closed");
-  if (!s.channels.contains(channelId)) throw std::invalid_argument("MCAP: unknown channel id " + std::to_string(channelId));
+  if (!s.channels.contains(channelId))
+    throw std::invalid_argument("MCAP: unknown channel id " + std::to_string(channelId));
   s.chunkIndex[channelId].emplace_back(logTime, s.chunk.size());
   ByteWriter w(s.chunk);
   const auto at = w.beginRecord(Opcode::Message);

@@ -18,8 +18,10 @@ namespace sonoservo::recording {
 void PlayerOptions::validate() const {
   transport.validate();
   if (input.empty()) throw std::invalid_argument("play: no input file");
-  if (!std::isfinite(rate) || rate <= 0 || rate > 1000) throw std::invalid_argument("play: --rate must be in (0, 1000]");
-  if (!std::isfinite(delay) || delay < 0 || delay > 60) throw std::invalid_argument("play: --delay must be in [0, 60] s");
+  if (!std::isfinite(rate) || rate <= 0 || rate > 1000)
+    throw std::invalid_argument("play: --rate must be in (0, 1000]");
+  if (!std::isfinite(delay) || delay < 0 || delay > 60)
+    throw std::invalid_argument("play: --delay must be in [0, 60] s");
   for (const auto& t : topics) runtime::validateTopicName(ddsTopicName(t));
 }
 
@@ -49,7 +51,10 @@ class Session {
  public:
   Session(const PlayerOptions& options, const std::atomic<bool>& stop,
           const std::function<void(const PlayReport&)>& onPublished)
-      : options_(options), stop_(stop), onPublished_(onPublished), transport_(runtime::makeTransport(options.transport)) {
+      : options_(options),
+        stop_(stop),
+        onPublished_(onPublished),
+        transport_(runtime::makeTransport(options.transport)) {
     for (const auto& t : options.topics) wanted_.insert(ros2TopicName(ddsTopicName(t)));
   }
 
@@ -62,6 +67,10 @@ class Session {
       ++report_.loops;
     } while (options_.loop && !stop_.load());
     if (stop_.load()) report_.interrupted = true;
+    // The last samples of reliable streams must reach their readers before the writers go.
+    for (auto& [id, out] : outputs_)
+      if (out && !out->writer->waitForAcknowledgments(std::chrono::seconds(2)))
+        report_.warnings.push_back("a reader did not acknowledge the last messages within 2 s");
     return report_;
   }
 

@@ -82,8 +82,8 @@ struct Recorder::Impl {
   std::unique_ptr<runtime::Transport> transport;
   std::set<std::string> wanted;
   std::map<std::string, std::unique_ptr<Subscription>> subscriptions;  // by DDS topic
-  std::map<std::string, std::uint16_t> schemaIds;                        // by DDS type
-  std::map<std::string, std::string> skipped;                            // DDS topic -> reason
+  std::map<std::string, std::uint16_t> schemaIds;                      // by DDS type
+  std::map<std::string, std::string> skipped;                          // DDS topic -> reason
 
   mutable std::mutex queueMutex;
   std::condition_variable queueReady;
@@ -97,7 +97,8 @@ struct Recorder::Impl {
   void enqueue(Subscription& s, void* sample, const runtime::SampleMeta& meta) {
     auto& cdr = static_cast<runtime::RawSample*>(sample)->cdr;
     const std::uint64_t now = wallNs();
-    const std::uint64_t published = meta.sourceTimestampNs > 0 ? static_cast<std::uint64_t>(meta.sourceTimestampNs) : now;
+    const std::uint64_t published =
+        meta.sourceTimestampNs > 0 ? static_cast<std::uint64_t>(meta.sourceTimestampNs) : now;
     std::lock_guard lock(queueMutex);
     if (stopping || !error.empty() || queuedBytes + cdr.size() > options.queueBytes) {
       if (!stopping) ++dropped;
@@ -156,7 +157,8 @@ struct Recorder::Impl {
                                                        {reinterpret_cast<const std::uint8_t*>(def.data()), def.size()}))
                  .first;
       }
-      s->channel = writer.addChannel(id->second, s->rosTopic, kMessageEncoding, {{kQosKey, offeredQosYaml(*t.offered)}});
+      s->channel =
+          writer.addChannel(id->second, s->rosTopic, kMessageEncoding, {{kQosKey, offeredQosYaml(*t.offered)}});
     }
     Subscription* raw = s.get();
     s->reader = transport->createReader(

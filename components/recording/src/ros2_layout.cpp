@@ -45,8 +45,8 @@ std::string ddsTopicName(const std::string& topic) {
 
 std::string offeredQosYaml(const QosProfile& qos) {
   std::ostringstream out;
-  out << "- history: 1\n  depth: " << qos.depth << "\n  reliability: "
-      << (qos.reliability == QosProfile::Reliability::Reliable ? 1 : 2)
+  out << "- history: 1\n  depth: " << qos.depth
+      << "\n  reliability: " << (qos.reliability == QosProfile::Reliability::Reliable ? 1 : 2)
       << "\n  durability: " << (qos.durability == QosProfile::Durability::TransientLocal ? 1 : 2) << "\n";
   duration(out, "deadline", qos.deadline);
   duration(out, "lifespan", qos.lifespan);

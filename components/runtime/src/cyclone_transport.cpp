@@ -115,6 +115,9 @@ class CycloneWriter final : public RawWriter {
     dds_get_instance_handle(writer_, &handle);
     return handle;
   }
+  bool waitForAcknowledgments(std::chrono::milliseconds timeout) override {
+    return dds_wait_for_acks(writer_, DDS_MSECS(timeout.count())) == DDS_RETCODE_OK;
+  }
 
  private:
   ddsi_sertype* sertype_;

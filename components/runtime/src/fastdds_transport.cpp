@@ -100,6 +100,12 @@ class FastWriter final : public RawWriter, private dds::DataWriterListener {
     return status.current_count;
   }
   std::uint64_t handle() const override { return handleToKey(writer_->get_instance_handle()); }
+  bool waitForAcknowledgments(std::chrono::milliseconds timeout) override {
+    const auto ms = timeout.count();
+    return writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(
+               static_cast<std::int32_t>(ms / 1000), static_cast<std::uint32_t>(ms % 1000) * 1000000u)) ==
+           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
+  }
 
  private:
   void on_publication_matched(dds::DataWriter*, const dds::PublicationMatchedStatus& s) override {

@@ -32,8 +32,8 @@ struct ReadReport {
   Header header;
   std::uint64_t messages = 0;  ///< delivered
   std::uint64_t chunks = 0;
-  bool complete = false;       ///< footer and closing magic read, every CRC right
-  bool stopped = false;        ///< onMessage asked to stop
+  bool complete = false;  ///< footer and closing magic read, every CRC right
+  bool stopped = false;   ///< onMessage asked to stop
   bool hasSummary = false;
   std::optional<Statistics> statistics;  ///< from the summary, if it has one
   std::optional<FormatError> error;      ///< the damage that ended the walk

@@ -54,9 +54,9 @@ struct Schema {
 
 struct Channel {
   std::uint16_t id = 0;
-  std::uint16_t schemaId = 0;         ///< 0: no schema
-  std::string topic;                  ///< "/robot/cmd_twist"
-  std::string messageEncoding;        ///< "cdr"
+  std::uint16_t schemaId = 0;                   ///< 0: no schema
+  std::string topic;                            ///< "/robot/cmd_twist"
+  std::string messageEncoding;                  ///< "cdr"
   std::map<std::string, std::string> metadata;  ///< ros2: "offered_qos_profiles"
   bool operator==(const Channel&) const = default;
 };

@@ -20,7 +20,7 @@ struct WriterOptions {
   std::string library = "sonoservo";
   Compression compression = Compression::Zstd;
   std::size_t chunkSize = std::size_t{4} << 20;  ///< bytes of records per chunk before it is closed
-  int compressionLevel = 1;                       ///< zstd level 1 / lz4 default: recording must keep up
+  int compressionLevel = 1;                      ///< zstd level 1 / lz4 default: recording must keep up
   /// Throws std::invalid_argument (chunkSize in [1 KiB, 1 GiB]).
   void validate() const;
 };

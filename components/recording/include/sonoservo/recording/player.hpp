@@ -30,11 +30,11 @@ struct PlayerOptions {
 
 struct PlayReport {
   std::uint64_t published = 0;
-  std::uint64_t undecodable = 0;       ///< messages that failed to decode as their type: not published
-  std::vector<std::string> warnings;   ///< skipped channels, unreadable QoS
-  std::optional<std::string> error;    ///< damage that ended the replay (with its byte offset)
-  bool interrupted = false;            ///< `stop` was set
-  int loops = 0;                       ///< passes completed
+  std::uint64_t undecodable = 0;      ///< messages that failed to decode as their type: not published
+  std::vector<std::string> warnings;  ///< skipped channels, unreadable QoS
+  std::optional<std::string> error;   ///< damage that ended the replay (with its byte offset)
+  bool interrupted = false;           ///< `stop` was set
+  int loops = 0;                      ///< passes completed
 };
 
 /// Plays `options.input` until its end (or forever with loop) or until `stop` becomes true.

@@ -37,12 +37,12 @@ struct RecordedTopic {
 
 struct RecorderStats {
   std::vector<RecordedTopic> topics;
-  std::uint64_t messages = 0;         ///< written to the file
-  std::uint64_t bytes = 0;            ///< CDR bytes written
-  std::uint64_t dropped = 0;          ///< samples refused by a full queue
-  std::uint64_t lost = 0;             ///< samples DDS reported lost before they reached us
-  std::vector<std::string> skipped;   ///< topics not recorded (unknown type), with the reason
-  std::string error;                  ///< why recording stopped early (empty: it did not)
+  std::uint64_t messages = 0;        ///< written to the file
+  std::uint64_t bytes = 0;           ///< CDR bytes written
+  std::uint64_t dropped = 0;         ///< samples refused by a full queue
+  std::uint64_t lost = 0;            ///< samples DDS reported lost before they reached us
+  std::vector<std::string> skipped;  ///< topics not recorded (unknown type), with the reason
+  std::string error;                 ///< why recording stopped early (empty: it did not)
 };
 
 class Recorder {

@@ -10,6 +10,7 @@
 #include <sonoservo/runtime/qos.hpp>
 #include <sonoservo/runtime/vendor.hpp>
 
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -75,6 +76,10 @@ class RawWriter {
   virtual void write(const void* sample) = 0;
   virtual int matchedReaders() const = 0;
   virtual std::uint64_t handle() const = 0;
+  /// Reliable writers: blocks until every matched reader acknowledged what was written, or the
+  /// timeout; true when all did (best-effort writers return true at once). Call before destroying a
+  /// writer whose last samples must arrive (a player that exits after its last message).
+  virtual bool waitForAcknowledgments(std::chrono::milliseconds timeout) = 0;
 };
 
 class RawReader {
