@@ -26,7 +26,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   };
   const auto report = sonoservo::mcap::readMcap(path, handler, options);
   if (report.complete && report.error) std::abort();  // a file cannot be both
-  volatile std::uint64_t sink = bytes;  // the payloads were read
+  volatile std::uint64_t sink = bytes;                // the payloads were read
   (void)sink;
   return 0;
 }

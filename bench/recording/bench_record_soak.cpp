@@ -84,8 +84,8 @@ int main(int argc, char** argv) {
   app.add_option("--sonoservo", sonoservoPath, "the sonoservo executable");
   app.add_option("--output", output, "recording (default: a temporary file, removed)");
   CLI11_PARSE(app, argc, argv);
-  const fs::path file = output.empty() ? fs::temp_directory_path() / ("soak_" + std::to_string(getpid()) + ".mcap")
-                                       : fs::path(output);
+  const fs::path file =
+      output.empty() ? fs::temp_directory_path() / ("soak_" + std::to_string(getpid()) + ".mcap") : fs::path(output);
 
   auto fast = runtime::makeTransport(transportOptions(runtime::Vendor::FastDds, domain, "soak_fast"));
   auto cyclone = runtime::makeTransport(transportOptions(runtime::Vendor::CycloneDds, domain, "soak_cyclone"));
@@ -114,7 +114,8 @@ int main(int argc, char** argv) {
 
   std::vector<Stream> streams;
   auto add = [&](runtime::Transport& t, const std::string& topic, const runtime::MessageType& type,
-                 const runtime::QosProfile& qos, double rate, const void* sample, std::function<void(std::uint64_t)> fill) {
+                 const runtime::QosProfile& qos, double rate, const void* sample,
+                 std::function<void(std::uint64_t)> fill) {
     Stream s;
     s.topic = topic;
     s.rateHz = rate;
@@ -123,8 +124,8 @@ int main(int argc, char** argv) {
     s.sample = sample;
     streams.push_back(std::move(s));
   };
-  add(*fast, "rt/probe/image", runtime::messageType<sensor_msgs::msg::dds_::Image_>(), runtime::qos::image(), 25, &image,
-      [&](std::uint64_t i) {
+  add(*fast, "rt/probe/image", runtime::messageType<sensor_msgs::msg::dds_::Image_>(), runtime::qos::image(), 25,
+      &image, [&](std::uint64_t i) {
         stampOf(image.header(), i);
         image.data(frames[i % frames.size()]);
       });
@@ -134,8 +135,8 @@ int main(int argc, char** argv) {
       [&](std::uint64_t i) { normals.frame_sequence(static_cast<std::uint32_t>(i)); });
   add(*fast, "rt/servo/features", runtime::messageType<sm::ServoFeatures_>(), runtime::qos::stream(), 25, &features,
       [&](std::uint64_t i) { features.frame_sequence(static_cast<std::uint32_t>(i)); });
-  add(*cyclone, "rt/robot/cmd_twist", runtime::messageType<gm::TwistStamped_>(), runtime::qos::command(500), 500, &twist,
-      [&](std::uint64_t i) { stampOf(twist.header(), i); });
+  add(*cyclone, "rt/robot/cmd_twist", runtime::messageType<gm::TwistStamped_>(), runtime::qos::command(500), 500,
+      &twist, [&](std::uint64_t i) { stampOf(twist.header(), i); });
   add(*fast, "rt/robot/state", runtime::messageType<sm::RobotState_>(), runtime::qos::robotState(), 500, &state,
       [&](std::uint64_t i) { stampOf(state.header(), i); });
   add(*fast, "rt/robot/probe_pose", runtime::messageType<gm::PoseStamped_>(), runtime::qos::robotState(), 500, &pose,
@@ -181,16 +182,18 @@ int main(int argc, char** argv) {
 
   std::ostringstream out;
   out << "{\n  \"benchmark\": \"bench_record_soak\",\n  \"date\": \"" << nowUtc() << "\",\n  \"loadavg_at_end\": \""
-      << loadavg() << "\",\n  \"seconds\": " << seconds << ",\n  \"recorder_exit\": "
-      << (WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status)) << ",\n  \"file_complete\": "
-      << (report.complete ? "true" : "false") << ",\n  \"file_mb\": " << fileMb << ",\n  \"streams\": [\n";
+      << loadavg() << "\",\n  \"seconds\": " << seconds
+      << ",\n  \"recorder_exit\": " << (WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status))
+      << ",\n  \"file_complete\": " << (report.complete ? "true" : "false") << ",\n  \"file_mb\": " << fileMb
+      << ",\n  \"streams\": [\n";
   std::uint64_t missing = 0;
   for (std::size_t i = 0; i < streams.size(); ++i) {
     const auto& s = streams[i];
     const std::uint64_t got = recorded[s.topic];
     missing += s.published > got ? s.published - got : 0;
-    out << "    {\"topic\": \"" << s.topic.substr(2) << "\", \"rate_hz\": " << s.rateHz << ", \"published\": " << s.published
-        << ", \"recorded\": " << got << "}" << (i + 1 < streams.size() ? "," : "") << "\n";
+    out << "    {\"topic\": \"" << s.topic.substr(2) << "\", \"rate_hz\": " << s.rateHz
+        << ", \"published\": " << s.published << ", \"recorded\": " << got << "}" << (i + 1 < streams.size() ? "," : "")
+        << "\n";
     std::cout << s.topic << ": published " << s.published << ", recorded " << got << "\n";
   }
   out << "  ],\n  \"missing\": " << missing << "\n}\n";

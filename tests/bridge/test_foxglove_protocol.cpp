@@ -39,7 +39,8 @@ TEST(FoxgloveProtocol, MessageDataFrameIsLittleEndian) {
 }
 
 TEST(FoxgloveProtocol, ParsesSubscribeAndUnsubscribe) {
-  const auto op = parseClientOp(R"({"op":"subscribe","subscriptions":[{"id":0,"channelId":3},{"id":1,"channelId":5}]})");
+  const auto op =
+      parseClientOp(R"({"op":"subscribe","subscriptions":[{"id":0,"channelId":3},{"id":1,"channelId":5}]})");
   const auto& s = std::get<Subscribe>(op);
   ASSERT_EQ(s.subscriptions.size(), 2u);
   EXPECT_EQ(s.subscriptions[1].id, 1u);

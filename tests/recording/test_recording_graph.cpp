@@ -20,6 +20,7 @@
 #include <cstring>
 #include <mutex>
 #include <regex>
+#include <sstream>
 #include <thread>
 
 #include "../dds/typed_probe.hpp"
@@ -251,6 +252,91 @@ TEST(PlayRecording, ReplayedImagesDriveSegmentation) {
   std::this_thread::sleep_for(500ms);
   // Every replayed image after the geometry is segmented (a few before it are refused, and say so).
   EXPECT_GT(contours.load(), static_cast<int>(images * 8 / 10)) << slurp(dir / "perception.log");
+}
+
+// The offline mode on a recording of the graph: the same segmentation and features as the graph's
+// own servo computed on those frames (read back from the recorded /servo/features), s* from the
+// recorded target, model-free normals from the recorded poses, trace.csv and the figures.
+TEST(PlayRecording, OfflineModeReproducesTheGraphsFeatures) {
+  const fs::path dir = freshDir("offline");
+  const std::string domain = std::to_string(test::testDomain(80));
+  const fs::path file = dir / "run.mcap";
+  const std::string scenario = std::string(SONOSERVO_TEST_SCENARIO_DIR) + "/ellipsoid_long_running.yaml";
+  {
+    Background graph({"launch", std::string(SONOSERVO_BRINGUP_DIR) + "/sim_mixed.launch.yaml", "--scenario", scenario,
+                      "--domain", domain, "--out", (dir / "graph").string(), "--no-plots"},
+                     dir / "graph.log");
+    ASSERT_EQ(
+        runLogged(kExe, {"record", "--all", "--domain", domain, "--duration", "6", "-o", file.string(), "--quiet"},
+                  dir / "record.log"),
+        0)
+        << slurp(dir / "record.log");
+  }
+  // The same scenario, with the curved-line estimator instead of the model's normals.
+  std::string yaml = slurp(scenario);
+  yaml.replace(yaml.find("normals: model"), 14, "normals: curved_line");
+  yaml += "\nexcitation: {velocity: [0, 0, 0.002, 0.02, 0, 0], iterations: 10}\n";  // validated, unused offline
+  std::ofstream(dir / "offline.yaml") << yaml;
+  const fs::path out = dir / "offline";
+  ASSERT_EQ(runLogged(kExe,
+                      {"play", file.string(), "--offline", "--scenario", (dir / "offline.yaml").string(), "--out",
+                       out.string()},
+                      dir / "offline.log"),
+            0)
+      << slurp(dir / "offline.log");
+  const std::string log = slurp(dir / "offline.log");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(log, m,
+                                std::regex("offline: ([0-9]+) images, ([0-9]+) segmented, ([0-9]+) with normals, "
+                                           "([0-9]+) with s\\*.*time 0 = stamp ([0-9]+) ns")))
+      << log;
+  const int images = std::stoi(m[1]), segmented = std::stoi(m[2]), withNormals = std::stoi(m[3]);
+  const int withTarget = std::stoi(m[4]);
+  const std::int64_t t0 = std::stoll(m[5]);
+  EXPECT_GT(images, 100);
+  EXPECT_GE(segmented, images - 3) << log;       // all but images that came before the geometry
+  EXPECT_EQ(withTarget, segmented);              // the latched target was recorded first
+  EXPECT_GT(withNormals, segmented / 2) << log;  // after the estimator's start-up
+  for (const char* figure : {"feature_errors.png", "velocities.png", "trajectory.png", "contours.png"})
+    EXPECT_TRUE(fs::exists(out / figure)) << figure;
+
+  // The graph's own features of the same frames, by stamp.
+  std::map<std::int64_t, std::vector<double>> graphFeatures;
+  mcap::ReadHandler h;
+  const auto& type = runtime::messageType<sonoservo_msgs::msg::dds_::ServoFeatures_>();
+  auto typed = type.createTypeSupport();
+  sonoservo_msgs::msg::dds_::ServoFeatures_ f;
+  h.onMessage = [&](const mcap::MessageView& v, const mcap::Channel& c) {
+    if (c.topic != "/servo/features") return true;
+    eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(v.data.size()));
+    std::memcpy(payload.data, v.data.data(), v.data.size());
+    payload.length = static_cast<std::uint32_t>(v.data.size());
+    if (typed->deserialize(&payload, &f))
+      graphFeatures[static_cast<std::int64_t>(f.header().stamp().sec()) * 1'000'000'000 +
+                    f.header().stamp().nanosec()] = f.s();
+    return true;
+  };
+  ASSERT_FALSE(mcap::readMcap(file.string(), h).error);
+  std::ifstream trace(out / "trace.csv");
+  std::string line;
+  std::getline(trace, line);
+  ASSERT_EQ(line.rfind("time,target,phase,iteration,s_xg,s_yg,s_alpha,s_sqrt_a,s_l1,s_star_xg", 0), 0u) << line;
+  int rows = 0, compared = 0;
+  while (std::getline(trace, line)) {
+    ++rows;
+    std::stringstream cells(line);
+    std::vector<std::string> c;
+    for (std::string cell; std::getline(cells, cell, ',');) c.push_back(cell);
+    const auto stamp = t0 + static_cast<std::int64_t>(std::llround(std::stod(c[0]) * 1e9));
+    const auto near = graphFeatures.lower_bound(stamp - 1'000'000);  // time is printed to 6 digits
+    if (near == graphFeatures.end() || near->first > stamp + 1'000'000) continue;
+    ++compared;
+    for (int k = 0; k < 5; ++k)
+      ASSERT_NEAR(std::stod(c[4 + k]), near->second[k], 1e-5 * std::max(1.0, std::abs(near->second[k])))
+          << "feature " << k << " of the frame at " << c[0] << " s";
+  }
+  EXPECT_EQ(rows, segmented);
+  EXPECT_GT(compared, segmented * 8 / 10);  // frames the recording also has the servo's features of
 }
 
 // A damaged recording plays up to the damage, then says where it is and fails.

@@ -22,8 +22,9 @@ struct BridgeCommandOptions {
 void runBridge(const BridgeCommandOptions& o) {
   installStopSignals();
   bridge::BridgeOptions options;
-  options.transport = transportFor(o.vendor, o.domain, "sonoservo/bridge",
-                                   o.interfaceAddress.empty() ? std::nullopt : std::optional(o.interfaceAddress), o.peers);
+  options.transport =
+      transportFor(o.vendor, o.domain, "sonoservo/bridge",
+                   o.interfaceAddress.empty() ? std::nullopt : std::optional(o.interfaceAddress), o.peers);
   options.address = o.address;
   options.port = o.port;
   bridge::Bridge server(options);

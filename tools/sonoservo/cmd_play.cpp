@@ -1,5 +1,6 @@
 // sonoservo play: republish an MCAP recording into the graph with its timing and QoS
 // (components/recording/player.hpp).
+#include <sonoservo/recording/offline.hpp>
 #include <sonoservo/recording/player.hpp>
 
 #include <cstdio>
@@ -12,14 +13,30 @@ namespace sonoservo::cli {
 namespace {
 
 struct PlayOptions {
-  std::string input, vendor = "fastdds", interfaceAddress;
+  std::string input, vendor = "fastdds", interfaceAddress, scenario, out;
   std::vector<std::string> topics, peers;
-  bool loop = false, quiet = false;
+  bool loop = false, quiet = false, offline = false, noPlots = false;
   int domain = 0;
   double rate = 1.0, delay = 1.0;
 };
 
+int processOffline(const PlayOptions& o) {
+  if (o.scenario.empty() || o.out.empty()) throw std::invalid_argument("play --offline needs --scenario and --out");
+  const auto r = recording::processOffline({o.input, o.scenario, o.out, !o.noPlots});
+  std::cout << "offline: " << r.images << " images, " << r.segmented << " segmented, " << r.withNormals
+            << " with normals, " << r.withTarget << " with s*, " << r.skipped << " messages skipped; time 0 = stamp "
+            << r.firstStamp << " ns\n";
+  for (const auto& p : r.problems) std::cerr << "offline: " << p << "\n";
+  for (const auto& f : r.files) std::cout << "wrote " << f.string() << "\n";
+  if (r.error) {
+    std::cerr << "play: error: " << *r.error << " (every frame before it was processed)\n";
+    return 1;
+  }
+  return r.segmented > 0 ? 0 : 1;
+}
+
 int playFile(const PlayOptions& o) {
+  if (o.offline) return processOffline(o);
   installStopSignals();
   recording::PlayerOptions options;
   options.transport =
@@ -66,6 +83,11 @@ void addPlayCommand(CLI::App& app) {
   cmd->add_option("--peer", o->peers, "IPv4 address of another host (repeatable)");
   cmd->add_option("--delay", o->delay, "s to wait for readers to match before the first message");
   cmd->add_flag("--quiet", o->quiet, "no progress line");
+  cmd->add_flag("--offline", o->offline,
+                "no DDS: segment, compute features and normals frame by frame into --out (trace.csv, figures)");
+  cmd->add_option("--scenario", o->scenario, "offline: the scenario whose segmentation, features and estimator to use");
+  cmd->add_option("--out", o->out, "offline: the output folder");
+  cmd->add_flag("--no-plots", o->noPlots, "offline: trace.csv only");
   cmd->callback([o] {
     const int status = playFile(*o);
     if (status != 0) throw CLI::RuntimeError(status);

@@ -17,7 +17,8 @@ namespace sonoservo::bridge {
 
 void BridgeOptions::validate() const {
   transport.validate();
-  if (port < 0 || port > 65535) throw std::invalid_argument("bridge: port " + std::to_string(port) + " outside 0..65535");
+  if (port < 0 || port > 65535)
+    throw std::invalid_argument("bridge: port " + std::to_string(port) + " outside 0..65535");
   if (maxClientBufferBytes < (1u << 16)) throw std::invalid_argument("bridge: client buffer below 64 KiB");
   runtime::NetworkOptions n;
   n.interfaceAddress = address;
@@ -46,8 +47,8 @@ struct Channel {
 }  // namespace
 
 struct Bridge::Impl {
-  explicit Impl(BridgeOptions o) : options(std::move(o)), watcher(options.transport),
-                                   transport(runtime::makeTransport(options.transport)) {
+  explicit Impl(BridgeOptions o)
+      : options(std::move(o)), watcher(options.transport), transport(runtime::makeTransport(options.transport)) {
     WebSocketHandlers h;
     h.onOpen = [this](std::uint64_t c) { onOpen(c); };
     h.onClose = [this](std::uint64_t c) { onClose(c); };
@@ -71,9 +72,9 @@ struct Bridge::Impl {
   std::unique_ptr<runtime::Transport> transport;
   std::unique_ptr<WebSocketServer> server;
   // Recursive: Cyclone may deliver a latched sample on the thread that creates the reader (inside subscribe()).
-  mutable std::recursive_mutex mutex;  // guards channels, clients
+  mutable std::recursive_mutex mutex;                          // guards channels, clients
   std::map<std::uint32_t, std::unique_ptr<Channel>> channels;  // by channel id
-  std::set<std::string> known;                                  // DDS topics advertised or refused
+  std::set<std::string> known;                                 // DDS topics advertised or refused
   std::set<std::uint64_t> clients;
   std::uint32_t nextChannel = 1;
   std::atomic<std::uint64_t> forwarded{0};
@@ -112,7 +113,8 @@ struct Bridge::Impl {
       } else if (const auto* u = std::get_if<Unsubscribe>(&op)) {
         for (const auto id : u->subscriptionIds) unsubscribe(client, id, idle);
       } else {
-        server->sendText(client, statusJson(1, "op '" + std::get<OtherOp>(op).op + "' is not supported (read-only bridge)"));
+        server->sendText(client,
+                         statusJson(1, "op '" + std::get<OtherOp>(op).op + "' is not supported (read-only bridge)"));
       }
     } catch (const ProtocolError& e) {
       server->sendText(client, statusJson(2, e.what()));
@@ -130,7 +132,8 @@ struct Bridge::Impl {
     for (const auto& [id, c] : channels)
       for (const auto& [who, sub] : c->subscribers)
         if (who == client && sub == subscription) {
-          server->sendText(client, statusJson(2, "subscribe: subscription id " + std::to_string(subscription) + " in use"));
+          server->sendText(client,
+                           statusJson(2, "subscribe: subscription id " + std::to_string(subscription) + " in use"));
           return;
         }
     Channel& c = *it->second;

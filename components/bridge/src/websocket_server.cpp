@@ -117,9 +117,11 @@ WebSocketServer::WebSocketServer(const std::string& address, int port, const std
   m.server.set_max_message_size(1 << 20);
   websocketpp::lib::error_code ec;
   m.server.listen(asio::ip::tcp::endpoint(asio::ip::make_address(address, ec), static_cast<unsigned short>(port)), ec);
-  if (ec) throw std::runtime_error("bridge: cannot listen on " + address + ":" + std::to_string(port) + ": " + ec.message());
+  if (ec)
+    throw std::runtime_error("bridge: cannot listen on " + address + ":" + std::to_string(port) + ": " + ec.message());
   m.server.start_accept(ec);
-  if (ec) throw std::runtime_error("bridge: cannot accept on " + address + ":" + std::to_string(port) + ": " + ec.message());
+  if (ec)
+    throw std::runtime_error("bridge: cannot accept on " + address + ":" + std::to_string(port) + ": " + ec.message());
   m.thread = std::thread([&m] { m.server.run(); });
 }
 

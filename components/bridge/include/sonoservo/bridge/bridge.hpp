@@ -18,17 +18,17 @@ namespace sonoservo::bridge {
 
 struct BridgeOptions {
   runtime::TransportOptions transport;
-  std::string address = "127.0.0.1";  ///< where the server listens (loopback by default)
-  int port = 8765;                     ///< Foxglove's default; 0 = any free port
+  std::string address = "127.0.0.1";                        ///< where the server listens (loopback by default)
+  int port = 8765;                                          ///< Foxglove's default; 0 = any free port
   std::size_t maxClientBufferBytes = std::size_t{8} << 20;  ///< unsent bytes per client before dropping
-  void validate() const;  ///< throws std::invalid_argument
+  void validate() const;                                    ///< throws std::invalid_argument
 };
 
 struct BridgeStats {
   std::size_t clients = 0;
-  std::size_t channels = 0;       ///< advertised
-  std::uint64_t forwarded = 0;    ///< message frames sent
-  std::uint64_t dropped = 0;      ///< not sent: a client's buffer was full
+  std::size_t channels = 0;     ///< advertised
+  std::uint64_t forwarded = 0;  ///< message frames sent
+  std::uint64_t dropped = 0;    ///< not sent: a client's buffer was full
 };
 
 class Bridge {
