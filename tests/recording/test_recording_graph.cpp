@@ -163,6 +163,33 @@ TEST_P(RecordGraph, EcosystemDecodersReadEveryMessage) {
 INSTANTIATE_TEST_SUITE_P(Vendors, RecordGraph, ::testing::Values("fastdds", "cyclonedds"),
                          [](const auto& info) { return info.param; });
 
+// A full disk, for real, at the command line: `record` under a 3 MB file-size limit (ulimit -f, the
+// kernel refuses the write with EFBIG) stops with exit status 1 and says why, and what it leaves is
+// a valid MCAP up to its last complete chunk, read by the ecosystem's decoders.
+TEST(RecordGraphLimits, FullDiskLeavesAValidFile) {
+  const fs::path dir = freshDir("record_full");
+  const std::string domain = std::to_string(test::testDomain(80));
+  const std::string scenario = std::string(SONOSERVO_TEST_SCENARIO_DIR) + "/ellipsoid_long_running.yaml";
+  Background graph({"launch", std::string(SONOSERVO_BRINGUP_DIR) + "/sim_mixed.launch.yaml", "--scenario", scenario,
+                    "--domain", domain, "--out", (dir / "graph").string(), "--no-plots"},
+                   dir / "graph.log");
+  const fs::path file = dir / "full.mcap";
+  // 1 MiB chunks: the limit falls inside the third or fourth.
+  const std::string command = "ulimit -f 3000; exec '" + kExe + "' record --all --domain " + domain +
+                              " --duration 30 --chunk-size 1 --compression none -o '" + file.string() + "' --quiet";
+  const int status = runLogged("/bin/bash", {"-c", command}, dir / "record.log");
+  const std::string log = slurp(dir / "record.log");
+  EXPECT_EQ(status, 1) << log;
+  EXPECT_NE(log.find("recording stopped: the file was closed after its last complete chunk"), std::string::npos) << log;
+  EXPECT_LE(fs::file_size(file), 3000u * 1024u);
+  const auto own = readOwn(file);
+  EXPECT_FALSE(own.report.error) << own.report.error->what();
+  EXPECT_TRUE(own.report.complete);
+  EXPECT_GT(own.report.messages, 100u);  // ~2.7 MB of 300 kB images and small messages (about 300 measured)
+  ASSERT_EQ(node({(kNodeTools / "decode_recording.mjs").string(), file.string()}, dir / "decoded.json"), 0)
+      << slurp(dir / "decoded.json").substr(0, 4000);
+}
+
 // A file written by @mcap/core and @foxglove/rosmsg2-serialization (not by us) plays into a graph
 // reader of each vendor: every message, its values, at the recorded 100 Hz; a channel of an unknown
 // type is skipped with a warning and a cut message is not published.
@@ -214,7 +241,8 @@ TEST(PlayRecording, FileWrittenByTheEcosystemPlaysWithItsTiming) {
 }
 
 // Images recorded from one graph, replayed into a graph that has no simulator: its segmentation
-// segments them (probe/geometry replayed latched, as recorded).
+// segments them (probe/geometry replayed latched, as recorded), its estimation and servo compute
+// the features against the target its mission sends.
 TEST(PlayRecording, ReplayedImagesDriveSegmentation) {
   const fs::path dir = freshDir("replay_images");
   const std::string domain = std::to_string(test::testDomain(80));
@@ -225,8 +253,8 @@ TEST(PlayRecording, ReplayedImagesDriveSegmentation) {
                       "--domain", domain, "--out", (dir / "graph").string(), "--no-plots"},
                      dir / "graph.log");
     ASSERT_EQ(runLogged(kExe,
-                        {"record", "--topics", "/probe/image", "/probe/geometry", "--domain", domain, "--duration", "5",
-                         "-o", file.string(), "--quiet"},
+                        {"record", "--topics", "/probe/image", "/probe/geometry", "/probe/pose", "--domain", domain,
+                         "--duration", "5", "-o", file.string(), "--quiet"},
                         dir / "record.log"),
               0)
         << slurp(dir / "record.log");
@@ -234,8 +262,8 @@ TEST(PlayRecording, ReplayedImagesDriveSegmentation) {
   const auto own = readOwn(file);
   const std::size_t images = own.logTimes.at("/probe/image").size();
   ASSERT_GT(images, 50u);
-  EXPECT_EQ(own.logTimes.size(), 2u);  // only the two topics asked for
-  std::atomic<int> contours{0};
+  EXPECT_EQ(own.logTimes.size(), 3u);  // only the topics asked for
+  std::atomic<int> contours{0}, features{0};
   auto transport = test::transportFor(runtime::Vendor::FastDds, std::stoi(domain), "replay_observer");
   auto reader =
       transport->createReader("rt/segmentation/contour", runtime::messageType<sonoservo_msgs::msg::dds_::Contour_>(),
@@ -243,15 +271,24 @@ TEST(PlayRecording, ReplayedImagesDriveSegmentation) {
                                 if (!static_cast<sonoservo_msgs::msg::dds_::Contour_*>(sample)->points().empty())
                                   ++contours;
                               });
+  auto featureReader =
+      transport->createReader("rt/servo/features", runtime::messageType<sonoservo_msgs::msg::dds_::ServoFeatures_>(),
+                              runtime::qos::stream(), [&](void* sample, const runtime::SampleMeta&) {
+                                if (static_cast<sonoservo_msgs::msg::dds_::ServoFeatures_*>(sample)->s().size() == 5)
+                                  ++features;
+                              });
   Background perception({"launch", (fs::path(SONOSERVO_RECORDING_TEST_DIR) / "replay_perception.launch.yaml").string(),
                          "--domain", domain, "--out", (dir / "perception").string(), "--no-plots"},
                         dir / "perception.log");
-  ASSERT_EQ(runLogged(kExe, {"play", file.string(), "--domain", domain, "--delay", "3", "--quiet"}, dir / "play.log"),
+  ASSERT_EQ(runLogged(kExe, {"play", file.string(), "--domain", domain, "--delay", "3", "--restamp", "--quiet"},
+                      dir / "play.log"),
             0)
       << slurp(dir / "play.log");
   std::this_thread::sleep_for(500ms);
-  // Every replayed image after the geometry is segmented (a few before it are refused, and say so).
+  // Every replayed image after the geometry is segmented (a few before it are refused, and say so),
+  // and the estimation and the servo run on them (features against the mission's target).
   EXPECT_GT(contours.load(), static_cast<int>(images * 8 / 10)) << slurp(dir / "perception.log");
+  EXPECT_GT(features.load(), static_cast<int>(images * 7 / 10)) << slurp(dir / "perception.log");
 }
 
 // The offline mode on a recording of the graph: the same segmentation and features as the graph's

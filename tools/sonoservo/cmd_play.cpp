@@ -15,7 +15,7 @@ namespace {
 struct PlayOptions {
   std::string input, vendor = "fastdds", interfaceAddress, scenario, out;
   std::vector<std::string> topics, peers;
-  bool loop = false, quiet = false, offline = false, noPlots = false;
+  bool loop = false, quiet = false, offline = false, noPlots = false, restamp = false;
   int domain = 0;
   double rate = 1.0, delay = 1.0;
 };
@@ -47,6 +47,7 @@ int playFile(const PlayOptions& o) {
   options.loop = o.loop;
   options.topics = o.topics;
   options.delay = o.delay;
+  options.restamp = o.restamp;
   std::uint64_t lastShown = 0;
   const auto report = recording::play(options, stopRequested(), [&](const recording::PlayReport& r) {
     if (!o.quiet && r.published >= lastShown + 100) {
@@ -83,6 +84,8 @@ void addPlayCommand(CLI::App& app) {
   cmd->add_option("--peer", o->peers, "IPv4 address of another host (repeatable)");
   cmd->add_option("--delay", o->delay, "s to wait for readers to match before the first message");
   cmd->add_flag("--quiet", o->quiet, "no progress line");
+  cmd->add_flag("--restamp", o->restamp,
+                "shift every header stamp so the first message is stamped now (the servo refuses stale frames)");
   cmd->add_flag("--offline", o->offline,
                 "no DDS: segment, compute features and normals frame by frame into --out (trace.csv, figures)");
   cmd->add_option("--scenario", o->scenario, "offline: the scenario whose segmentation, features and estimator to use");

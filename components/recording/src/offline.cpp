@@ -54,8 +54,7 @@ class Processor {
         scenario_(config::loadScenarioFile(o.scenario, config::ScenarioPart::Servo)),
         features_(scenario_.servo.featureSet()),
         poses_(200000) {
-    if (scenario_.servo.estimator)
-      normals_.emplace(*scenario_.servo.estimator, scenario_.servo.sections);
+    if (scenario_.servo.estimator) normals_.emplace(*scenario_.servo.estimator, scenario_.servo.sections);
     result_.labels = features_.labels();
   }
 
@@ -103,12 +102,13 @@ class Processor {
       ++report_.skipped;
       return problem(std::string("bad /probe/geometry: ") + e.what());
     }
-    if (segmenter_ && segmenter_->geometry().width_px == g.width_px && segmenter_->geometry().height_px == g.height_px &&
-        segmenter_->geometry().spacing_x == g.spacing_x && segmenter_->geometry().spacing_y == g.spacing_y &&
-        segmenter_->geometry().origin == g.origin)
+    if (segmenter_ && segmenter_->geometry().width_px == g.width_px &&
+        segmenter_->geometry().height_px == g.height_px && segmenter_->geometry().spacing_x == g.spacing_x &&
+        segmenter_->geometry().spacing_y == g.spacing_y && segmenter_->geometry().origin == g.origin)
       return;  // the same geometry again: keep the snake's track
-    segmenter_ = std::make_unique<pipeline::ImageSegmenter>(
-        g, pipeline::segmenterSettingsFor(scenario_), scenario_.world.hasPhantom() ? &scenario_.world.phantom : nullptr);
+    segmenter_ =
+        std::make_unique<pipeline::ImageSegmenter>(g, pipeline::segmenterSettingsFor(scenario_),
+                                                   scenario_.world.hasPhantom() ? &scenario_.world.phantom : nullptr);
   }
 
   void onPose(const std::string& topic, std::span<const std::uint8_t> data) {
@@ -194,8 +194,8 @@ class Processor {
       return problem(std::string("segmentation: ") + e.what());
     }
     if (static_cast<int>(found.size()) < scenario_.servo.sections)
-      return problem("frame at " + std::to_string(stamp) + " ns: " +
-                     (found.empty() ? segmenter_->lastProblem() : "too few sections"));
+      return problem("frame at " + std::to_string(stamp) +
+                     " ns: " + (found.empty() ? segmenter_->lastProblem() : "too few sections"));
     ++report_.segmented;
     results::TraceRow row;
     if (!t0_) t0_ = report_.firstStamp = stamp;

@@ -11,6 +11,7 @@
 #include <cstring>
 #include <map>
 #include <set>
+#include <string_view>
 #include <thread>
 
 namespace sonoservo::recording {
@@ -35,6 +36,7 @@ struct Output {
   std::unique_ptr<eprosima::fastdds::dds::TopicDataType> typed;  // decode check
   void* scratch = nullptr;
   std::size_t maxPayload = 0;
+  bool stamped = false;  // the message starts with a std_msgs/Header (its stamp at bytes 4..11)
   ~Output() {
     if (typed && scratch) typed->deleteData(scratch);
   }
@@ -120,9 +122,35 @@ class Session {
       return;
     }
     runtime::RawSample sample{{m.data.begin(), m.data.end()}};
+    if (options_.restamp && out.stamped) restamp(sample.cdr, m.logTime);
     out.writer->write(&sample);
     ++report_.published;
     if (onPublished_) onPublished_(report_);
+  }
+
+  /// header.stamp += (wall clock at the first message - its log time): one offset for every topic.
+  void restamp(std::vector<std::uint8_t>& cdr, std::uint64_t logTime) {
+    if (!stampOffset_) {
+      const auto now =
+          std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
+              .count();
+      stampOffset_ = now - static_cast<std::int64_t>(logTime);
+    }
+    if (cdr.size() < 12) return;  // decodes() has checked the message; a header needs 8 bytes
+    const bool little = cdr[1] == 0x01;
+    auto get = [&](std::size_t at) {
+      std::uint32_t v = 0;
+      for (int i = 0; i < 4; ++i) v |= static_cast<std::uint32_t>(cdr[at + (little ? i : 3 - i)]) << (8 * i);
+      return v;
+    };
+    auto put = [&](std::size_t at, std::uint32_t v) {
+      for (int i = 0; i < 4; ++i) cdr[at + (little ? i : 3 - i)] = static_cast<std::uint8_t>(v >> (8 * i));
+    };
+    const std::int64_t stamp = static_cast<std::int64_t>(static_cast<std::int32_t>(get(4))) * 1'000'000'000 + get(8);
+    const std::int64_t shifted = stamp + *stampOffset_;
+    if (shifted < 0) return;
+    put(4, static_cast<std::uint32_t>(shifted / 1'000'000'000));
+    put(8, static_cast<std::uint32_t>(shifted % 1'000'000'000));
   }
 
   /// The output of a channel (created at its first sight), or nullptr when it is not played.
@@ -153,6 +181,7 @@ class Session {
     out->typed = type->createTypeSupport();
     out->scratch = out->typed->createData();
     out->maxPayload = type->maxPayloadBytes;
+    out->stamped = std::string_view(ros2->definition).starts_with("std_msgs/Header header");
     out->writer = transport_->createWriter(ddsTopicName(c.topic), runtime::rawMessageType(*type), qos);
     slot = std::move(out);
     return slot.get();
@@ -179,6 +208,7 @@ class Session {
   std::set<std::string> wanted_;
   std::map<std::uint16_t, mcap::Schema> schemas_;
   std::map<std::uint16_t, std::unique_ptr<Output>> outputs_;  // nullptr: not played
+  std::optional<std::int64_t> stampOffset_;                   // --restamp, set at the first message
   PlayReport report_;
 };
 

@@ -29,14 +29,14 @@ struct OfflineOptions {
 };
 
 struct OfflineReport {
-  int images = 0;        ///< image messages read
-  int segmented = 0;     ///< frames with the scenario's number of sections
-  int withNormals = 0;   ///< frames whose normals the estimator gave (Ok or Degraded)
-  int withTarget = 0;    ///< frames with an s* from a recorded target
-  int skipped = 0;       ///< undecodable or inconsistent messages
-  std::int64_t firstStamp = 0;  ///< ns: the stamp of the first frame (trace.csv's time 0)
-  std::vector<std::string> problems;  ///< the first few reasons a frame gave nothing
-  std::optional<std::string> error;   ///< damage in the file (everything before it was processed)
+  int images = 0;                            ///< image messages read
+  int segmented = 0;                         ///< frames with the scenario's number of sections
+  int withNormals = 0;                       ///< frames whose normals the estimator gave (Ok or Degraded)
+  int withTarget = 0;                        ///< frames with an s* from a recorded target
+  int skipped = 0;                           ///< undecodable or inconsistent messages
+  std::int64_t firstStamp = 0;               ///< ns: the stamp of the first frame (trace.csv's time 0)
+  std::vector<std::string> problems;         ///< the first few reasons a frame gave nothing
+  std::optional<std::string> error;          ///< damage in the file (everything before it was processed)
   std::vector<std::filesystem::path> files;  ///< written
 };
 

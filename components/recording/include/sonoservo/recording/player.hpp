@@ -24,6 +24,10 @@ struct PlayerOptions {
   bool loop = false;                ///< start again at the end (until stopped)
   std::vector<std::string> topics;  ///< only these (ROS 2 or DDS names); empty: all
   double delay = 1.0;               ///< s between creating the writers and the first message (discovery)
+  /// Shift every header stamp (messages whose first field is std_msgs/Header) by one offset, so
+  /// the first message is stamped "now": components that refuse stale stamps (the servo) accept
+  /// replayed frames, and the stamps keep their relations (an image and its pose still match).
+  bool restamp = false;
   /// Throws std::invalid_argument naming the bad option.
   void validate() const;
 };
