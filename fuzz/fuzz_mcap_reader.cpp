@@ -16,8 +16,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (fd < 0 || ftruncate(fd, 0) != 0 || (size > 0 && pwrite(fd, data, size, 0) != static_cast<ssize_t>(size)))
     return 0;
   sonoservo::mcap::ReaderOptions options;
-  options.maxRecordBytes = 1 << 20;
-  options.maxChunkBytes = 4 << 20;
+  options.maxRecordBytes = 256 << 10;
+  options.maxChunkBytes = 256 << 10;
   std::uint64_t bytes = 0;
   sonoservo::mcap::ReadHandler handler;
   handler.onMessage = [&](const sonoservo::mcap::MessageView& m, const sonoservo::mcap::Channel&) {

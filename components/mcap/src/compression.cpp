@@ -35,24 +35,40 @@ std::vector<std::uint8_t> zstdDecompress(std::span<const std::uint8_t> data, std
   return out;
 }
 
+/// One decompression context per thread, reused: LZ4F keeps its block buffers (up to the frame's
+/// 4 MiB block size) in the context, and allocating them for every chunk dominated reading.
+class Lz4Context {
+ public:
+  Lz4Context() {
+    if (LZ4F_isError(LZ4F_createDecompressionContext(&ctx_, LZ4F_VERSION))) ctx_ = nullptr;
+  }
+  ~Lz4Context() {
+    if (ctx_) LZ4F_freeDecompressionContext(ctx_);
+  }
+  Lz4Context(const Lz4Context&) = delete;
+  Lz4Context& operator=(const Lz4Context&) = delete;
+  LZ4F_dctx* get() { return ctx_; }
+
+ private:
+  LZ4F_dctx* ctx_ = nullptr;
+};
+
 std::vector<std::uint8_t> lz4Decompress(std::span<const std::uint8_t> data, std::uint64_t size, std::uint64_t at) {
-  LZ4F_dctx* ctx = nullptr;
-  if (LZ4F_isError(LZ4F_createDecompressionContext(&ctx, LZ4F_VERSION))) throw FormatError(at, "lz4: no context");
+  thread_local Lz4Context context;
+  LZ4F_dctx* ctx = context.get();
+  if (!ctx) throw FormatError(at, "lz4: no decompression context");
+  LZ4F_resetDecompressionContext(ctx);  // a previous corrupt frame may have left it mid-frame
   std::vector<std::uint8_t> out(static_cast<std::size_t>(size));
   std::size_t produced = 0, consumed = 0;
   std::size_t status = 1;
   while (status != 0 && consumed < data.size()) {
     std::size_t dst = out.size() - produced, src = data.size() - consumed;
     status = LZ4F_decompress(ctx, out.data() + produced, &dst, data.data() + consumed, &src, nullptr);
-    if (LZ4F_isError(status)) {
-      LZ4F_freeDecompressionContext(ctx);
-      throw FormatError(at, std::string("corrupt lz4 chunk: ") + LZ4F_getErrorName(status));
-    }
+    if (LZ4F_isError(status)) throw FormatError(at, std::string("corrupt lz4 chunk: ") + LZ4F_getErrorName(status));
     produced += dst;
     consumed += src;
     if (dst == 0 && src == 0) break;  // output full and the frame wants more: sizes disagree
   }
-  LZ4F_freeDecompressionContext(ctx);
   if (status != 0 || produced != size)
     throw FormatError(at, "lz4 chunk holds " + std::to_string(produced) + " bytes (frame " +
                               (status == 0 ? "complete" : "incomplete") + "), its record says " + std::to_string(size));
