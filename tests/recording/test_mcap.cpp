@@ -195,6 +195,47 @@ TEST(McapDamage, OversizedClaimsAreRefusedBeforeAllocation) {
   fs::remove(path);
 }
 
+// A small chunk claiming 1 GiB of records: refused without allocating it (the child's address space
+// is limited to 512 MiB, so an allocation of the claim would fail with bad_alloc instead).
+class McapBomb : public ::testing::TestWithParam<Compression> {};
+
+TEST_P(McapBomb, ClaimedUncompressedSizeIsNotAllocated) {
+  const auto path = tempFile("bomb_" + compressionName(GetParam()));
+  writeFile(path, GetParam(), 64 * 1024, 20);
+  auto bytes = bytesOf(path);
+  // magic (8) + Header record (9 + 4 + 4 + 4 + 9 = 30): the first Chunk record at 38; its
+  // uncompressed_size after opcode, length and the two times.
+  ASSERT_EQ(bytes[38], 0x06);
+  const std::uint64_t claim = std::uint64_t{1} << 30;
+  for (int i = 0; i < 8; ++i) bytes[38 + 9 + 16 + i] = static_cast<char>(claim >> (8 * i));
+  writeBytes(path, bytes);
+  const pid_t child = fork();
+  if (child == 0) {
+#ifndef __SANITIZE_ADDRESS__  // ASan maps terabytes of shadow: an address-space limit breaks it, not us
+    rlimit limit{};
+    limit.rlim_cur = limit.rlim_max = std::uint64_t{512} << 20;
+    setrlimit(RLIMIT_AS, &limit);
+#endif
+    try {
+      Collected c;
+      const auto report = readBack(path, c);
+      _exit(report.error && std::string(report.error->what()).find("its record says 1073741824") != std::string::npos
+                ? 0
+                : 2);
+    } catch (const std::bad_alloc&) {
+      _exit(3);
+    }
+  }
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "2: not reported as a size mismatch, 3: the claim was allocated";
+  fs::remove(path);
+}
+
+INSTANTIATE_TEST_SUITE_P(Compressions, McapBomb, ::testing::Values(Compression::Zstd, Compression::Lz4),
+                         [](const auto& info) { return compressionName(info.param); });
+
 TEST(McapDamage, WrongSummaryCrcIsReported) {
   const auto path = tempFile("summary");
   writeFile(path, Compression::Zstd, 64 * 1024, 100);

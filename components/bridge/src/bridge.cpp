@@ -40,8 +40,12 @@ struct Channel {
   std::string ddsTopic;
   const runtime::MessageType* type = nullptr;
   runtime::QosProfile offered;
-  std::map<std::uint64_t, std::uint32_t> subscribers;  // connection -> its subscription id
-  std::unique_ptr<runtime::RawReader> reader;          // while anyone subscribes
+  std::set<std::pair<std::uint64_t, std::uint32_t>> subscribers;  // (connection, its subscription id)
+  std::unique_ptr<runtime::RawReader> reader;                     // while anyone subscribes
+  bool subscribedBy(std::uint64_t client) const {
+    const auto it = subscribers.lower_bound({client, 0});
+    return it != subscribers.end() && it->first == client;
+  }
 };
 
 }  // namespace
@@ -56,23 +60,28 @@ struct Bridge::Impl {
     h.onHttp = [](const std::string& path) { return webAsset(path); };
     server = std::make_unique<WebSocketServer>(options.address, options.port, kSubprotocol,
                                                options.maxClientBufferBytes, std::move(h));
+    server->start();  // now that `server` is set: the handlers use it
   }
   ~Impl() {
-    server.reset();  // no more client calls
+    // Readers first (no more forward() once they are gone; destroyed without the lock, they wait
+    // for a running callback), then the server.
     std::map<std::uint32_t, std::unique_ptr<Channel>> gone;
     {
-      std::lock_guard<std::recursive_mutex> lock(mutex);
+      std::lock_guard<std::mutex> lock(mutex);
       gone.swap(channels);
     }
-    gone.clear();  // readers destroyed without the lock (they wait for a running callback)
+    gone.clear();
+    server.reset();
   }
 
   BridgeOptions options;
   runtime::TopicWatcher watcher;
   std::unique_ptr<runtime::Transport> transport;
   std::unique_ptr<WebSocketServer> server;
-  // Recursive: Cyclone may deliver a latched sample on the thread that creates the reader (inside subscribe()).
-  mutable std::recursive_mutex mutex;                          // guards channels, clients
+  // Guards channels and clients. Never held while a reader is created or destroyed: DDS calls
+  // forward() (which takes it) from its own threads with its own locks held, and Cyclone may
+  // deliver a latched sample on the thread that creates the reader.
+  mutable std::mutex mutex;
   std::map<std::uint32_t, std::unique_ptr<Channel>> channels;  // by channel id
   std::set<std::string> known;                                 // DDS topics advertised or refused
   std::set<std::uint64_t> clients;
@@ -88,7 +97,7 @@ struct Bridge::Impl {
 
   void onOpen(std::uint64_t client) {
     server->sendText(client, serverInfoJson("sonoservo bridge", sessionId));
-    std::lock_guard<std::recursive_mutex> lock(mutex);
+    std::lock_guard<std::mutex> lock(mutex);
     clients.insert(client);
     server->sendText(client, advertiseJson(infos()));
   }
@@ -96,20 +105,24 @@ struct Bridge::Impl {
   void onClose(std::uint64_t client) {
     std::vector<std::unique_ptr<runtime::RawReader>> idle;
     {
-      std::lock_guard<std::recursive_mutex> lock(mutex);
+      std::lock_guard<std::mutex> lock(mutex);
       clients.erase(client);
-      for (auto& [id, c] : channels)
-        if (c->subscribers.erase(client) && c->subscribers.empty()) idle.push_back(std::move(c->reader));
+      for (auto& [id, c] : channels) {
+        std::erase_if(c->subscribers, [&](const auto& s) { return s.first == client; });
+        if (c->subscribers.empty() && c->reader) idle.push_back(std::move(c->reader));
+      }
     }
   }  // idle readers destroyed here, without the lock
 
   void onText(std::uint64_t client, const std::string& text) {
     std::vector<std::unique_ptr<runtime::RawReader>> idle;
+    std::vector<std::uint32_t> needReader;
     try {
       const ClientOp op = parseClientOp(text);
-      std::lock_guard<std::recursive_mutex> lock(mutex);
+      std::lock_guard<std::mutex> lock(mutex);
       if (const auto* s = std::get_if<Subscribe>(&op)) {
-        for (const auto& e : s->subscriptions) subscribe(client, e.id, e.channelId);
+        for (const auto& e : s->subscriptions)
+          if (subscribe(client, e.id, e.channelId)) needReader.push_back(e.channelId);
       } else if (const auto* u = std::get_if<Unsubscribe>(&op)) {
         for (const auto id : u->subscriptionIds) unsubscribe(client, id, idle);
       } else {
@@ -118,49 +131,78 @@ struct Bridge::Impl {
       }
     } catch (const ProtocolError& e) {
       server->sendText(client, statusJson(2, e.what()));
-    } catch (const std::exception& e) {
-      server->sendText(client, statusJson(2, std::string("subscription failed: ") + e.what()));
     }
+    for (const auto id : needReader) startReader(client, id);
   }
 
-  void subscribe(std::uint64_t client, std::uint32_t subscription, std::uint32_t channelId) {  // mutex held
+  /// Records the subscription; true when its channel has no reader yet. Mutex held.
+  bool subscribe(std::uint64_t client, std::uint32_t subscription, std::uint32_t channelId) {
     const auto it = channels.find(channelId);
     if (it == channels.end()) {
       server->sendText(client, statusJson(2, "subscribe: unknown channel " + std::to_string(channelId)));
-      return;
+      return false;
     }
     for (const auto& [id, c] : channels)
-      for (const auto& [who, sub] : c->subscribers)
-        if (who == client && sub == subscription) {
-          server->sendText(client,
-                           statusJson(2, "subscribe: subscription id " + std::to_string(subscription) + " in use"));
-          return;
-        }
+      if (c->subscribers.contains({client, subscription})) {
+        server->sendText(client,
+                         statusJson(2, "subscribe: subscription id " + std::to_string(subscription) + " in use"));
+        return false;
+      }
     Channel& c = *it->second;
-    c.subscribers[client] = subscription;
-    if (c.reader) return;
+    if (c.subscribedBy(client)) {  // the protocol allows one subscription per channel and client
+      server->sendText(client, statusJson(2, "subscribe: already subscribed to channel " + std::to_string(channelId)));
+      return false;
+    }
+    c.subscribers.insert({client, subscription});
+    return !c.reader;
+  }
+
+  /// Creates a channel's reader without the mutex, then installs it (or drops it if everyone left).
+  void startReader(std::uint64_t client, std::uint32_t channelId) {
+    std::string topic;
+    const runtime::MessageType* type = nullptr;
     runtime::QosProfile q;  // the writer's reliability and durability (latched state reaches late clients)
-    q.reliability = c.offered.reliability;
-    q.durability = c.offered.durability;
-    q.depth = 5;
-    c.reader = transport->createReader(c.ddsTopic, runtime::rawMessageType(*c.type), q,
-                                       [this, id = channelId](void* sample, const runtime::SampleMeta&) {
-                                         forward(id, static_cast<runtime::RawSample*>(sample)->cdr);
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      const auto it = channels.find(channelId);
+      if (it == channels.end() || it->second->reader) return;
+      topic = it->second->ddsTopic;
+      type = it->second->type;
+      q.reliability = it->second->offered.reliability;
+      q.durability = it->second->offered.durability;
+      q.depth = 5;
+    }
+    std::unique_ptr<runtime::RawReader> reader;
+    try {
+      reader = transport->createReader(topic, runtime::rawMessageType(*type), q,
+                                       [this, channelId](void* sample, const runtime::SampleMeta&) {
+                                         forward(channelId, static_cast<runtime::RawSample*>(sample)->cdr);
                                        });
+    } catch (const std::exception& e) {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (const auto it = channels.find(channelId); it != channels.end())
+        std::erase_if(it->second->subscribers, [&](const auto& s) { return s.first == client; });
+      server->sendText(client, statusJson(2, std::string("subscription failed: ") + e.what()));
+      return;
+    }
+    std::lock_guard<std::mutex> lock(mutex);
+    const auto it = channels.find(channelId);
+    if (it != channels.end() && !it->second->subscribers.empty() && !it->second->reader)
+      it->second->reader = std::move(reader);
+    // else nobody wants it any more (or another call installed one): `reader`, declared before the
+    // lock, is destroyed after the lock is released.
   }
 
   void unsubscribe(std::uint64_t client, std::uint32_t subscription,
                    std::vector<std::unique_ptr<runtime::RawReader>>& idle) {  // mutex held
     for (auto& [id, c] : channels) {
-      const auto s = c->subscribers.find(client);
-      if (s == c->subscribers.end() || s->second != subscription) continue;
-      c->subscribers.erase(s);
-      if (c->subscribers.empty()) idle.push_back(std::move(c->reader));
+      if (!c->subscribers.erase({client, subscription})) continue;
+      if (c->subscribers.empty() && c->reader) idle.push_back(std::move(c->reader));
     }
   }
 
   void forward(std::uint32_t channelId, const std::vector<std::uint8_t>& cdr) {
-    std::lock_guard<std::recursive_mutex> lock(mutex);
+    std::lock_guard<std::mutex> lock(mutex);
     const auto it = channels.find(channelId);
     if (it == channels.end()) return;
     const std::uint64_t now = wallNs();
@@ -172,7 +214,7 @@ struct Bridge::Impl {
     std::vector<ChannelInfo> added;
     for (const auto& t : watcher.topics()) {
       if (!t.offered || !t.name.starts_with("rt/")) continue;
-      std::lock_guard<std::recursive_mutex> lock(mutex);
+      std::lock_guard<std::mutex> lock(mutex);
       if (known.contains(t.name)) continue;
       known.insert(t.name);
       const auto* type = runtime::findMessageType(t.typeName);
@@ -187,7 +229,7 @@ struct Bridge::Impl {
       channels[c->info.id] = std::move(c);
     }
     if (added.empty()) return;
-    std::lock_guard<std::recursive_mutex> lock(mutex);
+    std::lock_guard<std::mutex> lock(mutex);
     for (const auto client : clients) server->sendText(client, advertiseJson(added));
   }
 };
@@ -204,7 +246,7 @@ int Bridge::port() const { return impl_->server->port(); }
 void Bridge::poll() { impl_->poll(); }
 
 BridgeStats Bridge::stats() const {
-  std::lock_guard<std::recursive_mutex> lock(impl_->mutex);
+  std::lock_guard<std::mutex> lock(impl_->mutex);
   return {impl_->clients.size(), impl_->channels.size(), impl_->forwarded.load(), impl_->server->dropped()};
 }
 

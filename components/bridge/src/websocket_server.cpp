@@ -33,7 +33,8 @@ struct WebSocketServer::Impl {
     return it == ids.end() ? 0 : it->second;
   }
 
-  bool send(std::uint64_t id, const void* data, std::size_t size, websocketpp::frame::opcode::value op) {
+  /// Hands the message to the asio thread: the buffered amount is read, and the frame queued, there.
+  bool send(std::uint64_t id, std::string payload, websocketpp::frame::opcode::value op) {
     websocketpp::connection_hdl hdl;
     {
       std::lock_guard<std::mutex> lock(mutex);
@@ -41,14 +42,16 @@ struct WebSocketServer::Impl {
       if (it == connections.end()) return false;
       hdl = it->second;
     }
-    websocketpp::lib::error_code ec;
-    Server::connection_ptr con = server.get_con_from_hdl(hdl, ec);
-    if (ec || !con || con->get_state() != websocketpp::session::state::open) return false;
-    if (con->get_buffered_amount() > maxBuffered) {
-      ++droppedCount;
-      return false;
-    }
-    con->send(data, size, op);  // thread-safe in websocketpp (the connection locks its write queue)
+    asio::post(server.get_io_service(), [this, hdl, op, payload = std::move(payload)] {
+      websocketpp::lib::error_code ec;
+      Server::connection_ptr con = server.get_con_from_hdl(hdl, ec);
+      if (ec || !con || con->get_state() != websocketpp::session::state::open) return;
+      if (con->get_buffered_amount() > maxBuffered) {
+        ++droppedCount;
+        return;
+      }
+      con->send(payload, op);
+    });
     return true;
   }
 };
@@ -122,7 +125,11 @@ WebSocketServer::WebSocketServer(const std::string& address, int port, const std
   m.server.start_accept(ec);
   if (ec)
     throw std::runtime_error("bridge: cannot accept on " + address + ":" + std::to_string(port) + ": " + ec.message());
-  m.thread = std::thread([&m] { m.server.run(); });
+}
+
+void WebSocketServer::start() {
+  Impl& m = *impl_;
+  if (!m.thread.joinable()) m.thread = std::thread([&m] { m.server.run(); });
 }
 
 WebSocketServer::~WebSocketServer() {
@@ -145,11 +152,11 @@ int WebSocketServer::port() const {
 }
 
 bool WebSocketServer::sendText(std::uint64_t connection, const std::string& text) {
-  return impl_->send(connection, text.data(), text.size(), websocketpp::frame::opcode::text);
+  return impl_->send(connection, text, websocketpp::frame::opcode::text);
 }
 
-bool WebSocketServer::sendBinary(std::uint64_t connection, const std::vector<std::uint8_t>& bytes) {
-  return impl_->send(connection, bytes.data(), bytes.size(), websocketpp::frame::opcode::binary);
+bool WebSocketServer::sendBinary(std::uint64_t connection, std::vector<std::uint8_t> bytes) {
+  return impl_->send(connection, std::string(bytes.begin(), bytes.end()), websocketpp::frame::opcode::binary);
 }
 
 std::uint64_t WebSocketServer::dropped() const { return impl_->droppedCount.load(); }

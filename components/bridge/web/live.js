@@ -26,7 +26,12 @@ let dirty = false;
 function connect() {
   const ws = new WebSocket(`ws://${location.host}/`, ["foxglove.websocket.v1"]);
   ws.binaryType = "arraybuffer";
-  ws.onopen = () => (document.getElementById("connection").textContent = `connected to ${location.host}`);
+  ws.onopen = () => {
+    // A new session: the server's channel and subscription ids start over.
+    channels.clear();
+    subscriptions.clear();
+    document.getElementById("connection").textContent = `connected to ${location.host}`;
+  };
   ws.onclose = () => {
     document.getElementById("connection").textContent = "disconnected: retrying";
     setTimeout(connect, 1000);
@@ -38,8 +43,9 @@ function onJson(ws, message) {
   if (message.op !== "advertise") return;
   const subscribe = [];
   for (const c of message.channels) {
+    const known = channels.has(c.id);
     channels.set(c.id, c);
-    if (wanted[c.topic]) {
+    if (wanted[c.topic] && !known) {
       const id = subscriptions.size + 1;
       subscriptions.set(id, c);
       subscribe.push({ id, channelId: c.id });
@@ -56,6 +62,7 @@ function onBinary(buffer) {
   let m;
   try {
     m = decode(channel.schemaName, new Uint8Array(buffer, 13));
+    if (m === undefined) return;
   } catch (e) {
     live.errors.push(`${channel.topic}: ${e.message}`);
     return;
@@ -144,9 +151,16 @@ function drawPlot(id, s) {
     s.rows.forEach((r, i) => (i ? ctx.lineTo(x(r.t), y(r.values[k], k)) : ctx.moveTo(x(r.t), y(r.values[k], k))));
     ctx.stroke();
   }
-  document.getElementById(`${id}-legend`).innerHTML = s.names
-    .map((name, k) => `<span style="color:${COLORS[k % COLORS.length]}">${name} ±${(max[k] ?? 0).toPrecision(2)}</span>`)
-    .join("");
+  // Names come from the graph: set as text, never as HTML.
+  const legend = document.getElementById(`${id}-legend`);
+  legend.replaceChildren(
+    ...s.names.map((name, k) => {
+      const span = document.createElement("span");
+      span.style.color = COLORS[k % COLORS.length];
+      span.textContent = `${name} ±${(max[k] ?? 0).toPrecision(2)}`;
+      return span;
+    }),
+  );
 }
 
 function drawStatus() {
@@ -159,15 +173,18 @@ function drawStatus() {
 }
 
 function frame() {
-  if (dirty) {
-    dirty = false;
+  requestAnimationFrame(frame);  // first: a drawing error must not stop the page
+  if (!dirty) return;
+  dirty = false;
+  try {
     drawImage();
     drawPlot("errors", series.errors);
     drawPlot("velocities", series.velocities);
     drawStatus();
     live.framesDrawn++;
+  } catch (e) {
+    live.errors.push(`drawing: ${e.message}`);
   }
-  requestAnimationFrame(frame);
 }
 
 connect();

@@ -92,7 +92,8 @@ class ByteReader {
   }
   std::map<std::string, std::string> stringMap(const char* field) {
     const auto n = u32(field);
-    ByteReader inner(bytes(n, field), offset() - n);
+    const std::uint64_t start = offset();  // before bytes() moves past the map
+    ByteReader inner(bytes(n, field), start);
     std::map<std::string, std::string> map;
     while (inner.remaining() > 0) {
       std::string key = inner.string(field);

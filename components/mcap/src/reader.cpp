@@ -231,8 +231,9 @@ class Walker {
     s.chunkCount = r.u32("statistics.chunk_count");
     s.messageStartTime = r.u64("statistics.message_start_time");
     s.messageEndTime = r.u64("statistics.message_end_time");
-    ByteReader counts(r.bytes(r.u32("statistics.channel_message_counts"), "statistics.channel_message_counts"),
-                      r.offset());
+    const std::uint32_t n = r.u32("statistics.channel_message_counts");
+    const std::uint64_t start = r.offset();
+    ByteReader counts(r.bytes(n, "statistics.channel_message_counts"), start);
     while (counts.remaining() > 0) {
       const auto id = counts.u16("channel id");
       s.channelMessageCounts[id] = counts.u64("count");

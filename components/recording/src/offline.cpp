@@ -61,7 +61,12 @@ class Processor {
   OfflineReport run() {
     mcap::ReadHandler h;
     h.onMessage = [&](const mcap::MessageView& m, const mcap::Channel& c) {
-      dispatch(c.topic, m.data);
+      try {
+        dispatch(c.topic, m.data);
+      } catch (const std::exception& e) {  // one bad message costs its frame, never the run
+        ++report_.skipped;
+        problem(c.topic + ": " + e.what());
+      }
       return true;
     };
     const auto read = mcap::readMcap(options_.input, h);
@@ -104,7 +109,8 @@ class Processor {
     }
     if (segmenter_ && segmenter_->geometry().width_px == g.width_px &&
         segmenter_->geometry().height_px == g.height_px && segmenter_->geometry().spacing_x == g.spacing_x &&
-        segmenter_->geometry().spacing_y == g.spacing_y && segmenter_->geometry().origin == g.origin)
+        segmenter_->geometry().spacing_y == g.spacing_y && segmenter_->geometry().origin == g.origin &&
+        segmenter_->geometry().kind == g.kind)
       return;  // the same geometry again: keep the snake's track
     segmenter_ =
         std::make_unique<pipeline::ImageSegmenter>(g, pipeline::segmenterSettingsFor(scenario_),
@@ -182,9 +188,12 @@ class Processor {
 
   void frame(const sm::Image_& image, std::int64_t stamp, const std::optional<Pose>& pose) {
     if (!segmenter_) return problem("an image before any /probe/geometry");
+    const auto& g = segmenter_->geometry();
     if (image.encoding() != "mono8" || image.step() < image.width() ||
+        image.width() != static_cast<std::uint32_t>(g.width_px) ||
+        image.height() != static_cast<std::uint32_t>(g.height_px) ||
         image.data().size() != static_cast<std::size_t>(image.step()) * image.height())
-      return void(++report_.skipped);
+      return void(++report_.skipped);  // checked against the geometry before cv::Mat sees the sizes
     const cv::Mat pixels(static_cast<int>(image.height()), static_cast<int>(image.width()), CV_8UC1,
                          const_cast<std::uint8_t*>(image.data().data()), image.step());
     std::vector<pipeline::SegmentedContour> found;

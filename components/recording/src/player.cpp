@@ -24,6 +24,8 @@ void PlayerOptions::validate() const {
   if (!std::isfinite(delay) || delay < 0 || delay > 60)
     throw std::invalid_argument("play: --delay must be in [0, 60] s");
   for (const auto& t : topics) runtime::validateTopicName(ddsTopicName(t));
+  // Shifted stamps must stay "now" as the messages go out: only at the recorded speed.
+  if (restamp && rate != 1.0) throw std::invalid_argument("play: --restamp needs --rate 1");
 }
 
 namespace {
@@ -67,6 +69,7 @@ class Session {
       pass();
       if (report_.error || report_.interrupted) break;
       ++report_.loops;
+      if (report_.published == 0) break;  // nothing playable: looping would only spin
     } while (options_.loop && !stop_.load());
     if (stop_.load()) report_.interrupted = true;
     // The last samples of reliable streams must reach their readers before the writers go.
@@ -89,6 +92,7 @@ class Session {
   }
 
   void pass() {
+    stampOffset_.reset();  // each pass (--loop) is stamped from its own start
     std::optional<std::uint64_t> t0;
     Clock::time_point wall0;
     mcap::ReadHandler h;
@@ -182,7 +186,11 @@ class Session {
     out->scratch = out->typed->createData();
     out->maxPayload = type->maxPayloadBytes;
     out->stamped = std::string_view(ros2->definition).starts_with("std_msgs/Header header");
-    out->writer = transport_->createWriter(ddsTopicName(c.topic), runtime::rawMessageType(*type), qos);
+    try {
+      out->writer = transport_->createWriter(ddsTopicName(c.topic), runtime::rawMessageType(*type), qos);
+    } catch (const std::exception& e) {  // a bad topic name in the file, a QoS DDS refuses, ...
+      return warn(std::string("no writer: ") + e.what());
+    }
     slot = std::move(out);
     return slot.get();
   }

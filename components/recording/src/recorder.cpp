@@ -127,9 +127,20 @@ struct Recorder::Impl {
         ++messages;
         bytes += item.cdr.size();
         ++item.from->written;
-      } catch (const mcap::WriteError& e) {
+      } catch (const std::exception& e) {  // WriteError (full disk), or bad_alloc: stop, keep the file valid
+        std::string why = e.what();
+        if (!dynamic_cast<const mcap::WriteError*>(&e)) {
+          std::lock_guard file(fileMutex);
+          try {
+            writer.close();  // closes at what is on disk
+          } catch (const std::exception& closing) {
+            why += std::string("; closing: ") + closing.what();
+          }
+        }
+        std::lock_guard file(fileMutex);
         std::lock_guard lock(queueMutex);
-        error = e.what();
+        error = why;
+        messages = writer.stats().messages;  // what the file holds (the lost chunk is not counted)
         queue.clear();
         queuedBytes = 0;
         return;

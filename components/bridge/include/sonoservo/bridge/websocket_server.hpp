@@ -6,7 +6,8 @@
 // as C++17 and the rest of the bridge talks to it through this interface.
 //
 // Threads: one asio thread runs the server and calls every handler. send*() may be called from any
-// thread; a connection whose unsent bytes exceed `maxBufferedBytes` drops the message (counted).
+// thread: the message is handed to the asio thread, which drops it (counted) when the connection's
+// unsent bytes exceed `maxBufferedBytes` (websocketpp's buffer count is only safe to read there).
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -31,8 +32,11 @@ struct WebSocketHandlers {
 class WebSocketServer {
  public:
   /// Listens on address:port (port 0: any free port, see port()); throws std::runtime_error.
+  /// Nothing is accepted before start(), so the handlers may use whoever owns this server.
   WebSocketServer(const std::string& address, int port, const std::string& subprotocol, std::size_t maxBufferedBytes,
                   WebSocketHandlers handlers);
+  /// Starts the asio thread (accepting clients, calling the handlers).
+  void start();
   ~WebSocketServer();  ///< closes every connection and joins the asio thread
   WebSocketServer(const WebSocketServer&) = delete;
   WebSocketServer& operator=(const WebSocketServer&) = delete;
@@ -40,7 +44,7 @@ class WebSocketServer {
   int port() const;
   /// False when the connection is gone or its buffer is full (the message is dropped).
   bool sendText(std::uint64_t connection, const std::string& text);
-  bool sendBinary(std::uint64_t connection, const std::vector<std::uint8_t>& bytes);
+  bool sendBinary(std::uint64_t connection, std::vector<std::uint8_t> bytes);
   std::uint64_t dropped() const;  ///< messages dropped for full buffers, all connections
 
  private:
