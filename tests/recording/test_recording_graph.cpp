@@ -240,6 +240,27 @@ TEST(PlayRecording, FileWrittenByTheEcosystemPlaysWithItsTiming) {
   EXPECT_EQ(arrivals.size(), 2u);
 }
 
+// --loop starts again at the end until Ctrl-C; --rate 4 plays the 2 s file in 0.5 s per pass.
+TEST(PlayRecording, LoopRepeatsUntilInterrupted) {
+  const fs::path dir = freshDir("play_loop");
+  const fs::path file = dir / "foreign.mcap";
+  ASSERT_EQ(node({(kNodeTools / "write_recording.mjs").string(), file.string()}, dir / "write.log"), 0);
+  const int domain = test::testDomain(82);
+  std::atomic<int> twists{0};
+  auto transport = test::transportFor(runtime::Vendor::CycloneDds, domain, "loop_reader");
+  auto reader =
+      transport->createReader("rt/robot/cmd_twist", runtime::messageType<geometry_msgs::msg::dds_::TwistStamped_>(),
+                              runtime::qos::stream(), [&](void*, const runtime::SampleMeta&) { ++twists; });
+  {
+    Background player(
+        {"play", file.string(), "--domain", std::to_string(domain), "--loop", "--rate", "4", "--delay", "1", "--quiet"},
+        dir / "play.log");
+    std::this_thread::sleep_for(4s);  // 1 s delay, then about six passes
+  }                                   // SIGINT
+  EXPECT_GE(twists.load(), 3 * 200) << slurp(dir / "play.log");
+  EXPECT_NE(slurp(dir / "play.log").find("loops"), std::string::npos) << slurp(dir / "play.log");
+}
+
 // Images recorded from one graph, replayed into a graph that has no simulator: its segmentation
 // segments them (probe/geometry replayed latched, as recorded), its estimation and servo compute
 // the features against the target its mission sends.
