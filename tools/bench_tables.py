@@ -233,6 +233,23 @@ def table_record_soak():
             f"ended {f['date']}, load average at the end {f['loadavg_at_end']}).\n")
 
 
+def table_campaigns():
+    """One row per recorded campaign (bench/run-campaigns.sh: bench/results/campaigns/<name>.json)."""
+    records = sorted((RESULTS / "campaigns").glob("*.json"))
+    if not records:
+        raise Missing("bench/results/campaigns/ holds no record (bench/run-campaigns.sh)")
+    lines = ["| campaign | scenario | runs | successes | success rate (95 % interval) | converged in features | failures |",
+             "|---|---|---:|---:|---|---:|---|"]
+    for path in records:
+        r = json.loads(path.read_text())
+        failures = ", ".join(f"{k or 'none'} {n}" for k, n in sorted(r["failures"].items())) or "–"
+        low, high = r["success_rate_95ci"]
+        lines.append(f"| `{path.stem}` | `{pathlib.Path(r['scenario']).name}` | {r['runs']} | {r['successes']} | "
+                     f"{100 * r['success_rate']:.0f} % ({100 * low:.0f}–{100 * high:.0f} %) | {r['converged_in_features']} | "
+                     f"{failures} |")
+    return "\n".join(lines) + "\n\nSource: `bench/results/campaigns/*.json` (`bench/run-campaigns.sh`; the runs in the `.csv` beside each).\n"
+
+
 def group(n):
     """1234567 -> '1 234 567' (the docs' thousands separator)."""
     return f"{n:,}".replace(",", " ")
@@ -269,6 +286,7 @@ TABLES = {
     "graph_streams": table_graph_streams,
     "force_loop": table_force_loop,
     "record_soak": table_record_soak,
+    "campaigns": table_campaigns,
     "fuzz": table_fuzz,
 }
 
@@ -288,7 +306,7 @@ def main():
     mode = parser.add_mutually_exclusive_group(required=True)
     mode.add_argument("--write", action="store_true", help="rewrite the tables in the markdown files")
     mode.add_argument("--check", action="store_true", help="fail when a table differs from the JSON")
-    parser.add_argument("files", nargs="*", default=["docs/benchmarks.md", "docs/fuzzing.md", "docs/recording.md"], help="markdown files (relative to the top)")
+    parser.add_argument("files", nargs="*", default=["docs/benchmarks.md", "docs/fuzzing.md", "docs/recording.md", "docs/results.md"], help="markdown files (relative to the top)")
     args = parser.parse_args()
     status = 0
     for f in args.files:

@@ -1,7 +1,8 @@
 # The `sonoservo` command-line tool: one executable, one file per subcommand.
 find_package(nlohmann_json REQUIRED)
-add_executable(sonoservo main.cpp section_json.cpp contour_csv.cpp cmd_inspect.cpp cmd_features.cpp cmd_sim.cpp run_report.cpp)
-target_link_libraries(sonoservo PRIVATE sonoservo_sim sonoservo_results sonoservo_config sonoservo_phantom sonoservo_core CLI11::CLI11
+add_executable(sonoservo main.cpp section_json.cpp contour_csv.cpp cmd_inspect.cpp cmd_features.cpp cmd_sim.cpp cmd_campaign.cpp
+                         run_report.cpp)
+target_link_libraries(sonoservo PRIVATE sonoservo_campaign sonoservo_sim sonoservo_results sonoservo_config sonoservo_phantom sonoservo_core CLI11::CLI11
                                         nlohmann_json::nlohmann_json)
 # Frame-rate buffers reused instead of page-faulted each frame (runtime/steady_allocator.hpp).
 if(TARGET sonoservo_steady_allocator)

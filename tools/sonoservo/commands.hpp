@@ -7,6 +7,7 @@ namespace sonoservo::cli {
 void addInspectCommand(CLI::App& app);
 void addFeaturesCommand(CLI::App& app);
 void addSimCommand(CLI::App& app);
+void addCampaignCommand(CLI::App& app);
 // The DDS component graph (builds with DDS only): cmd_launch.cpp, cmd_container.cpp, cmd_topic.cpp.
 void addLaunchCommand(CLI::App& app);
 void addContainerCommand(CLI::App& app);

@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   sonoservo::cli::addInspectCommand(app);
   sonoservo::cli::addFeaturesCommand(app);
   sonoservo::cli::addSimCommand(app);
+  sonoservo::cli::addCampaignCommand(app);
 #ifdef HAVE_SONOSERVO_GRAPH
   sonoservo::cli::addLaunchCommand(app);
   sonoservo::cli::addContainerCommand(app);

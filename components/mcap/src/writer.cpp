@@ -29,6 +29,12 @@ std::uint32_t crcUpdate(std::uint32_t crc, std::span<const std::uint8_t> bytes) 
   return crc;
 }
 
+}  // namespace
+
+// Named (not anonymous): Writer::State holds them, and a unity build would warn about a type with
+// internal linkage inside a class with external linkage (-Wsubobject-linkage).
+namespace detail {
+
 struct ChunkIndex {
   std::uint64_t startTime = 0, endTime = 0, offset = 0, length = 0;
   std::map<std::uint16_t, std::uint64_t> messageIndexOffsets;
@@ -56,6 +62,10 @@ struct Tally {
     for (auto& c : chunk.channels) channels.push_back(std::move(c));
   }
 };
+
+}  // namespace detail
+
+namespace {
 
 void encodeSchema(ByteWriter& w, const Schema& s) {
   const auto at = w.beginRecord(Opcode::Schema);
@@ -92,9 +102,9 @@ struct Writer::State {
   std::map<std::uint16_t, Channel> channels;  // every channel added (for write's check)
   std::vector<std::uint8_t> chunk;            // uncompressed records of the open chunk
   std::map<std::uint16_t, std::vector<std::pair<std::uint64_t, std::uint64_t>>> chunkIndex;
-  Tally pending;    // the open chunk
-  Tally committed;  // chunks on disk
-  std::vector<ChunkIndex> chunkIndexes;
+  detail::Tally pending;    // the open chunk
+  detail::Tally committed;  // chunks on disk
+  std::vector<detail::ChunkIndex> chunkIndexes;
 
   void append(std::span<const std::uint8_t> bytes) {
     sink.append(bytes);
@@ -122,7 +132,7 @@ struct Writer::State {
     std::vector<std::uint8_t> bytes;
     bytes.reserve(compressed.size() + 128);
     ByteWriter w(bytes);
-    ChunkIndex index;
+    detail::ChunkIndex index;
     index.startTime = pending.messages ? pending.startTime : 0;
     index.endTime = pending.messages ? pending.endTime : 0;
     index.offset = sink.size();
@@ -153,7 +163,7 @@ struct Writer::State {
     append(bytes);  // throws on a full disk: the chunk is not committed
     chunkIndexes.push_back(std::move(index));
     committed.merge(std::move(pending));
-    pending = Tally{};
+    pending = detail::Tally{};
     chunk.clear();
     chunkIndex.clear();
     commit();
@@ -253,7 +263,7 @@ struct Writer::State {
     try {
       sink.truncate(committedSize);
       dataCrc = committedCrc;
-      pending = Tally{};
+      pending = detail::Tally{};
       chunk.clear();
       chunkIndex.clear();
       finish();
