@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
 # Applies .clang-format (clang-format 14, Debian 12) to every C++ file of the tree, or with --check
 # lists the files whose formatting differs and exits 1 (the CTest `clang_format_clean`).
-# The files are git's (git ls-files) in a clone, else every *.cpp / *.hpp / *.h outside build trees.
+# The files are git's (tracked, and untracked but not ignored) in a clone, else every *.cpp / *.hpp /
+# *.h outside build trees.
 set -euo pipefail
 top=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$top"
 format=${CLANG_FORMAT:-clang-format}
 if git rev-parse --is-inside-work-tree > /dev/null 2>&1; then
-  mapfile -t files < <(git ls-files '*.cpp' '*.hpp' '*.h')
+  # Tracked and new (not ignored) files: a file about to be added is formatted and checked too.
+  mapfile -t files < <(git ls-files --cached --others --exclude-standard '*.cpp' '*.hpp' '*.h' | sort -u)
 else
   mapfile -t files < <(find . \( -path './build*' -o -path './out' -o -path './.git' -o -path '*/node_modules' \) -prune -o \
                             \( -name '*.cpp' -o -name '*.hpp' -o -name '*.h' \) -print | sort)

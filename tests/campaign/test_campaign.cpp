@@ -77,7 +77,8 @@ TEST(Campaign, RunsTableSummaryFigureAndResume) {
   options.jobs = 2;
   std::atomic<bool> stop{false};
   int lastDone = -1;
-  const auto runs = runCampaign(spec, options, [&](int done, int) { lastDone = done; }, stop);
+  const auto runs = runCampaign(
+      spec, options, [&](int done, int) { lastDone = done; }, stop);
   ASSERT_EQ(runs.size(), 6u);
   EXPECT_EQ(lastDone, 6);
   for (const auto& r : runs) {
@@ -98,7 +99,8 @@ TEST(Campaign, RunsTableSummaryFigureAndResume) {
   // Resume: nothing left to run; the rows come back unchanged.
   options.resume = true;
   int calls = 0;
-  const auto again = runCampaign(spec, options, [&](int, int) { ++calls; }, stop);
+  const auto again = runCampaign(
+      spec, options, [&](int, int) { ++calls; }, stop);
   ASSERT_EQ(again.size(), 6u);
   EXPECT_EQ(calls, 1);  // the initial progress only: no run was made
   for (std::size_t i = 0; i < runs.size(); ++i) EXPECT_EQ(again[i].iterations, runs[i].iterations);
@@ -106,7 +108,8 @@ TEST(Campaign, RunsTableSummaryFigureAndResume) {
   CampaignSpec longer = spec;
   longer.runs = 8;
   calls = 0;
-  const auto extended = runCampaign(longer, options, [&](int, int) { ++calls; }, stop);
+  const auto extended = runCampaign(
+      longer, options, [&](int, int) { ++calls; }, stop);
   EXPECT_EQ(extended.size(), 8u);
   EXPECT_EQ(calls, 1 + 2);
   // Another campaign (other draws) refuses this table.

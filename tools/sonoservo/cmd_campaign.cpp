@@ -34,7 +34,9 @@ void addCampaignCommand(CLI::App& app) {
                                  "(one row per run, appended as runs finish), DIR/summary.json (success rate with\n"
                                  "its 95 % interval) and DIR/success_vs_offset.png. Exit status 0 when every run is\n"
                                  "done, 1 when interrupted (run again with --resume), 2 for a bad file.");
-  cmd->add_option("file", *file, "campaign YAML file (docs/formats.md#campaign-files)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("file", *file, "campaign YAML file (docs/formats.md#campaign-files)")
+      ->required()
+      ->check(CLI::ExistingFile);
   cmd->add_option("--out", *out, "output directory (created)");
   cmd->add_option("--jobs", options->jobs, "runs in parallel (default: the number of cores)");
   cmd->add_flag("--resume", options->resume, "keep the runs DIR/runs.csv already holds, run only the missing ones");
@@ -49,10 +51,11 @@ void addCampaignCommand(CLI::App& app) {
     const auto runs = campaign::runCampaign(spec, o, bar, interrupted);
     const auto s = campaign::summarize(runs);
     std::fprintf(stderr, "\n");
-    std::printf("campaign: %d of %d runs, %d successes (%.1f %%, 95 %% interval %.1f-%.1f %%), %d converged in "
-                "features\nresults: %s\n",
-                s.runs, spec.runs, s.successes, 100 * s.rate, 100 * s.low, 100 * s.high, s.converged,
-                (std::filesystem::path(*out) / "summary.json").c_str());
+    std::printf(
+        "campaign: %d of %d runs, %d successes (%.1f %%, 95 %% interval %.1f-%.1f %%), %d converged in "
+        "features\nresults: %s\n",
+        s.runs, spec.runs, s.successes, 100 * s.rate, 100 * s.low, 100 * s.high, s.converged,
+        (std::filesystem::path(*out) / "summary.json").c_str());
     if (s.runs < spec.runs) throw CLI::RuntimeError(1);
   });
 }

@@ -22,8 +22,7 @@ Binned bin(const std::vector<RunOutcome>& runs, const std::function<double(const
   for (const auto& r : runs) top = std::max(top, offset(r));
   if (top <= 0) top = 1;
   std::vector<std::vector<RunOutcome>> bins(kBins);
-  for (const auto& r : runs)
-    bins[std::min(kBins - 1, static_cast<int>(offset(r) / top * kBins))].push_back(r);
+  for (const auto& r : runs) bins[std::min(kBins - 1, static_cast<int>(offset(r) / top * kBins))].push_back(r);
   Binned b;
   for (int k = 0; k < kBins; ++k) {
     if (bins[k].empty()) continue;
@@ -52,7 +51,8 @@ void panel(plstream& pls, const Binned& b, double xmax, const char* xlabel, cons
 
 }  // namespace
 
-void writeSuccessPlot(const std::vector<RunOutcome>& runs, const CampaignSpec& spec, const std::filesystem::path& file) {
+void writeSuccessPlot(const std::vector<RunOutcome>& runs, const CampaignSpec& spec,
+                      const std::filesystem::path& file) {
   plstream pls;
   pls.sdev("pngcairo");
   pls.sfnam(file.c_str());
@@ -63,15 +63,18 @@ void writeSuccessPlot(const std::vector<RunOutcome>& runs, const CampaignSpec& s
   pls.scol0(3, 31, 119, 180);
   pls.ssub(1, 2);
   pls.init();
-  const Binned byPosition = bin(runs, [](const RunOutcome& r) { return r.offsetPosition; }, 1e3);
-  const Binned byRotation = bin(runs, [](const RunOutcome& r) { return r.offsetRotation; }, 180 / M_PI);
+  const Binned byPosition = bin(
+      runs, [](const RunOutcome& r) { return r.offsetPosition; }, 1e3);
+  const Binned byRotation = bin(
+      runs, [](const RunOutcome& r) { return r.offsetRotation; }, 180 / M_PI);
   double maxPosition = 0, maxRotation = 0;
   for (const auto& r : runs) {
     maxPosition = std::max(maxPosition, r.offsetPosition * 1e3);
     maxRotation = std::max(maxRotation, r.offsetRotation * 180 / M_PI);
   }
   (void)spec;
-  panel(pls, byPosition, maxPosition, "start position offset |dp| (mm)", "Success against the start's offset (95 % intervals)");
+  panel(pls, byPosition, maxPosition, "start position offset |dp| (mm)",
+        "Success against the start's offset (95 % intervals)");
   panel(pls, byRotation, maxRotation, "start rotation offset (deg)", "");
 }
 

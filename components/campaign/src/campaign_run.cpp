@@ -87,7 +87,8 @@ std::map<int, RunOutcome> previousRuns(const CampaignSpec& spec, const std::file
   if (!in) return runs;
   std::string line;
   if (!std::getline(in, line) || line != identity(spec))
-    throw config::ConfigError(file.string() + " belongs to another campaign (" + line + "); remove it or drop --resume");
+    throw config::ConfigError(file.string() + " belongs to another campaign (" + line +
+                              "); remove it or drop --resume");
   std::getline(in, line);  // header
   while (std::getline(in, line))
     if (!line.empty()) {
@@ -126,7 +127,8 @@ RunOutcome runOne(const CampaignSpec& spec, const Pose& ref, int index) {
       out.converged = out.converged && t.converged;
       const bool sixDof = t.constrained_dofs == 6;
       out.poseChecked = out.poseChecked && sixDof;
-      if (sixDof) poseOk = poseOk && t.position_error <= spec.successPosition && t.rotation_error <= spec.successRotation;
+      if (sixDof)
+        poseOk = poseOk && t.position_error <= spec.successPosition && t.rotation_error <= spec.successRotation;
       if (out.fault.empty() && !t.fault.empty()) out.fault = t.fault;
     }
     const auto& last = r.targets.back();
@@ -160,7 +162,8 @@ DrawnStart drawStart(const CampaignSpec& spec, const Pose& ref, int index) {
   d.pose.rotation = rotationFromVector(axis * angle) * ref.rotation;
   d.offsetPosition = dp.norm();
   d.offsetRotation = angle;
-  if (spec.contourStd) d.contourStd = spec.contourStd->first + (spec.contourStd->second - spec.contourStd->first) * fraction(rng);
+  if (spec.contourStd)
+    d.contourStd = spec.contourStd->first + (spec.contourStd->second - spec.contourStd->first) * fraction(rng);
   d.seed = rng();
   return d;
 }
@@ -233,9 +236,10 @@ std::vector<RunOutcome> runCampaign(const CampaignSpec& spec, const CampaignOpti
                    {"success_rate", s.rate},
                    {"success_rate_95ci", {s.low, s.high}},
                    {"seed", spec.seed},
-                   {"start", {{"around", spec.around == CampaignSpec::Around::Target ? "target" : "start"},
-                              {"position", spec.position},
-                              {"rotation", spec.rotation}}},
+                   {"start",
+                    {{"around", spec.around == CampaignSpec::Around::Target ? "target" : "start"},
+                     {"position", spec.position},
+                     {"rotation", spec.rotation}}},
                    {"success_thresholds", {{"position", spec.successPosition}, {"rotation", spec.successRotation}}},
                    {"failures", faults}};
   std::ofstream(options.out / "summary.json") << j.dump(2) << "\n";

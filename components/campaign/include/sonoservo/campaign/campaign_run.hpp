@@ -26,13 +26,13 @@ struct RunOutcome {
   double offsetRotation = 0;  ///< rad, angle of the start's rotation offset
   double contourStd = 0;      ///< m
   bool success = false;
-  bool converged = false;     ///< every target reached in feature space
-  bool poseChecked = false;   ///< the features fix 6 DOF at the end
-  int iterations = 0;         ///< servo frames, all targets
-  double featureError = 0;    ///< |s - s*| at the end of the last target
-  double positionError = 0;   ///< m, end pose against the last target's
-  double rotationError = 0;   ///< rad
-  std::string fault;          ///< why it failed (empty on success)
+  bool converged = false;    ///< every target reached in feature space
+  bool poseChecked = false;  ///< the features fix 6 DOF at the end
+  int iterations = 0;        ///< servo frames, all targets
+  double featureError = 0;   ///< |s - s*| at the end of the last target
+  double positionError = 0;  ///< m, end pose against the last target's
+  double rotationError = 0;  ///< rad
+  std::string fault;         ///< why it failed (empty on success)
 };
 
 /// The start pose of run `index`: reference * the drawn offset (world-frame translation, rotation

@@ -25,11 +25,11 @@ struct CampaignSpec {
   std::uint64_t seed = 1;
   enum class Around { Target, Start };
   Around around = Around::Target;
-  double position = 0.0;  ///< m, half-range per coordinate
-  double rotation = 0.0;  ///< rad, largest angle
+  double position = 0.0;                                ///< m, half-range per coordinate
+  double rotation = 0.0;                                ///< rad, largest angle
   std::optional<std::pair<double, double>> contourStd;  ///< m, [low, high]
-  double successPosition = 1e-3;  ///< m
-  double successRotation = 1e-2;  ///< rad
+  double successPosition = 1e-3;                        ///< m
+  double successRotation = 1e-2;                        ///< rad
   /// Throws config::ConfigError naming the bad value.
   void validate() const;
 };
