@@ -27,31 +27,9 @@ using graph_test::slurp;
 const std::string kExe = SONOSERVO_EXECUTABLE;
 const fs::path kNodeTools = SONOSERVO_NODE_TOOLS;
 
-class Background {
- public:
-  Background(const std::vector<std::string>& args, const fs::path& log) {
-    pid_ = fork();
-    if (pid_ == 0) {
-      if (!freopen(log.c_str(), "w", stdout) || !freopen(log.c_str(), "a", stderr)) _exit(126);
-      std::vector<char*> argv{const_cast<char*>(kExe.c_str())};
-      for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-      argv.push_back(nullptr);
-      execv(kExe.c_str(), argv.data());
-      _exit(127);
-    }
-  }
-  ~Background() {
-    if (pid_ <= 0) return;
-    kill(pid_, SIGINT);
-    int raw = 0;
-    if (!test::waitFor([&] { return waitpid(pid_, &raw, WNOHANG) == pid_; }, 20s)) {
-      kill(pid_, SIGKILL);
-      waitpid(pid_, &raw, 0);
-    }
-  }
-
- private:
-  pid_t pid_ = -1;
+/// `sonoservo ARGS` in the background, interrupted at the end of its scope.
+struct Background : graph_test::Background {
+  Background(const std::vector<std::string>& args, const fs::path& log) : graph_test::Background(kExe, args, log) {}
 };
 
 /// The port the bridge printed ("... on ws://127.0.0.1:PORT ...").

@@ -126,6 +126,37 @@ class LaunchedGraph {
   std::optional<int> status_;
 };
 
+/// `executable ARGS` in the background (output in `log`), interrupted (SIGINT) at the end of its
+/// scope and killed if it has not ended 20 s later.
+class Background {
+ public:
+  Background(const std::string& executable, const std::vector<std::string>& args, const fs::path& log) {
+    pid_ = fork();
+    if (pid_ == 0) {
+      if (!freopen(log.c_str(), "w", stdout) || !freopen(log.c_str(), "a", stderr)) _exit(126);
+      std::vector<char*> argv{const_cast<char*>(executable.c_str())};
+      for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+      argv.push_back(nullptr);
+      execv(executable.c_str(), argv.data());
+      _exit(127);
+    }
+  }
+  ~Background() {
+    if (pid_ <= 0) return;
+    kill(pid_, SIGINT);
+    int raw = 0;
+    if (!test::waitFor([&] { return waitpid(pid_, &raw, WNOHANG) == pid_; }, std::chrono::seconds(20))) {
+      kill(pid_, SIGKILL);
+      waitpid(pid_, &raw, 0);
+    }
+  }
+  Background(const Background&) = delete;
+  Background& operator=(const Background&) = delete;
+
+ private:
+  pid_t pid_ = -1;
+};
+
 /// An independent participant (Fast DDS) recording rt/robot/probe_pose and rt/servo/status.
 class GraphObserver {
  public:

@@ -122,6 +122,18 @@ Vector6d fromWrenchMsg(const gm::Wrench_& msg) {
   return w;
 }
 
+ImageGeometry fromImageGeometryMsg(const so::ImageGeometry_& m) {
+  ImageGeometry g;
+  g.width_px = static_cast<int>(m.width_px());
+  g.height_px = static_cast<int>(m.height_px());
+  g.spacing_x = m.spacing_x();
+  g.spacing_y = m.spacing_y();
+  g.origin = {m.origin_x(), m.origin_y()};
+  g.kind = m.probe_kind() == sonoservo_msgs::msg::ImageGeometry_Constants::PROBE_CONVEX ? ProbeKind::Convex
+                                                                                        : ProbeKind::Linear;
+  return g;
+}
+
 std::vector<Eigen::Vector2d> fromPointMsgs(const std::vector<so::Point2_>& points) {
   std::vector<Eigen::Vector2d> out;
   out.reserve(points.size());

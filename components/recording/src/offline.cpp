@@ -93,14 +93,7 @@ class Processor {
   void onGeometry(std::span<const std::uint8_t> data) {
     so::ImageGeometry_ m;
     if (!decodeAs(data, m)) return void(++report_.skipped);
-    ImageGeometry g;
-    g.width_px = static_cast<int>(m.width_px());
-    g.height_px = static_cast<int>(m.height_px());
-    g.spacing_x = m.spacing_x();
-    g.spacing_y = m.spacing_y();
-    g.origin = {m.origin_x(), m.origin_y()};
-    g.kind = m.probe_kind() == sonoservo_msgs::msg::ImageGeometry_Constants::PROBE_CONVEX ? ProbeKind::Convex
-                                                                                          : ProbeKind::Linear;
+    ImageGeometry g = graph::fromImageGeometryMsg(m);
     try {
       g.validate();
     } catch (const std::invalid_argument& e) {

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "sonoservo/core/contour.hpp"
+#include "sonoservo/core/image_geometry.hpp"
 #include "sonoservo/core/pose.hpp"
 
 namespace sonoservo::graph {
@@ -54,6 +55,9 @@ Twist fromTwistMsg(const gm::Twist_& twist);
 /// Wrench_ (force, torque) <-> (fx, fy, fz, tx, ty, tz), N and N m. No checks, as for twists.
 gm::Wrench_ toWrenchMsg(const Vector6d& wrench);
 Vector6d fromWrenchMsg(const gm::Wrench_& wrench);
+
+/// ImageGeometry_ -> ImageGeometry, not validated (the caller decides what a bad geometry costs).
+ImageGeometry fromImageGeometryMsg(const so::ImageGeometry_& msg);
 
 /// Contour_ points <-> core points (m, probe frame).
 std::vector<Eigen::Vector2d> fromPointMsgs(const std::vector<so::Point2_>& points);
