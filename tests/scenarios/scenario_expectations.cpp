@@ -54,6 +54,25 @@ TargetBounds withNormals(TargetBounds b, double measuredMeanDeg) {
   return b;
 }
 
+/// Peak |v| (m/s) and |w| (rad/s) and the angular jerk RMS within 1.15x of the measured (a speed at
+/// the 1 rad/s limit is bounded by the limit).
+TargetBounds withMotion(TargetBounds b, std::pair<double, double> peak, double jerk) {
+  const double slack = 1 + 1e-9;  // a saturated command equals the limit to rounding
+  b.peakLinearSpeed = {peak.first / 1.15, std::min(0.1 * slack, 1.15 * peak.first)};
+  b.peakAngularSpeed = {peak.second / 1.15, std::min(1.0 * slack, 1.15 * peak.second)};
+  b.angularJerkRms = {jerk / 1.15, 1.15 * jerk};
+  return b;
+}
+
+/// A run the thesis's tuning does not bring to its tolerance: the horizon reached, |s - s*| within
+/// 1.15x of the measured, normals within 10 %, and the motion as measured.
+TargetBounds notReached(int horizon, double error, double normalsDeg, std::pair<double, double> peak, double jerk) {
+  TargetBounds b = withNormals(near(horizon, 1.15 * error), normalsDeg);
+  b.converged = false;
+  b.minFeatureErrorNorm = error / 1.15;
+  return withMotion(b, peak, jerk);
+}
+
 std::vector<ScenarioExpectation> build() {
   std::vector<ScenarioExpectation> all;
   // --- ellipsoid, model normals (B1-B6) ---
@@ -91,6 +110,74 @@ std::vector<ScenarioExpectation> build() {
                  {withNormals(near(502, 1e-6), 0.749), withNormals(near(537, 1e-6), 1.283)},
                  {},
                  "502 + 537 with 250 still frames between"});
+  // --- the thesis's estimator sweeps and noisy runs on the ellipsoid (issue #16; measured 2026-12-24,
+  // Release tree; peak speeds and the angular jerk, the RMS of the frame-to-frame change of w over the
+  // servo rows, within 1.15x) ---
+  all.push_back({"ellipsoid_curved_line_beta_1",
+                 false,
+                 {notReached(800, 1.69e-3, 6.41, {0.056, 1.0}, 0.2768)},
+                 {},
+                 "F3 differs: beta 1 forgets nothing, |e| 1.69e-3 after 800, normals 6.4 deg, w saturated at 1 rad/s"});
+  all.push_back({"ellipsoid_curved_line_beta_0_5",
+                 true,
+                 {withMotion(withNormals(near(476, 1e-6), 0.327), {8.18e-3, 0.4117}, 0.01081)},
+                 {},
+                 "F4: 476 (F1: 502), the smoothest of the sweep"});
+  all.push_back({"ellipsoid_curved_line_beta_0_035",
+                 false,
+                 {notReached(400, 5.39e-3, 14.48, {8.18e-3, 0.8232}, 0.06073)},
+                 {},
+                 "F5: degraded, |e| 5.4e-3 at the 400-frame horizon, w to 0.82 rad/s, normals 14.5 deg"});
+  all.push_back({"ellipsoid_curved_line_epsilon0_1",
+                 true,
+                 {withMotion(withNormals(near(464, 1e-6), 0.0303), {4.556e-2, 1.0}, 0.06803)},
+                 {},
+                 "F6: 464, transients: |v| to 46 mm/s and w to the 1 rad/s limit (F1: 12 mm/s, 0.41 rad/s)"});
+  all.push_back({"ellipsoid_curved_line_epsilon0_1e-5",
+                 true,
+                 {withMotion(withNormals(near(502, 1e-6), 0.749), {1.247e-2, 0.4117}, 0.03037)},
+                 {},
+                 "F7 differs: identical to F1 (no transient)"});
+  all.push_back({"ellipsoid_curved_line_epsilon0_1e-40",
+                 true,
+                 {withMotion(withNormals(near(502, 1e-6), 0.749), {1.247e-2, 0.4117}, 0.03037)},
+                 {},
+                 "F8: identical to F1, smooth"});
+  {
+    TargetBounds b = withMotion(near(173, 1.15 * 7.83e-3), {1.024e-2, 0.4223}, 0.04231);
+    b.maxIterations = 400;
+    all.push_back({"ellipsoid_straight_line_noise", true, {b}, {}, "C2: below 1e-2 at 173, |e| 7.8e-3 at 400"});
+  }
+  all.push_back({"ellipsoid_straight_line_beta_1",
+                 false,
+                 {notReached(1000, 9.27e-3, 14.73, {8.97e-3, 0.4117}, 0.01685)},
+                 {},
+                 "C4 differs: beta 1, |e| 9.3e-3 after 1000, normals 14.7 deg"});
+  all.push_back({"ellipsoid_straight_line_beta_0_5",
+                 true,
+                 {withMotion(withNormals(near(471, 1e-6), 0.0654), {1.016e-2, 0.4117}, 0.01583)},
+                 {},
+                 "C5: 471 (C1: 390), slower"});
+  {
+    // C6 differs: the thesis diverges; here |e| 7.6e-6 at the 400-frame horizon, short of 1e-6.
+    TargetBounds b = notReached(400, 7.6e-6, 0.167, {9.26e-3, 0.4117}, 0.01431);
+    all.push_back({"ellipsoid_straight_line_beta_0_035", false, {b}, {}, "C6 differs: no divergence"});
+  }
+  all.push_back({"ellipsoid_straight_line_epsilon0_1e-40",
+                 true,
+                 {withMotion(withNormals(near(390, 1e-6), 0.254), {2.025e-2, 0.4117}, 0.03247)},
+                 {},
+                 "C7: identical to C1"});
+  all.push_back({"ellipsoid_straight_line_epsilon0_1e-7",
+                 true,
+                 {withMotion(withNormals(near(390, 1e-6), 0.254), {2.025e-2, 0.4117}, 0.03247)},
+                 {},
+                 "C8 differs: identical to C1 (no transient)"});
+  {
+    TargetBounds b = withMotion(near(266, 1.15 * 8.76e-4), {1.384e-2, 1.0}, 0.0785);
+    b.maxIterations = 400;
+    all.push_back({"ellipsoid_quadric_noise", true, {b}, {}, "C11: w to the limit, jerk 0.079 (C2: 0.042)"});
+  }
   // --- in contact, vy under force control (METHOD 10.4) ---
   {
     TargetBounds b = near(288, 1e-5);
@@ -172,6 +259,67 @@ std::vector<ScenarioExpectation> build() {
                  {withNormals(poseRecovered(1551, 1e-9, 1.95e-12, 1.13e-10), 3.48)},
                  {},
                  "1551, 1.9e-12 m / 1.1e-10 rad, 3.5 deg mean normal error at the end"});
+  // --- six features, the quadric and the small displacement (V3-V5, thesis C.3) ---
+  {
+    // V3: target 1 not reached after 3500 frames (|e| 2.17e-2, phi2's error), pose 5.2e-5 m / 1.8e-4 rad;
+    // the run ends there (the second target is not attempted).
+    TargetBounds b = notReached(3500, 2.17e-2, 5.45, {7.24e-4, 1.944e-2}, 1.12e-4);
+    all.push_back({"union_quadric_6features", false, {b}, {}, "V3: not reached, no divergence"});
+  }
+  {
+    // V4 differs: the quadric stalls (no progress) at |e| 1.37 after 914 frames, pose 3.2 mm / 0.031 rad.
+    TargetBounds b = notReached(914, 1.37, 15.92, {5.90e-4, 6.78e-3}, 1.025e-4);
+    b.minPositionError = 2.5e-3;
+    all.push_back({"union_quadric_small_offset", false, {b}, {}, "V4 differs: stalls"});
+  }
+  all.push_back(
+      {"union_straight_line_small_offset",
+       true,
+       {withMotion(withNormals(poseRecovered(1377, 1e-5, 4.39e-8, 5.26e-7), 0.424), {5.84e-4, 4.19e-3}, 1.044e-5)},
+       {},
+       "V5: 1377 to 1e-5, pose 4.4e-8 m / 5.3e-7 rad, smooth"});
+  all.push_back(
+      {"union_curved_line_small_offset",
+       true,
+       {withMotion(withNormals(poseRecovered(1377, 1e-5, 4.31e-8, 4.64e-7), 0.381), {5.71e-4, 4.56e-3}, 1.298e-5)},
+       {},
+       "V5: 1377 to 1e-5, pose 4.3e-8 m / 4.6e-7 rad, smooth"});
+  // --- experiments X1, X3 in simulation, U3 ---
+  {
+    // X1: B-mode ball, S3, gain 0.1, the update gate: 823 frames to 2e-4, then to the 2000-frame horizon;
+    // final |e| 7.65e-6; floors over the last 200 rows xg 6.0e-6, yg 4.0e-6, sqrt_a 4.6e-6 m.
+    TargetBounds b = withMotion(near(823, 1.15 * 7.65e-6), {1.064e-3, 4.544e-5}, 1.662e-6);
+    b.floorRows = 200;
+    b.floors = {{"xg", 1.15 * 6.03e-6}, {"yg", 1.15 * 4.04e-6}, {"sqrt_a", 1.15 * 4.63e-6}};
+    all.push_back({"ball_x1", true, {b}, {}, "X1: 823 to 2e-4, floors 4-6 um"});
+  }
+  {
+    // X3: B-mode bean, S5a, straight line, gain 0.3: 96 + 180 frames to 2e-2, 1250 each to the horizon.
+    TargetBounds t1 = withMotion(near(96, 1.15 * 6.15e-3), {2.083e-2, 0.5269}, 0.05428);
+    TargetBounds t2 = withMotion(near(180, 1.15 * 1.12e-3), {2.923e-2, 0.7421}, 0.04574);
+    t1.floorRows = t2.floorRows = 200;
+    t1.floors = {{"xg", 1.15 * 4.31e-5},
+                 {"yg", 1.15 * 1.82e-4},
+                 {"alpha", 1.15 * 6.5e-3},
+                 {"sqrt_a", 1.15 * 3.13e-4},
+                 {"l1", 1.15 * 5.12e-4}};
+    t2.floors = {{"xg", 1.15 * 3.91e-5},
+                 {"yg", 1.15 * 8.37e-5},
+                 {"alpha", 1.15 * 3.97e-3},
+                 {"sqrt_a", 1.15 * 3.09e-4},
+                 {"l1", 1.15 * 8.78e-5}};
+    all.push_back({"kidney_x3_two_targets", true, {t1, t2}, {}, "X3: both targets reached"});
+  }
+  {
+    // U3: the quadric on the B-mode egg: target 1 below 2e-2 at 187 then off again (|e| 9.3e-3 at its
+    // horizon), target 2 not reached (2.42e-2 at 940); w at the 1 rad/s limit, angular jerk 0.70 / 0.33
+    // rad/s per frame (U2: 0.080 / 0.121).
+    TargetBounds t1 = withMotion(near(187, 1.15 * 9.31e-3), {3.0e-2, 1.0}, 0.7034);
+    TargetBounds t2 = withMotion(near(940, 1.15 * 2.42e-2), {2.546e-2, 1.0}, 0.3308);
+    t2.converged = false;
+    t2.minFeatureErrorNorm = 2.42e-2 / 1.15;
+    all.push_back({"egg_quadric_two_targets", false, {t1, t2}, {}, "U3: unsatisfactory, as the thesis"});
+  }
   // --- images in the loop ---
   {
     // B-mode + snake, s* segmented from the target image (image below the face, 80 mm deep): 201

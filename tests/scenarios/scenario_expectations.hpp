@@ -21,6 +21,7 @@ struct TargetBounds {
   int maxIterations = 1 << 30;  ///< inclusive
   bool converged = true;
   double maxFeatureErrorNorm = 0;               ///< |s − s*| at the end
+  std::optional<double> minFeatureErrorNorm;    ///< runs that must not converge (the thesis's failures)
   std::optional<double> maxPositionError;       ///< m, reached vs capture pose
   std::optional<double> maxRotationError;       ///< rad
   std::optional<double> minPositionError;       ///< m: the symmetric ellipsoid's non-unique pose
@@ -31,7 +32,10 @@ struct TargetBounds {
   std::optional<double> maxForceRmsError;              ///< N
   std::optional<double> maxForce;                      ///< N, the target's max_force
   std::optional<double> maxTrackingErrorRms;           ///< moving objects: tracking_error_rms
-  int floorRows = 0;                                   ///< last rows of the target the floors are taken over
+  /// Over the target's servo rows of trace.csv, [min, max]: the largest |v| (m/s) and |w| (rad/s),
+  /// and the RMS of the frame-to-frame change of w (rad/s), the thesis's transients and shaking.
+  std::optional<std::pair<double, double>> peakLinearSpeed, peakAngularSpeed, angularJerkRms;
+  int floorRows = 0;  ///< last rows of the target the floors are taken over
   std::vector<FloorBound> floors;
 };
 

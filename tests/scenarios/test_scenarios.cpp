@@ -64,6 +64,7 @@ double firstRowValue(const fs::path& trace, const std::string& column) {
 struct Trace {
   std::vector<std::string> names;
   std::vector<std::vector<double>> rows;
+  std::vector<std::string> phases;  ///< the phase column of each row (excitation, servo, hold)
   int column(const std::string& name) const {
     const auto it = std::find(names.begin(), names.end(), name);
     return it == names.end() ? -1 : static_cast<int>(it - names.begin());
@@ -77,10 +78,12 @@ Trace readTrace(const fs::path& file) {
   std::getline(in, line);
   std::stringstream header(line);
   for (std::string name; std::getline(header, name, ',');) trace.names.push_back(name);
+  const int phase = trace.column("phase");
   while (std::getline(in, line)) {
     std::vector<double> row;
     std::stringstream values(line);
     for (std::string value; std::getline(values, value, ',');) {
+      if (static_cast<int>(row.size()) == phase) trace.phases.push_back(value);
       char* end = nullptr;
       const double v = std::strtod(value.c_str(), &end);
       row.push_back(end != value.c_str() ? v : NAN);
@@ -107,6 +110,42 @@ double floorRms(const Trace& trace, std::size_t k, const std::string& feature, i
   double sum = 0;
   for (auto it = values.end() - rows; it != values.end(); ++it) sum += *it * *it;
   return std::sqrt(sum / rows);
+}
+
+/// The commanded velocity (linear: vx, vy, vz; angular: wx, wy, wz) of target k's servo rows.
+std::vector<std::array<double, 3>> servoVelocities(const Trace& trace, std::size_t k, bool angular) {
+  const int target = trace.column("target"), first = trace.column(angular ? "wx" : "vx");
+  std::vector<std::array<double, 3>> out;
+  if (target < 0 || first < 0) {
+    ADD_FAILURE() << "trace.csv has no column target or vx/wx";
+    return out;
+  }
+  for (std::size_t r = 0; r < trace.rows.size(); ++r)
+    if (trace.rows[r][target] == static_cast<double>(k) && r < trace.phases.size() && trace.phases[r] == "servo")
+      out.push_back({trace.rows[r][first], trace.rows[r][first + 1], trace.rows[r][first + 2]});
+  return out;
+}
+
+/// Largest speed (norm of the linear or angular velocity) of target k's servo rows: the thesis's
+/// transients and divergences.
+double peakSpeed(const Trace& trace, std::size_t k, bool angular) {
+  double peak = 0;
+  for (const auto& v : servoVelocities(trace, k, angular)) peak = std::max(peak, std::hypot(v[0], v[1], v[2]));
+  return peak;
+}
+
+/// RMS of the frame-to-frame change of the velocity over target k's servo rows: how shaky it is.
+double velocityJerkRms(const Trace& trace, std::size_t k, bool angular) {
+  const auto v = servoVelocities(trace, k, angular);
+  double sum = 0;
+  for (std::size_t r = 1; r < v.size(); ++r)
+    sum += std::pow(v[r][0] - v[r - 1][0], 2) + std::pow(v[r][1] - v[r - 1][1], 2) + std::pow(v[r][2] - v[r - 1][2], 2);
+  return v.size() > 1 ? std::sqrt(sum / static_cast<double>(v.size() - 1)) : NAN;
+}
+
+void expectWithin(double value, const std::pair<double, double>& range, const char* what) {
+  EXPECT_GE(value, range.first) << what;
+  EXPECT_LE(value, range.second) << what;
 }
 
 double featureError(const nlohmann::json& summary, const nlohmann::json& target, const std::string& feature) {
@@ -157,6 +196,9 @@ TEST_P(ScenarioRun, ReproducesItsFigures) {
     EXPECT_GE(iterations, b.minIterations);
     EXPECT_LE(iterations, b.maxIterations);
     EXPECT_LE(t.at("feature_error_norm").get<double>(), b.maxFeatureErrorNorm);
+    if (b.minFeatureErrorNorm) {
+      EXPECT_GE(t.at("feature_error_norm").get<double>(), *b.minFeatureErrorNorm);
+    }
     if (b.maxPositionError) {
       EXPECT_LE(t.at("position_error").get<double>(), *b.maxPositionError);
     }
@@ -188,6 +230,16 @@ TEST_P(ScenarioRun, ReproducesItsFigures) {
     if (b.maxCentroidError) {
       EXPECT_LE(std::hypot(featureError(summary, t, "xg"), featureError(summary, t, "yg")), *b.maxCentroidError);
     }
+    if (b.peakLinearSpeed || b.peakAngularSpeed || b.angularJerkRms) {
+      const Trace trace = readTrace(out / "trace.csv");
+      const double v = peakSpeed(trace, k, false), w = peakSpeed(trace, k, true);
+      const double jerk = velocityJerkRms(trace, k, true);
+      std::cout << "  target " << k << " peak speed " << v << " m/s, " << w << " rad/s; angular jerk RMS " << jerk
+                << " rad/s per frame\n";
+      if (b.peakLinearSpeed) expectWithin(v, *b.peakLinearSpeed, "peak linear speed");
+      if (b.peakAngularSpeed) expectWithin(w, *b.peakAngularSpeed, "peak angular speed");
+      if (b.angularJerkRms) expectWithin(jerk, *b.angularJerkRms, "angular jerk RMS");
+    }
     if (!b.floors.empty()) {
       const Trace trace = readTrace(out / "trace.csv");
       for (const auto& f : b.floors) {
@@ -208,7 +260,11 @@ TEST_P(ScenarioRun, ReproducesItsFigures) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, ScenarioRun, ::testing::ValuesIn(shippedScenarioExpectations()),
-                         [](const auto& info) { return info.param.name; });
+                         [](const auto& info) {  // GoogleTest names: letters, digits and '_' (1e-5 -> 1e_5)
+                           std::string name = info.param.name;
+                           std::replace(name.begin(), name.end(), '-', '_');
+                           return name;
+                         });
 
 TEST(ShippedScenarios, EveryFileHasExpectationsAndEveryExpectationAFile) {
   std::set<std::string> files, expected;

@@ -84,7 +84,8 @@ TEST(ModelBasedEllipsoid, NoisyContoursStillConvergeToANoiseFloor) {
 // A sensor that loses the section after a few frames: the loop must hold the probe still.
 class FlakySensor : public SectionSensor {
  public:
-  FlakySensor(const phantom::Phantom& p, int good_frames) : inner_(p, 400, 0, 0), left_(good_frames) {}
+  FlakySensor(const phantom::Phantom& p, int good_frames)
+      : inner_(p, 400, config::NoiseSettings{}), left_(good_frames) {}
   std::vector<Contour> observe(const Pose& pose) override {
     if (left_-- <= 0) throw SectionLost("segmentation lost the section");
     return inner_.observe(pose);

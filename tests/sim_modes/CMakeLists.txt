@@ -35,3 +35,11 @@ if(TARGET sonoservo_estimation_sim)
   add_executable(model_free_union_batch model_free_union_batch.cpp)
   target_link_libraries(model_free_union_batch PRIVATE sonoservo_estimation_sim)
 endif()
+
+# The thesis's studies that are not one scenario each (issue #16): its contour noise model beside
+# the project's, the feature-set rankings B1-B6, and the estimator sweeps (docs/results.md).
+if(TARGET sonoservo_estimation_sim AND TARGET sonoservo_imaging_sim)
+  sonoservo_add_gtest(test_thesis_studies SOURCES test_noise_model.cpp test_feature_rankings.cpp test_estimator_sweeps.cpp
+    LIBS sonoservo_estimation_sim sonoservo_imaging_sim LABELS servo)
+  target_compile_definitions(test_thesis_studies PRIVATE SONOSERVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

@@ -31,7 +31,11 @@ void printRunReport(const results::RunResult& r, const std::filesystem::path& ou
   for (std::size_t i = 0; i < r.targets.size(); ++i) {
     const auto& t = r.targets[i];
     std::cout << "target " << i + 1 << ": " << (t.converged ? "reached" : "NOT reached") << " after " << t.iterations
-              << " iterations (" << t.time << " s), |s - s*| = " << std::setprecision(3) << t.feature_error_norm;
+              << " iterations (" << t.time << " s), ";
+    if (std::isfinite(t.feature_error_norm))
+      std::cout << "|s - s*| = " << std::setprecision(3) << t.feature_error_norm;
+    else
+      std::cout << "no frame measured";
     printPoseDistance(t, r.labels.size());
     if (!t.fault.empty()) std::cout << ", fault: " << t.fault;
     if (std::isfinite(t.force_mean))

@@ -54,8 +54,13 @@ NoiseSettings parseNoise(const YAML::Node& node) {
   NoiseSettings n;
   if (!node || node.IsNull()) return n;
   const YamlFields f(node, "noise");
-  f.allowOnly({"contour_std", "seed"});
+  f.allowOnly({"contour_std", "seed", "model"});
   n.contour_std = f.number("contour_std", 0.0);
+  const std::string model = f.text("model", "radial");
+  if (model == "xy")
+    n.model = NoiseModel::Xy;
+  else if (model != "radial")
+    throw ConfigError("noise.model: '" + model + "' is not radial or xy");
   if (n.contour_std < 0) throw ConfigError("noise.contour_std: must be >= 0 (m)");
   const int seed = f.integer("seed", 0);
   if (seed < 0) throw ConfigError("noise.seed: must be >= 0");

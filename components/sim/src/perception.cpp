@@ -4,9 +4,14 @@
 
 namespace sonoservo::sim {
 
-SlicerSensor::SlicerSensor(const phantom::Phantom& phantom, int points, double noise_std, unsigned long seed,
+SlicerSensor::SlicerSensor(const phantom::Phantom& phantom, int points, const config::NoiseSettings& noise,
                            const std::optional<config::ContactSettings>& contact, ObjectMotion motion)
-    : phantom_(phantom), points_(points), noise_std_(noise_std), rng_(seed), motion_(std::move(motion)) {
+    : phantom_(phantom),
+      points_(points),
+      noise_std_(noise.contour_std),
+      noise_model_(noise.model),
+      rng_(noise.seed),
+      motion_(std::move(motion)) {
   if (contact) contact_.emplace(*contact);
 }
 
@@ -21,13 +26,28 @@ void SlicerSensor::checkCoupling(const std::vector<Contour>& sections, const Pos
             "the touching face");
 }
 
-// White Gaussian noise of the thesis's simulations, applied to the polar radius about the
-// centroid (the contour is a polar curve r(theta), METHOD 9.2): independent 2-D jitter of
-// sigma ~ 0.3 mm on points 0.2-0.4 mm apart makes the polygon self-intersect, which no
-// segmentation delivers and the method rejects, whereas a perturbed r(theta) stays simple. A
-// section that is not star-shaped falls back to noise along the local normal; a draw that still
-// self-intersects is redrawn.
 void SlicerSensor::addContourNoise(Contour& c) {
+  if (noise_model_ == config::NoiseModel::Xy)
+    addXyNoise(c);
+  else
+    addRadialNoise(c);
+}
+
+// The thesis's model (SCENARIOS 0): x and y of every point perturbed independently. Nothing is
+// redrawn, so at sigma ~ 0.3 mm on points 0.2-0.4 mm apart most frames self-intersect, and the
+// contour validation (the method's precondition) refuses them: that is what this model shows.
+void SlicerSensor::addXyNoise(Contour& c) {
+  std::normal_distribution<double> noise(0.0, noise_std_);
+  for (auto& p : c.points) p += Eigen::Vector2d(noise(rng_), noise(rng_));
+}
+
+// The project's default: the same white Gaussian noise on the polar radius about the centroid
+// (the contour is a polar curve r(theta), METHOD 9.2): independent 2-D jitter of sigma ~ 0.3 mm
+// on points 0.2-0.4 mm apart makes the polygon self-intersect, which no segmentation delivers and
+// the method rejects, whereas a perturbed r(theta) stays simple. A section that is not
+// star-shaped falls back to noise along the local normal; a draw that still self-intersects is
+// redrawn.
+void SlicerSensor::addRadialNoise(Contour& c) {
   std::normal_distribution<double> noise(0.0, noise_std_);
   const std::vector<Eigen::Vector2d> clean = c.points;
   const std::size_t n = clean.size();

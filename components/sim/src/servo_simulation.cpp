@@ -388,8 +388,8 @@ void registerImagingMode(config::ImagingMode mode, ImagingFactory factory) {
 Perception makeDefaultPerception(const config::Scenario& s) {
   Perception p;
   if (s.world.imaging == config::ImagingMode::Contour) {
-    p.sensor = std::make_unique<SlicerSensor>(s.world.phantom, s.world.contour_points, s.world.noise.contour_std,
-                                              s.world.noise.seed, s.world.contact, s.world.motion);
+    p.sensor = std::make_unique<SlicerSensor>(s.world.phantom, s.world.contour_points, s.world.noise, s.world.contact,
+                                              s.world.motion);
   } else if (auto it = imagingFactories().find(s.world.imaging); it != imagingFactories().end()) {
     p.sensor = it->second(s);
   } else {

@@ -23,9 +23,16 @@ namespace sonoservo::config {
 /// images, or binary images.
 enum class ImagingMode { Contour, BMode, Binary };
 
+/// Which coordinates the contour noise perturbs (`noise.model`).
+enum class NoiseModel {
+  Radial,  ///< the polar radius about the centroid; a draw that self-intersects is redrawn (project)
+  Xy,      ///< x and y of each point independently, never redrawn (the thesis's simulations)
+};
+
 struct NoiseSettings {
-  double contour_std = 0.0;  ///< m, per coordinate, white Gaussian (SCENARIOS: sigma = "amplitude")
+  double contour_std = 0.0;  ///< m, white Gaussian (SCENARIOS: sigma = "amplitude"); per coordinate with Xy
   unsigned long seed = 0;
+  NoiseModel model = NoiseModel::Radial;
 };
 
 /// The simulated probe's image (`probe_image:` keys of image physics and geometry).

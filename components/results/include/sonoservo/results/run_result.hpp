@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <optional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -43,7 +44,7 @@ struct TargetResult {
   int iterations = 0;  ///< servo commands sent before |s - s*| < tolerance
   double time = 0;     ///< s, iterations * period
   Eigen::VectorXd feature_error;
-  double feature_error_norm = 0;
+  double feature_error_norm = std::numeric_limits<double>::quiet_NaN();  ///< NaN (null): no frame measured
   double position_error = 0;  ///< m, reached pose vs the pose the target was captured at
   double rotation_error = 0;  ///< rad
   /// DOF the feature set fixes at the last servoed frame (rank of L, constrainedDofs); -1 when no

@@ -67,18 +67,21 @@ class NormalProvider {
 /// the touching part of the face, hardware::simulated::CoupledImager's rule).
 class SlicerSensor : public SectionSensor {
  public:
-  SlicerSensor(const phantom::Phantom& phantom, int points, double noise_std, unsigned long seed,
+  SlicerSensor(const phantom::Phantom& phantom, int points, const config::NoiseSettings& noise,
                const std::optional<config::ContactSettings>& contact = std::nullopt, ObjectMotion motion = {});
   std::vector<Contour> observe(const Pose& world_T_probe) override;
   void setWorldTime(double seconds) override { time_ = seconds; }
 
  private:
   void addContourNoise(Contour& contour);
+  void addRadialNoise(Contour& contour);
+  void addXyNoise(Contour& contour);
   void checkCoupling(const std::vector<Contour>& sections, const Pose& world_T_probe) const;
   std::optional<hardware::simulated::ContactModel> contact_;
   const phantom::Phantom& phantom_;
   int points_;
   double noise_std_;
+  config::NoiseModel noise_model_;
   std::mt19937_64 rng_;
   ObjectMotion motion_;
   double time_ = 0.0;
