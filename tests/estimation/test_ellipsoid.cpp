@@ -4,6 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <string>
+#include <vector>
 
 #include "ellipsoid_section.hpp"
 #include "sonoservo/estimation/model_free_normals.hpp"
@@ -20,6 +24,7 @@ constexpr int kFrames = 150;
 struct RunResult {
   double median_deg = 0, p90_deg = 0;
   bool all_usable_after_warmup = true;
+  std::vector<double> errors_deg;  ///< per contour index, the last frame
 };
 
 RunResult crossEllipsoid(const ModelFreeConfig& config, int frames, double noise, int input_points = 517) {
@@ -36,6 +41,7 @@ RunResult crossEllipsoid(const ModelFreeConfig& config, int frames, double noise
       std::vector<double> errors;
       for (std::size_t i = 0; i < result.points.size(); ++i)
         errors.push_back(angleBetween(result.normals[i], ellipsoid.normalAt(pose, result.points[i])) * 180.0 / M_PI);
+      out.errors_deg = errors;
       out.median_deg = quantile(errors, 0.5);
       out.p90_deg = quantile(errors, 0.9);
     }
@@ -143,6 +149,74 @@ TEST(EllipsoidCrossing, SlsOnlyVariantsReproduceThesisRanking) {
   ModelFreeConfig curve_sls = configFor(Method::CurvedLine, false);
   curve_sls.estimator.start_up = StartUp::SlsOnly;
   EXPECT_LT(crossEllipsoid(curve_sls, kFrames, 0.0).median_deg, 0.1);
+}
+
+/// Runs of neighbouring contour indices (cyclic) whose error exceeds `threshold_deg`: the
+/// thesis's "folds" of the straight line (N1), error peaks where the tangent nears the image plane.
+int errorPeaks(const std::vector<double>& errors, double threshold_deg) {
+  const std::size_t n = errors.size();
+  int peaks = 0;
+  for (std::size_t i = 0; i < n; ++i) peaks += errors[i] > threshold_deg && !(errors[(i + n - 1) % n] > threshold_deg);
+  return peaks;
+}
+
+// SCENARIOS N1-N12 (thesis 4.4.4, Figs 4.15-4.20): each estimator with the thesis's per-run tuning,
+// start-up mode and noise (0.3 mm). The table in docs/results.md ("Normal estimation, N1-N12");
+// measured 2026-12-24 (fixed seed), bounds 1.25x of the measured median and p90.
+struct NormalRun {
+  const char* id;
+  Method method;
+  bool sls_only;
+  double noise, beta, f0;
+  double median, p90;  ///< measured, deg
+};
+
+RunResult runN(const NormalRun& r) {
+  ModelFreeConfig c = configFor(r.method, r.noise > 0);
+  c.estimator.start_up = r.sls_only ? StartUp::SlsOnly : StartUp::SlsThenRecursive;
+  c.estimator.beta = r.beta;
+  c.estimator.f0 = r.f0;
+  c.estimator.beta0.reset();  // 1 / (20 f0)
+  const RunResult out = crossEllipsoid(c, kFrames, r.noise);
+  std::printf("[ellipsoid] %-3s median %.3f deg, p90 %.3f deg, peaks above 2 / 5 deg %d / %d\n", r.id, out.median_deg,
+              out.p90_deg, errorPeaks(out.errors_deg, 2.0), errorPeaks(out.errors_deg, 5.0));
+  if (std::getenv("SONOSERVO_PRINT_ERRORS"))
+    for (std::size_t i = 0; i < out.errors_deg.size(); ++i) std::printf("%zu %.3f\n", i, out.errors_deg[i]);
+  EXPECT_LT(out.median_deg, 1.25 * r.median) << r.id;
+  EXPECT_LT(out.p90_deg, 1.25 * r.p90) << r.id;
+  EXPECT_GT(out.median_deg, r.median / 1.25) << r.id;
+  return out;
+}
+
+TEST(EllipsoidCrossing, ThesisNormalEstimationRunsN1ToN12) {
+  const Method L = Method::StraightLine, C = Method::CurvedLine, Q = Method::Quadric;
+  const std::vector<NormalRun> runs = {
+      {"N1", L, false, 0.0, 0.95, 1e8, 0.810, 3.174},   {"N2", L, true, 0.0, 0.5, 1e8, 0.050, 0.239},
+      {"N3", L, false, 3e-4, 0.95, 1e8, 2.912, 5.197},  {"N4", L, true, 3e-4, 0.5, 1e8, 18.675, 47.814},
+      {"N5", C, false, 0.0, 0.9, 5e3, 0.010, 0.191},    {"N6", C, true, 0.0, 0.9, 5e3, 0.007, 0.104},
+      {"N7", C, false, 3e-4, 0.95, 1e2, 3.989, 25.659}, {"N8", C, true, 3e-4, 0.95, 1e2, 10.290, 32.990},
+      {"N9", Q, false, 0.0, 0.5, 1e8, 0.052, 0.715},    {"N10", Q, true, 0.0, 1.0, 1e2, 0.160, 0.811},
+      {"N11", Q, false, 3e-4, 1.0, 1e2, 6.684, 13.649}, {"N12", Q, true, 3e-4, 1.0, 1e2, 7.236, 13.950}};
+  std::map<std::string, RunResult> r;
+  for (const NormalRun& run : runs) r[run.id] = runN(run);
+  auto median = [&](const char* id) { return r.at(id).median_deg; };
+  // Reproduced: the straight line's two folds (N1: two runs of indices above 2 deg, the larger to
+  // 9.8 deg), SLS-only better without noise (N2 < N1) and failing with it (N4 > 3 x N3); the curve's
+  // SLS-only slightly better without noise (N6 < N5); the quadric's SLS->RLS better than its SLS-only
+  // (N9 < N10) and both noisy quadric runs the worst of their kind (N11, N12 above N3 and N7).
+  EXPECT_EQ(errorPeaks(r.at("N1").errors_deg, 2.0), 2);
+  EXPECT_LT(median("N2"), median("N1") / 5);
+  EXPECT_GT(median("N4"), 3 * median("N3"));
+  EXPECT_LT(median("N6"), median("N5"));
+  EXPECT_LT(median("N9"), median("N10"));
+  for (const char* q : {"N11", "N12"}) {
+    EXPECT_GT(median(q), median("N3"));
+    EXPECT_GT(median(q), median("N7"));
+  }
+  // Differs from the thesis (docs/results.md): under 0.3 mm of noise the curve is worse than the line
+  // (N7 > N3), and its SLS-only worse than its SLS->RLS (N8 > N7; the thesis: slightly better).
+  EXPECT_GT(median("N7"), median("N3"));
+  EXPECT_GT(median("N8"), median("N7"));
 }
 
 TEST(EllipsoidCrossing, RawCentralDifferenceTangentsFailUnderNoise) {

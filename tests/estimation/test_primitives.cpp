@@ -215,6 +215,11 @@ TEST(Primitives, QuadricPatchSlsOnlyAndSlsThenRlsAreExact) {
   std::printf("[quadric] worst normal error: SLS only %.2e deg, SLS->RLS %.2e deg\n", sls_only, sls_rls);
   EXPECT_LT(sls_only, 1e-4);
   EXPECT_LT(sls_rls, 1e-4);
+  // E3's third run: RLS only, from Theta = 0 and F = f0 I, is poor (the thesis: elevation errors
+  // 1e-1 to 1e0): measured 1.2e-2 deg worst against 1.2e-6 deg, 9.9e3 times the exact start-ups.
+  const double rls_only = quadricRun(StartUp::RecursiveOnly, 1.0, 40, 0.0);
+  std::printf("[quadric] worst normal error: RLS only %.2e deg\n", rls_only);
+  EXPECT_GT(rls_only, 5e3 * std::max(sls_only, sls_rls));
 }
 
 TEST(Primitives, QuadricPatchWithNoiseIsPoor) {

@@ -85,9 +85,9 @@ std::vector<ScenarioExpectation> build() {
   // --- ellipsoid, model-free normals ---
   all.push_back({"ellipsoid_curved_line",
                  true,
-                 {withNormals(near(502, 1e-6), 0.749)},
+                 {withMotion(withNormals(near(502, 1e-6), 0.749), {1.247e-2, 0.4117}, 0.03037)},
                  {},
-                 "F1: 502 iterations, mean normal error 0.749 deg at the end"});
+                 "F1: 502 iterations, mean normal error 0.749 deg at the end, |v| to 12 mm/s"});
   {
     // F2: 0.4 mm noise, 600 frames to the horizon; the floor (final |s - s*|) 1.03e-3, and the normals
     // degrade once the probe stops (79 deg mean at the end: no motion, nothing to estimate from).
@@ -365,6 +365,8 @@ std::vector<ScenarioExpectation> build() {
                  {"alpha", 1.15 * 1.71e-2},
                  {"sqrt_a", 1.15 * 7.4e-5},
                  {"l1", 1.15 * 1.6e-4}};
+    t1.angularJerkRms = {0.07951 / 1.15, 1.15 * 0.07951};  // U3's comparison (docs/results.md)
+    t2.angularJerkRms = {0.1208 / 1.15, 1.15 * 0.1208};
     all.push_back({"egg_straight_line_two_targets", true, {t1, t2}, {}, "U2: floors as in docs/results.md"});
   }
   {
