@@ -15,12 +15,12 @@ if(TARGET sonoservo)
   # union_straight_line_6features 33 s, egg_curved_line_two_targets 33 s, egg_straight 23 s,
   # binary_curved_line_6features 19 s, union_two_lobes_curved_line 16 s; the other 16 scenarios
   # 1.8-12.5 s each (67 s together). All 22: about 225 s of run time, under 2.5 min with ctest -j2.
-  # Added 2026-12-24 (issue #16, unloaded VM): kidney_x3_two_targets 38 s, ball_x1 21 s,
+  # Added 2026-12-24 (issue #16, unloaded VM): kidney_x3_two_targets 38 s, ball_x1 21 s, two_sections_x5_tray 20 s,
   # egg_quadric_two_targets 10 s, union_quadric_6features 6.5 s, the other 16 new ones 0.5-2.4 s.
   # `ctest -LE long` leaves the long ones out; the test command runs them all.
   set(long_scenarios binary_curved_line_6features egg_curved_line_two_targets egg_straight_line_two_targets
                      union_curved_line_6features union_straight_line_6features union_two_lobes_curved_line
-                     kidney_x3_two_targets ball_x1)
+                     kidney_x3_two_targets ball_x1 two_sections_x5_tray)
   file(GLOB shipped RELATIVE ${PROJECT_SOURCE_DIR}/bringup/scenarios ${PROJECT_SOURCE_DIR}/bringup/scenarios/*.yaml)
   list(SORT shipped)
   foreach(file ${shipped})

@@ -259,6 +259,17 @@ std::vector<ScenarioExpectation> build() {
                  {withNormals(poseRecovered(1551, 1e-9, 1.95e-12, 1.13e-10), 3.48)},
                  {},
                  "1551, 1.9e-12 m / 1.1e-10 rad, 3.5 deg mean normal error at the end"});
+  {
+    // X5: two sections on B-mode images, 10 features, straight line, in contact, the tray moved from 20 s to
+    // 44 s, no compensation: first below 2e-2 at 32, |e| 7.79e-3 at the 1500-frame horizon, tracking RMS
+    // |s - s*| 0.0757 (alpha's noise and the lag), force 2.001 N, RMS error 0.0504 N, max 2.234 N.
+    TargetBounds b = near(32, 1.15 * 7.79e-3);
+    b.maxTrackingErrorRms = 1.15 * 0.0757;
+    b.forceMean = {1.99, 2.01};
+    b.maxForceRmsError = 1.15 * 0.0504;
+    b.maxForce = 1.15 * 2.234;
+    all.push_back({"two_sections_x5_tray", true, {b}, {}, "X5: tracks the moved tray with lag, 2 N held"});
+  }
   // --- six features, the quadric and the small displacement (V3-V5, thesis C.3) ---
   {
     // V3: target 1 not reached after 3500 frames (|e| 2.17e-2, phi2's error), pose 5.2e-5 m / 1.8e-4 rad;
