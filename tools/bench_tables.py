@@ -250,6 +250,34 @@ def table_campaigns():
     return "\n".join(lines) + "\n\nSource: `bench/results/campaigns/*.json` (`bench/run-campaigns.sh`; the runs in the `.csv` beside each).\n"
 
 
+def table_fold_study():
+    """Per normals source and remedy of the six-feature folds, the outcomes over the random unions
+    (bench/run-fold-study.sh: bench/results/fold_study/<variant>_seed<S>.json)."""
+    records = sorted((RESULTS / "fold_study").glob("*.json"))
+    if not records:
+        raise Missing("bench/results/fold_study/ holds no record (bench/run-fold-study.sh)")
+    variants = {}
+    for path in records:
+        r = json.loads(path.read_text())
+        for method, outcomes in r["outcomes"].items():
+            v = variants.setdefault((method, r["features"], r["interaction"]), {"cases": 0, "seeds": [], "outcomes": {}})
+            v["cases"] += r["cases"]
+            v["seeds"].append(r["seed"])
+            for label, n in outcomes.items():
+                v["outcomes"][label] = v["outcomes"].get(label, 0) + n
+    lines = ["| normals | features | interaction | cases (seeds) | at the target pose | another pose, same features | "
+             "no progress, slow or other fault |", "|---|---|---|---:|---:|---:|---:|"]
+    for (method, features, interaction), v in sorted(variants.items(),
+                                                     key=lambda kv: (kv[0][0] != "model", kv[1]["outcomes"].get("ok", 0))):
+        o, n = v["outcomes"], v["cases"]
+        ok, wrong = o.get("ok", 0), o.get("wrong_pose", 0)
+        names = ", ".join(name.strip() for name in features.split(","))
+        lines.append(f"| {method} | {names} | {interaction} | {n} ({', '.join(map(str, sorted(v['seeds'])))}) | "
+                     f"{ok} ({100 * ok / n:.0f} %) | {wrong} | {n - ok - wrong} |")
+    return ("\n".join(lines) + "\n\nSource: `bench/results/fold_study/*.json` (`bench/run-fold-study.sh`, "
+            "`model_free_union_batch`).\n")
+
+
 def group(n):
     """1234567 -> '1 234 567' (the docs' thousands separator)."""
     return f"{n:,}".replace(",", " ")
@@ -287,6 +315,7 @@ TABLES = {
     "force_loop": table_force_loop,
     "record_soak": table_record_soak,
     "campaigns": table_campaigns,
+    "fold_study": table_fold_study,
     "fuzz": table_fuzz,
 }
 

@@ -112,6 +112,52 @@ TEST(ServoStateMachine, ReproducesTheSimulatedLoopFrameForFrame) {
   EXPECT_EQ(first.phase, ServoPhase::Servo);
 }
 
+// control.interaction (METHOD 6): the law inverts L(s), L(s*) or their mean; the trace keeps L(s).
+TEST(ServoStateMachine, InteractionChoiceSelectsTheMatrixTheLawInverts) {
+  const config::Scenario s = defaultScenario();
+  const CapturedTarget target = pipeline::captureScenarioTarget(s, 0, {}).desired;
+  const ServoFrame frame = frameAt(s, s.world.start_pose);
+  const ControlLaw law(pipeline::servoSettings(s).law);
+  Eigen::MatrixXd L, L_star;
+  for (const InteractionChoice choice :
+       {InteractionChoice::Current, InteractionChoice::Desired, InteractionChoice::Mean}) {
+    ServoSettings settings = pipeline::servoSettings(s);
+    settings.interaction = choice;
+    ServoStateMachine machine(settings);
+    machine.setTarget({0, target.s_star, std::nullopt, target.sections});
+    const ServoStep step = machine.onFrame(frame);
+    ASSERT_TRUE(step.has_features);
+    if (choice == InteractionChoice::Current) {
+      L = step.interaction;
+      ServoStateMachine at_target(pipeline::servoSettings(s));
+      at_target.setTarget({0, target.s_star, std::nullopt});
+      L_star = at_target.onFrame(ServoFrame{0, target.sections}).interaction;
+    }
+    EXPECT_TRUE(step.interaction.isApprox(L));  // reported: always the frame's own L(s)
+    const Eigen::MatrixXd inverted = choice == InteractionChoice::Current   ? L
+                                     : choice == InteractionChoice::Desired ? L_star
+                                                                            : Eigen::MatrixXd(0.5 * (L + L_star));
+    EXPECT_TRUE(step.command.isApprox(law.compute(inverted, step.error).velocity, 1e-12)) << toString(choice);
+  }
+  EXPECT_FALSE(L.isApprox(L_star, 1e-3));  // the start is far from the target: the three differ
+}
+
+TEST(ServoStateMachine, InteractionAtTheTargetNeedsItsSectionsWithNormals) {
+  const config::Scenario s = defaultScenario();
+  ServoSettings settings = pipeline::servoSettings(s);
+  settings.interaction = InteractionChoice::Mean;
+  ServoStateMachine machine(settings);
+  const CapturedTarget target = pipeline::captureScenarioTarget(s, 0, {}).desired;
+  try {
+    machine.setTarget({0, target.s_star, std::nullopt});
+    ADD_FAILURE() << "a target without sections was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("control.interaction mean needs L at the target"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(machine.state(), ServoState::Idle);  // nothing started
+}
+
 TEST(ServoStateMachine, IdleWithoutTargetCommandsNothing) {
   const config::Scenario s = defaultScenario();
   ServoStateMachine machine(pipeline::servoSettings(s));

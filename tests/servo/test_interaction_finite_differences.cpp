@@ -53,7 +53,7 @@ double relativeError(const RowVector6d& analytic, const RowVector6d& fd) {
 
 // `fixed_centre`: sample every re-slice about the unperturbed section's centroid; otherwise each
 // slice is sampled as `sonoservo inspect` does (about its own centroid, from its +X ray).
-void checkRandomPoses(const Case& c, int poses, double tolerance, unsigned seed, bool fixed_centre) {
+void checkRandomPoses(const Case& c, int poses, double tolerance, unsigned seed, bool fixed_centre, int points = 1000) {
   const Phantom ph = c.make();
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> offset(-0.004, 0.004), angle(-0.5, 0.5);
@@ -63,7 +63,7 @@ void checkRandomPoses(const Case& c, int poses, double tolerance, unsigned seed,
     const Pose pose = poseOf(offset(rng), offset(rng), offset(rng), angle(rng), angle(rng), angle(rng));
     std::vector<Contour> sections;
     try {
-      sections = phantom::slice(ph, pose, {1000, std::nullopt});
+      sections = phantom::slice(ph, pose, {points, std::nullopt});
     } catch (const phantom::NoSection&) {
       continue;
     }
@@ -73,9 +73,9 @@ void checkRandomPoses(const Case& c, int poses, double tolerance, unsigned seed,
     if (!all_usable) continue;
     std::optional<Eigen::Vector2d> centre;
     if (fixed_centre) centre = Eigen::Vector2d(analytic[Feature::Xg], analytic[Feature::Yg]);
-    const SectionFeatures at_pose = computeSectionFeatures(phantom::slice(ph, pose, {1000, centre})[0]);
+    const SectionFeatures at_pose = computeSectionFeatures(phantom::slice(ph, pose, {points, centre})[0]);
     for (Feature f : c.features) {
-      const RowVector6d fd = finiteDifferenceRow(ph, pose, f, centre, 1000, 1e-5);
+      const RowVector6d fd = finiteDifferenceRow(ph, pose, f, centre, points, 1e-5);
       const double error = relativeError(at_pose.row(f), fd);
       worst = std::max(worst, error);
       EXPECT_LT(error, tolerance) << c.name << " feature " << featureName(f) << " pose " << pose.toVector().transpose()
@@ -136,6 +136,16 @@ TEST_P(InteractionFiniteDifferences, AsymmetricUnion) {
   // differences then carry up to 2.8e-3 of discretisation (measured 2.80e-3), the analytic rows do
   // not. Sampled as the slicer does by default (about the section's own centroid): 1.85e-3.
   checkRandomPoses({"union", asymmetricUnion, kAll}, 4, GetParam() ? 3.5e-3 : 2e-3, 4, GetParam());
+}
+
+TEST_P(InteractionFiniteDifferences, AsymmetricUnionNormalisedThirdOrderInvariants) {
+  // I3 / a^5 and I4 / a^5: their vz entries are small beside the others, so the polygon's
+  // discretisation shows more than in phi2 (a ratio in which it cancels): at 1000 points the worst
+  // relative error is 7.9e-3, at 4000 points 6.4e-4 (the O(h^2) of the polygon, not the rows; bound
+  // 2x the measured at 4000).
+  // phi2 too: its usability selects the poses (near-symmetric sections, where these rows vanish, are not tested).
+  checkRandomPoses({"union", asymmetricUnion, {Feature::Phi2, Feature::I3OverA5, Feature::I4OverA5}}, 4, 1.3e-3, 4,
+                   GetParam(), 4000);
 }
 
 INSTANTIATE_TEST_SUITE_P(Sampling, InteractionFiniteDifferences, ::testing::Values(false, true),

@@ -37,9 +37,10 @@ if(TARGET sonoservo_estimation_sim)
 endif()
 
 # The thesis's studies that are not one scenario each (issue #16): its contour noise model beside
-# the project's, the feature-set rankings B1-B6, and the estimator sweeps (docs/results.md).
+# the project's, the feature-set rankings B1-B6, the estimator sweeps, and the fold remedies on a
+# random union (docs/results.md).
 if(TARGET sonoservo_estimation_sim AND TARGET sonoservo_imaging_sim)
-  sonoservo_add_gtest(test_thesis_studies SOURCES test_noise_model.cpp test_feature_rankings.cpp test_estimator_sweeps.cpp
+  sonoservo_add_gtest(test_thesis_studies SOURCES test_noise_model.cpp test_feature_rankings.cpp test_estimator_sweeps.cpp test_fold_remedies.cpp
     LIBS sonoservo_estimation_sim sonoservo_imaging_sim LABELS servo)
   target_compile_definitions(test_thesis_studies PRIVATE SONOSERVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

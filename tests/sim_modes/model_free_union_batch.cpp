@@ -10,7 +10,8 @@
 //   setup          the case cannot start (target section lacks phi2, ...)
 // Not a test: a tool to measure success rates. Usage:
 //   model_free_union_batch [--cases N] [--seed S] [--methods model,curved_line,straight_line]
-//                          [--write-yaml DIR] [--scenario FILE]...
+//                          [--write-yaml DIR] [--scenario FILE]... [--features xg,yg,...]
+//                          [--interaction current|desired|mean] [--json FILE]
 // With --cases 0 the --scenario files are diagnosed instead: --seed 0 prints, every 25 frames,
 // the estimated normals more than 5 deg off, the relative error of each row of L and the smallest
 // real part of eig(L_true L_est^-1) (METHOD 6 stability); --seed 1 the raw, row-scaled and
@@ -95,6 +96,18 @@ std::vector<double> near(std::mt19937_64& rng, const std::vector<double>& base, 
   return out;
 }
 
+/// --features a,b,... (the feature set of every generated case; default S6a with phi2).
+std::string& featureList() {
+  static std::string list = "xg, yg, alpha, sqrt_a, l1, phi2";
+  return list;
+}
+
+/// --interaction current | desired | mean (control.interaction of every generated case).
+std::string& interactionChoice() {
+  static std::string choice = "current";
+  return choice;
+}
+
 std::string randomScenario(std::mt19937_64& rng, const std::string& method) {
   std::ostringstream o;
   o << "description: random asymmetric union\nphantom:\n" << randomPhantom(rng);
@@ -103,11 +116,12 @@ std::string randomScenario(std::mt19937_64& rng, const std::string& method) {
   const auto target2 = near(rng, target1, 0.003, 0.08);
   o << "probe: {start_pose: " << vec(start) << "}\n";
   o << "targets:\n  - {pose: " << vec(target1) << "}\n  - {pose: " << vec(target2) << "}\n";
-  o << "features: [xg, yg, alpha, sqrt_a, l1, phi2]\nnormals: " << method << "\n";
+  o << "features: [" << featureList() << "]\nnormals: " << method << "\n";
   if (method == "curved_line") o << "estimator: {beta: 0.8, f0: 1.0e6, epsilon0: 1.0e-10, n_ls: 20}\n";
   if (method == "straight_line") o << "estimator: {beta: 0.8, f0: 1.0e6, epsilon0: 1.0e-10, n_ls: 10}\n";
   o << "excitation: {velocity: [0, -0.001, 0.0012, 0, 0, 0], iterations: 100}\n";
-  o << "contour_points: 400\ncontrol: {gain: 0.2, period: 0.04, max_iterations: 3000, tolerance: 1.0e-7}\n";
+  o << "contour_points: 400\ncontrol: {gain: 0.2, period: 0.04, max_iterations: 3000, tolerance: 1.0e-7, interaction: "
+    << interactionChoice() << "}\n";
   return o.str();
 }
 
@@ -272,7 +286,7 @@ int main(int argc, char** argv) {
   int cases = 10;
   unsigned long seed = 1;
   std::vector<std::string> methods = {"model", "curved_line", "straight_line"}, scenarios;
-  std::string yaml_dir;
+  std::string yaml_dir, json_file;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string key = argv[i], value = argv[i + 1];
     if (key == "--cases")
@@ -281,8 +295,14 @@ int main(int argc, char** argv) {
       seed = std::stoul(value);
     else if (key == "--write-yaml")
       yaml_dir = value;
+    else if (key == "--json")
+      json_file = value;
     else if (key == "--scenario")
       scenarios.push_back(value);
+    else if (key == "--features")
+      featureList() = value;
+    else if (key == "--interaction")
+      interactionChoice() = value;
     else if (key == "--methods") {
       methods.clear();
       std::stringstream list(value);
@@ -320,6 +340,23 @@ int main(int argc, char** argv) {
     std::printf("%-14s", method.c_str());
     for (const auto& [label, n] : counts) std::printf("  %s %d/%d", label.c_str(), n, cases);
     std::printf("\n");
+  }
+  if (!json_file.empty()) {  // the tally, for bench/run-fold-study.sh
+    std::ofstream out(json_file);
+    out << "{\"seed\": " << seed << ", \"cases\": " << cases << ", \"features\": \"" << featureList()
+        << "\", \"interaction\": \"" << interactionChoice() << "\", \"outcomes\": {";
+    bool first_method = true;
+    for (const auto& [method, counts] : tally) {
+      out << (first_method ? "" : ", ") << "\"" << method << "\": {";
+      bool first = true;
+      for (const auto& [label, n] : counts) {
+        out << (first ? "" : ", ") << "\"" << label << "\": " << n;
+        first = false;
+      }
+      out << "}";
+      first_method = false;
+    }
+    out << "}}\n";
   }
   return 0;
 }

@@ -118,6 +118,12 @@ void parseServo(const YamlFields& f, const WorldConfig& world, ScenarioPart part
     throw ConfigError("capture: 'image' needs an imaging mode (bmode or binary)");
   if (whole && s.capture == Capture::Exact && !world.hasPhantom())
     throw ConfigError("capture: 'exact' needs the analytic phantom");
+  // L(s*) is known only where the target's normals are: the model's, on the exact target section.
+  // A model-free estimator has none there before the probe has been there.
+  if (s.control.interaction != InteractionChoice::Current && (s.modelFree() || s.capture != Capture::Exact))
+    throw ConfigError(std::string("control.interaction: '") + std::string(toString(s.control.interaction)) +
+                      "' needs L at the target, which only model normals on the exact target section give "
+                      "(normals: model, capture: exact)");
 }
 
 }  // namespace

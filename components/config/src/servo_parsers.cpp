@@ -74,8 +74,13 @@ ControlSettings parseControl(const YAML::Node& node) {
   if (!node || node.IsNull()) return c;
   const YamlFields f(node, "control");
   f.allowOnly({"gain", "period", "max_iterations", "tolerance", "max_linear_velocity", "max_angular_velocity",
-               "max_condition", "run_to_horizon", "stall_frames", "stall_ratio"});
+               "max_condition", "run_to_horizon", "stall_frames", "stall_ratio", "interaction"});
   c.law.gain = f.number("gain", c.law.gain);
+  try {
+    c.interaction = parseInteractionChoice(f.text("interaction", "current"));
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(std::string("control.interaction: ") + e.what());
+  }
   c.law.max_linear_velocity = f.number("max_linear_velocity", c.law.max_linear_velocity);
   c.law.max_angular_velocity = f.number("max_angular_velocity", c.law.max_angular_velocity);
   c.law.max_condition = f.number("max_condition", c.law.max_condition);

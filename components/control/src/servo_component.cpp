@@ -118,9 +118,11 @@ class Servo : public runtime::Component {
         if (!scenario_.world.hasPhantom())
           throw std::invalid_argument("target " + std::to_string(spec.id) +
                                       " is a pose, which needs the scenario's phantom (give s_star)");
-        spec.s_star = pipeline::captureTarget(scenario_.world.phantom, graph::fromPoseMsg(t.pose()),
-                                              machine_->settings().features, scenario_.servo.contour_points)
-                          .s_star;
+        pipeline::CapturedTarget captured =
+            pipeline::captureTarget(scenario_.world.phantom, graph::fromPoseMsg(t.pose()),
+                                    machine_->settings().features, scenario_.servo.contour_points);
+        spec.s_star = captured.s_star;
+        spec.desired_sections = std::move(captured.sections);  // L(s*) for control.interaction
       } else {
         throw std::invalid_argument("target " + std::to_string(spec.id) + " has neither s_star nor a pose");
       }

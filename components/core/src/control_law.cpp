@@ -3,6 +3,7 @@
 #include <Eigen/SVD>
 #include <cmath>
 #include <sstream>
+#include <string>
 #include <stdexcept>
 #include <vector>
 
@@ -18,6 +19,22 @@ void ControlLawParameters::validate() const {
     throw std::invalid_argument("control law: excluded_axis must be -1 .. 5");
   if (!(excluded_row_ratio >= 0.0 && excluded_row_ratio < 1.0))
     throw std::invalid_argument("control law: excluded_row_ratio must be in [0, 1)");
+}
+
+std::string_view toString(InteractionChoice choice) {
+  switch (choice) {
+    case InteractionChoice::Current: return "current";
+    case InteractionChoice::Desired: return "desired";
+    case InteractionChoice::Mean: return "mean";
+  }
+  return "current";
+}
+
+InteractionChoice parseInteractionChoice(std::string_view name) {
+  if (name == "current") return InteractionChoice::Current;
+  if (name == "desired") return InteractionChoice::Desired;
+  if (name == "mean") return InteractionChoice::Mean;
+  throw std::invalid_argument("unknown interaction '" + std::string(name) + "' (expected current, desired or mean)");
 }
 
 std::string_view toString(ControlStatus status) {

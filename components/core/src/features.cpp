@@ -9,7 +9,7 @@ inline namespace core {
 namespace {
 
 constexpr std::array<std::string_view, kFeatureCount> kNames = {
-    "xg", "yg", "alpha", "sqrt_a", "l1", "l1_over_sqrt_a", "phi1", "phi2"};
+    "xg", "yg", "alpha", "sqrt_a", "l1", "l1_over_sqrt_a", "phi1", "phi2", "i3_over_a5", "i4_over_a5"};
 // Relative thresholds below which a feature's denominator is treated as zero (METHOD 12.3).
 constexpr double kIsotropyTolerance = 1e-9;   // D / (mu20 + mu02): alpha, l1 rows, phi1
 constexpr double kSymmetryTolerance = 1e-12;  // I4 / a^5: phi2 (third-order moments ~ 0)
@@ -68,6 +68,11 @@ void setValues(SectionFeatures& out, const MomentInvariants& m, double a) {
   v[5] = l1 / std::sqrt(a);
   v[6] = (m.mu11 * m.mu11 - m.mu20 * m.mu02) / m.I2;  // (5.8): I1 / I2
   v[7] = m.I3 / m.I4;
+  // The third-order invariants normalised by the area (project): dimensionless, invariant to
+  // in-plane rotation and scale like phi2, but with a denominator that never vanishes, so they are
+  // defined (and smooth) on every section, centrally symmetric ones included (where they are 0).
+  v[8] = m.I3 / std::pow(a, 5);
+  v[9] = m.I4 / std::pow(a, 5);
   if (m.D <= kIsotropyTolerance * (m.mu20 + m.mu02)) {
     const std::string why = "the section has isotropic inertia (mu20 = mu02, mu11 = 0)";
     out.undefined_reason[2] = "alpha is undefined: " + why;
@@ -96,6 +101,8 @@ void setRows(SectionFeatures& out, const MomentInvariants& m, double a, const Ce
   const RowVector6d LI3 = 2 * m.A3 * (r.mu30 - 3 * r.mu12) + 2 * m.B3 * (3 * r.mu21 - r.mu03);  // METHOD 5.8
   const RowVector6d LI4 = 2 * m.C3 * (r.mu30 + r.mu12) + 2 * m.D3 * (r.mu21 + r.mu03);
   L[7] = (LI3 - out.value[7] * LI4) / m.I4;
+  L[8] = (LI3 - 5 * m.I3 / a * L00) / std::pow(a, 5);  // d(I / a^5) = (dI - 5 (I / a) da) / a^5
+  L[9] = (LI4 - 5 * m.I4 / a * L00) / std::pow(a, 5);
 }
 
 // Row of a feature measured in a frame translated by c in the image plane, mapped to the probe

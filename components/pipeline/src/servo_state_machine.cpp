@@ -58,6 +58,15 @@ void ServoStateMachine::setTarget(const ServoTargetSpec& target) {
   if (target.tolerance && !(*target.tolerance > 0 && std::isfinite(*target.tolerance)))
     throw std::invalid_argument("servo target " + std::to_string(target.id) + ": tolerance must be > 0");
   if (target.id < 0) throw std::invalid_argument("servo target id must be >= 0");
+  if (settings_.interaction != InteractionChoice::Current) {
+    try {
+      interaction_star_ = interactionOf(target.desired_sections);
+    } catch (const std::exception& e) {
+      throw std::invalid_argument("servo target " + std::to_string(target.id) + ": control.interaction " +
+                                  std::string(toString(settings_.interaction)) +
+                                  " needs L at the target, from its sections with normals: " + e.what());
+    }
+  }
   target_ = target;
   feedforward_.interrupt();  // s* changes: e jumps
   state_ = ServoState::Servoing;
@@ -84,22 +93,45 @@ ServoStep ServoStateMachine::base() const {
   return step;
 }
 
-ServoStateMachine::Measurement ServoStateMachine::measure(const ServoFrame& frame) const {
-  const FeatureSet& set = settings_.features;
-  if (static_cast<int>(frame.sections.size()) < set.sections())
-    throw std::runtime_error("only " + std::to_string(frame.sections.size()) + " section(s) visible, " +
+namespace {
+
+std::vector<SectionFeatures> sectionFeatures(const FeatureSet& set, const std::vector<Contour>& sections) {
+  if (static_cast<int>(sections.size()) < set.sections())
+    throw std::runtime_error("only " + std::to_string(sections.size()) + " section(s) visible, " +
                              std::to_string(set.sections()) + " needed");
   std::vector<SectionFeatures> features;
   for (int k = 0; k < set.sections(); ++k) {
-    const Contour& c = frame.sections[k];
+    const Contour& c = sections[k];
     if (!c.hasNormals()) throw std::runtime_error("section " + std::to_string(k) + " has no normals");
     features.push_back(computeSectionFeatures(c));  // validates: empty, NaN, self-intersecting
   }
+  return features;
+}
+
+}  // namespace
+
+ServoStateMachine::Measurement ServoStateMachine::measure(const ServoFrame& frame) const {
+  const FeatureSet& set = settings_.features;
+  const std::vector<SectionFeatures> features = sectionFeatures(set, frame.sections);
   Measurement m;
   m.s = set.value(features);
   m.L = set.interaction(features);
   if (target_) m.error = set.error(m.s, target_->s_star);
   return m;
+}
+
+Eigen::MatrixXd ServoStateMachine::interactionOf(const std::vector<Contour>& sections) const {
+  return settings_.features.interaction(sectionFeatures(settings_.features, sections));
+}
+
+// METHOD 6: the matrix the law inverts; the measured L(s) stays in the trace and the status.
+Eigen::MatrixXd ServoStateMachine::lawInteraction(const Eigen::MatrixXd& current) const {
+  switch (settings_.interaction) {
+    case InteractionChoice::Current: return current;
+    case InteractionChoice::Desired: return interaction_star_;
+    case InteractionChoice::Mean: return 0.5 * (current + interaction_star_);
+  }
+  return current;
 }
 
 // A frame's s, s*, e and L into the step (trace, status, features message).
@@ -246,7 +278,8 @@ ServoStep ServoStateMachine::servoStep(const ServoFrame& frame) {
     reason_ = why.str();
     return endStep(m, TargetEnd::Abandoned);  // zero command
   }
-  const ControlCommand command = law_.compute(m.L, feedforward_.lawError(frame.sequence, m.error, frame.probe_twist));
+  const ControlCommand command =
+      law_.compute(lawInteraction(m.L), feedforward_.lawError(frame.sequence, m.error, frame.probe_twist));
   step.control_status = command.status;
   if (command.status == ControlStatus::Fault) return faultStep(step, command.reason);
   feedforward_.sent(frame.sequence, m.error, m.L, command.velocity);

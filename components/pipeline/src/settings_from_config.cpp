@@ -6,6 +6,7 @@ ServoSettings servoSettings(const config::Scenario& scenario) {
   ServoSettings s;
   s.features = scenario.servo.featureSet();
   s.law = scenario.servo.control.law;
+  s.interaction = scenario.servo.control.interaction;
   s.tolerance = scenario.servo.control.tolerance;
   s.max_iterations = scenario.servo.control.max_iterations;
   s.run_to_horizon = scenario.servo.control.run_to_horizon;

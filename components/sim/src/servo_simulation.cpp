@@ -279,7 +279,7 @@ class Loop {
     out.exact_desired_features = target.exact_s_star;
     current_desired_ = out.desired_sections;
     phase_ = Phase::None;
-    machine_.setTarget({index, target.desired.s_star, std::nullopt});
+    machine_.setTarget({index, target.desired.s_star, std::nullopt, target.desired.sections});
     const auto& settings = machine_.settings();
     const long limit = settings.excitation_frames + settings.max_extra_excitation_frames + settings.max_iterations +
                        (index < static_cast<int>(settings.hold_frames.size()) ? settings.hold_frames[index] : 0) + 2;

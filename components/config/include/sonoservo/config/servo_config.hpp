@@ -33,9 +33,10 @@ enum class Capture { Image, Exact };
 
 struct ControlSettings {
   ControlLawParameters law;
-  double period = 0.04;       ///< s, one frame (25 Hz)
-  int max_iterations = 1000;  ///< per target
-  double tolerance = 1e-6;    ///< on |s - s*|
+  InteractionChoice interaction = InteractionChoice::Current;  ///< the L the law inverts
+  double period = 0.04;                                        ///< s, one frame (25 Hz)
+  int max_iterations = 1000;                                   ///< per target
+  double tolerance = 1e-6;                                     ///< on |s - s*|
   /// Keep servoing to max_iterations after reaching the tolerance (noise studies: the target
   /// counts as reached if |s - s*| is below tolerance at the end; `iterations` is the first
   /// frame it was).

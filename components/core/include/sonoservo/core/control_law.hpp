@@ -37,6 +37,15 @@ struct ControlLawParameters {
   void validate() const;
 };
 
+/// Which interaction matrix the law inverts (`control.interaction`; METHOD 6, project): L(s) of the current
+/// frame (the thesis), L(s*) of the target, or their mean. L(s*) is constant: on the far side of a
+/// fold of the pose-to-features map (det L of the other sign) the equilibrium with the same s* is
+/// unstable under it, and the law is not singular where det L(s) vanishes; the mean keeps part of
+/// L(s)'s large-error behaviour. Both need the target's sections with normals.
+enum class InteractionChoice { Current, Desired, Mean };
+std::string_view toString(InteractionChoice choice);
+InteractionChoice parseInteractionChoice(std::string_view name);  ///< throws std::invalid_argument
+
 enum class ControlStatus { Ok, Saturated, Fault };
 std::string_view toString(ControlStatus status);
 

@@ -14,13 +14,13 @@
 namespace sonoservo {
 inline namespace core {
 
-enum class Feature { Xg, Yg, Alpha, SqrtA, L1, L1OverSqrtA, Phi1, Phi2 };
-inline constexpr int kFeatureCount = 8;
-inline constexpr std::array<Feature, kFeatureCount> kAllFeatures = {Feature::Xg,    Feature::Yg,  Feature::Alpha,
-                                                                    Feature::SqrtA, Feature::L1,  Feature::L1OverSqrtA,
-                                                                    Feature::Phi1,  Feature::Phi2};
+enum class Feature { Xg, Yg, Alpha, SqrtA, L1, L1OverSqrtA, Phi1, Phi2, I3OverA5, I4OverA5 };
+inline constexpr int kFeatureCount = 10;
+inline constexpr std::array<Feature, kFeatureCount> kAllFeatures = {
+    Feature::Xg,          Feature::Yg,   Feature::Alpha, Feature::SqrtA,    Feature::L1,
+    Feature::L1OverSqrtA, Feature::Phi1, Feature::Phi2,  Feature::I3OverA5, Feature::I4OverA5};
 
-/// The public names: xg, yg, alpha, sqrt_a, l1, l1_over_sqrt_a, phi1, phi2.
+/// The public names: xg, yg, alpha, sqrt_a, l1, l1_over_sqrt_a, phi1, phi2, i3_over_a5, i4_over_a5.
 std::string_view featureName(Feature f);
 /// Throws std::invalid_argument "unknown feature 'x' (known: ...)".
 Feature parseFeature(std::string_view name);

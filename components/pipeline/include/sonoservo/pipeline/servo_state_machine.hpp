@@ -38,6 +38,7 @@ inline constexpr std::string_view kAbandonedPrefix = "abandoned: ";
 struct ServoSettings {
   FeatureSet features = FeatureSet::fromNames({"xg", "yg", "alpha"});
   ControlLawParameters law;
+  InteractionChoice interaction = InteractionChoice::Current;
   double tolerance = 1e-6;      ///< default |s - s*| threshold (a target may bring its own)
   int max_iterations = 1000;    ///< servo frames per target
   bool run_to_horizon = false;  ///< keep servoing to max_iterations (noise studies)
@@ -66,6 +67,9 @@ struct ServoTargetSpec {
   int id = 0;
   Eigen::VectorXd s_star;
   std::optional<double> tolerance;
+  /// The target's sections with normals: L(s*) for InteractionChoice Desired or Mean (unused,
+  /// and may be empty, with Current).
+  std::vector<Contour> desired_sections = {};
 };
 
 /// One frame's sections, each with one normal per point (probe frame), largest first.
@@ -133,7 +137,9 @@ class ServoStateMachine {
     Eigen::VectorXd s, error;
     Eigen::MatrixXd L;
   };
-  Measurement measure(const ServoFrame& frame) const;  // throws on a bad frame
+  Measurement measure(const ServoFrame& frame) const;                         // throws on a bad frame
+  Eigen::MatrixXd interactionOf(const std::vector<Contour>& sections) const;  // throws on a bad section
+  Eigen::MatrixXd lawInteraction(const Eigen::MatrixXd& current) const;
   void report(const Measurement& m, ServoStep& step) const;
   ServoStep base() const;
   bool inExcitation(bool warming_up);
@@ -149,6 +155,7 @@ class ServoStateMachine {
 
   ServoSettings settings_;
   ControlLaw law_;
+  Eigen::MatrixXd interaction_star_;  ///< L(s*) of the active target (Desired, Mean)
   MotionFeedforward feedforward_;
   std::optional<ServoTargetSpec> target_;
   ServoState state_ = ServoState::Idle;
