@@ -153,6 +153,13 @@ TopicWatcher::TopicWatcher(const TransportOptions& options) : impl_(std::make_un
       dds_create_reader(impl_->cycloneParticipant, DDS_BUILTIN_TOPIC_DCPSPUBLICATION, nullptr, nullptr);
   impl_->subscriptions =
       dds_create_reader(impl_->cycloneParticipant, DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION, nullptr, nullptr);
+  // A watcher that cannot read the built-in topics would report an empty graph as if nothing ran.
+  for (const dds_entity_t reader : {impl_->publications, impl_->subscriptions})
+    if (reader < 0) {
+      dds_delete(impl_->cycloneParticipant);  // the destructor does not run when the constructor throws
+      throw std::runtime_error(std::string("Cyclone: no reader of the built-in discovery topics: ") +
+                               dds_strretcode(reader));
+    }
 }
 
 TopicWatcher::~TopicWatcher() {
