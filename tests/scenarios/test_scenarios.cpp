@@ -230,8 +230,10 @@ TEST_P(ScenarioRun, ReproducesItsFigures) {
     if (b.maxCentroidError) {
       EXPECT_LE(std::hypot(featureError(summary, t, "xg"), featureError(summary, t, "yg")), *b.maxCentroidError);
     }
-    if (b.peakLinearSpeed || b.peakAngularSpeed || b.angularJerkRms) {
-      const Trace trace = readTrace(out / "trace.csv");
+    // trace.csv is read once per target, only when a bound needs it.
+    const bool motion = b.peakLinearSpeed || b.peakAngularSpeed || b.angularJerkRms;
+    const Trace trace = motion || !b.floors.empty() ? readTrace(out / "trace.csv") : Trace{};
+    if (motion) {
       const double v = peakSpeed(trace, k, false), w = peakSpeed(trace, k, true);
       const double jerk = velocityJerkRms(trace, k, true);
       std::cout << "  target " << k << " peak speed " << v << " m/s, " << w << " rad/s; angular jerk RMS " << jerk
@@ -241,7 +243,6 @@ TEST_P(ScenarioRun, ReproducesItsFigures) {
       if (b.angularJerkRms) expectWithin(jerk, *b.angularJerkRms, "angular jerk RMS");
     }
     if (!b.floors.empty()) {
-      const Trace trace = readTrace(out / "trace.csv");
       for (const auto& f : b.floors) {
         const double rms = floorRms(trace, k, f.feature, b.floorRows);
         std::cout << "  target " << k << " floor " << f.feature << " " << rms << " (last " << b.floorRows << " rows)\n";

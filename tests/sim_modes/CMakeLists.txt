@@ -32,8 +32,9 @@ endif()
 # Diagnosis tool (not a test): success rates of six-feature model-free runs on random asymmetric
 # unions (issue #3). bin/model_free_union_batch --cases N --seed S --methods model,curved_line
 if(TARGET sonoservo_estimation_sim)
+  find_package(nlohmann_json REQUIRED)
   add_executable(model_free_union_batch model_free_union_batch.cpp)
-  target_link_libraries(model_free_union_batch PRIVATE sonoservo_estimation_sim)
+  target_link_libraries(model_free_union_batch PRIVATE sonoservo_estimation_sim nlohmann_json::nlohmann_json)
 endif()
 
 # The thesis's studies that are not one scenario each (issue #16): its contour noise model beside

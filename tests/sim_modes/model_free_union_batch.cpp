@@ -31,6 +31,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
+#include <nlohmann/json.hpp>
 
 #include "sonoservo/estimation_sim/register.hpp"
 #include "sonoservo/phantom/slicer.hpp"
@@ -341,22 +342,13 @@ int main(int argc, char** argv) {
     for (const auto& [label, n] : counts) std::printf("  %s %d/%d", label.c_str(), n, cases);
     std::printf("\n");
   }
-  if (!json_file.empty()) {  // the tally, for bench/run-fold-study.sh
-    std::ofstream out(json_file);
-    out << "{\"seed\": " << seed << ", \"cases\": " << cases << ", \"features\": \"" << featureList()
-        << "\", \"interaction\": \"" << interactionChoice() << "\", \"outcomes\": {";
-    bool first_method = true;
-    for (const auto& [method, counts] : tally) {
-      out << (first_method ? "" : ", ") << "\"" << method << "\": {";
-      bool first = true;
-      for (const auto& [label, n] : counts) {
-        out << (first ? "" : ", ") << "\"" << label << "\": " << n;
-        first = false;
-      }
-      out << "}";
-      first_method = false;
-    }
-    out << "}}\n";
-  }
+  if (!json_file.empty())  // the tally, for bench/run-fold-study.sh
+    std::ofstream(json_file) << nlohmann::json{{"seed", seed},
+                                               {"cases", cases},
+                                               {"features", featureList()},
+                                               {"interaction", interactionChoice()},
+                                               {"outcomes", tally}}
+                                    .dump()
+                             << "\n";
   return 0;
 }

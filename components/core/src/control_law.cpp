@@ -1,6 +1,7 @@
 #include "sonoservo/core/control_law.hpp"
 
 #include <Eigen/SVD>
+#include <array>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -21,19 +22,16 @@ void ControlLawParameters::validate() const {
     throw std::invalid_argument("control law: excluded_row_ratio must be in [0, 1)");
 }
 
-std::string_view toString(InteractionChoice choice) {
-  switch (choice) {
-    case InteractionChoice::Current: return "current";
-    case InteractionChoice::Desired: return "desired";
-    case InteractionChoice::Mean: return "mean";
-  }
-  return "current";
-}
+namespace {
+// One name per InteractionChoice, in the enum's order: the one table both directions read.
+constexpr std::array<std::string_view, 3> kInteractionNames = {"current", "desired", "mean"};
+}  // namespace
+
+std::string_view toString(InteractionChoice choice) { return kInteractionNames.at(static_cast<std::size_t>(choice)); }
 
 InteractionChoice parseInteractionChoice(std::string_view name) {
-  if (name == "current") return InteractionChoice::Current;
-  if (name == "desired") return InteractionChoice::Desired;
-  if (name == "mean") return InteractionChoice::Mean;
+  for (std::size_t k = 0; k < kInteractionNames.size(); ++k)
+    if (name == kInteractionNames[k]) return static_cast<InteractionChoice>(k);
   throw std::invalid_argument("unknown interaction '" + std::string(name) + "' (expected current, desired or mean)");
 }
 
