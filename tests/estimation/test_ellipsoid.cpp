@@ -3,6 +3,7 @@
 // closed-form section (METHOD 7.1) at the returned points.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
@@ -205,6 +206,8 @@ TEST(EllipsoidCrossing, ThesisNormalEstimationRunsN1ToN12) {
   // SLS-only slightly better without noise (N6 < N5); the quadric's SLS->RLS better than its SLS-only
   // (N9 < N10) and both noisy quadric runs the worst of their kind (N11, N12 above N3 and N7).
   EXPECT_EQ(errorPeaks(r.at("N1").errors_deg, 2.0), 2);
+  const auto& n1 = r.at("N1").errors_deg;
+  EXPECT_NEAR(*std::max_element(n1.begin(), n1.end()), 9.79, 0.5);  // measured 9.789 deg, the larger fold
   EXPECT_LT(median("N2"), median("N1") / 5);
   EXPECT_GT(median("N4"), 3 * median("N3"));
   EXPECT_LT(median("N6"), median("N5"));

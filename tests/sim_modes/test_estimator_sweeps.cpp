@@ -114,8 +114,8 @@ TEST(EstimatorSweeps, X1WithoutTheUpdateGateLeavesTheAreaOff) {
   double sqrt_a = 0;
   for (std::size_t k = r.trace.size() - 400; k < r.trace.size(); ++k) sqrt_a += r.trace[k].error[2] / 400;
   std::printf("[sweep] X1 ungated: mean sqrt(a) error over the last 400 frames %.3g m\n", sqrt_a);
-  EXPECT_LT(sqrt_a, -1.5e-4);
-  EXPECT_GT(sqrt_a, -3.0e-4);
+  EXPECT_LT(sqrt_a, -2.30e-4 / 1.15);
+  EXPECT_GT(sqrt_a, -2.30e-4 * 1.15);
 }
 
 }  // namespace

@@ -59,6 +59,8 @@ ServoRun servo(const std::string& file, const std::optional<Pose>& start) {
 
 TEST(FeatureRankings, TheThreeSetsMoveTheProbeAlikeFromTheShippedStart) {
   const ServoRun l1 = servo("ellipsoid_model_l1", std::nullopt);
+  EXPECT_NEAR(l1.position_ratio, 1.0404, 1e-3);  // docs/results.md quotes 1.040 and 1.001
+  EXPECT_NEAR(l1.rotation_ratio, 1.0013, 1e-3);
   for (const char* other : {"ellipsoid_model_l1_over_sqrt_a", "ellipsoid_model_phi1"}) {
     const ServoRun r = servo(other, std::nullopt);
     EXPECT_EQ(r.iterations, l1.iterations);
@@ -77,6 +79,12 @@ TEST(FeatureRankings, FromALargerOffsetPhi1IsSlightlyStraighterAsTheThesisRanks)
   // Measured 2026-12-24: position path ratios 1.1105 / 1.1097 / 1.0907, rotation 1.0271 / 1.0267 /
   // 1.0162 (l1, l1/sqrt(a), phi1), 497 / 498 / 498 iterations, no crossing: the thesis's order, by
   // 1.8 % of path at most, and l1/sqrt(a) barely apart from l1.
+  EXPECT_NEAR(l1.position_ratio, 1.1105, 1e-3);  // the figures docs/results.md quotes
+  EXPECT_NEAR(ratio.position_ratio, 1.1097, 1e-3);
+  EXPECT_NEAR(phi1.position_ratio, 1.0907, 1e-3);
+  EXPECT_NEAR(l1.rotation_ratio, 1.0271, 1e-3);
+  EXPECT_NEAR(ratio.rotation_ratio, 1.0267, 1e-3);
+  EXPECT_NEAR(phi1.rotation_ratio, 1.0162, 1e-3);
   EXPECT_LT(phi1.position_ratio, ratio.position_ratio - 0.015);
   EXPECT_LT(phi1.rotation_ratio, ratio.rotation_ratio - 0.008);
   EXPECT_LE(ratio.position_ratio, l1.position_ratio);

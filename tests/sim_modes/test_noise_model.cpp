@@ -90,6 +90,11 @@ TEST(NoiseModel, BelowTheCrossingThresholdBothModelsGiveTheSameFloor) {
   std::printf(
       "[noise] B4 at 0.03 mm, last 100 frames: |e| RMS radial %.3g, xy %.3g; |v| RMS radial %.3g, xy %.3g m/s\n", ea,
       eb, va, vb);
+  // Measured (the figures docs/results.md quotes): 1.28e-4 / 1.58e-4 and 1.80e-5 / 2.07e-5 m/s.
+  EXPECT_LT(ea, 1.15 * 1.28e-4);
+  EXPECT_LT(eb, 1.15 * 1.58e-4);
+  EXPECT_LT(va, 1.15 * 1.80e-5);
+  EXPECT_LT(vb, 1.15 * 2.07e-5);
   EXPECT_GE(eb, ea);
   EXPECT_LT(eb, 1.4 * ea);
   EXPECT_GE(vb, va);
